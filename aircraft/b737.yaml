@@ -1,0 +1,21 @@
+# Boeing 737 (JSBSim's stock model): the transport aircraft, stand-in for seed 1's An-74.
+name: b737
+model: "737"
+model_dir: models   # copy without input sockets (aircraft/models/README.md)
+role: transport
+description: >-
+  Twin-jet transport from the jsbsim package, standing in for the An-74TK-200 of seed 1
+  (no An-74 model is public); trims in level flight and in turns.
+initial:
+  alt_m: 6096.0
+  vt_mps: 160.0
+  heading_deg: 0.0
+  lat_deg: 0.0
+  lon_deg: 0.0
+trim: full
+limits:
+  nz_max_g: 2.0
+  nz_min_g: 0.0
+  alpha_max_deg: 12.0
+  bank_max_deg: 30.0
+maneuvers: [level, turn, climb, descent, step, pitch_doublet]

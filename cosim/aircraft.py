@@ -1,0 +1,269 @@
+"""JSBSim adapter: load a model, set the initial condition, trim, step, report SI state.
+
+The adapter is thin: it converts units at the boundary (SI inside cosim), turns JSBSim's silent
+failures (a failed trim, `run()` returning False, a NaN) into `AircraftError`s naming the aircraft
+and the condition, and writes no files and opens no sockets (output is redirected to a throw-away
+folder before the model is loaded and then disabled).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+import jsbsim
+import numpy as np
+
+from cosim import config
+from cosim.config import num
+from cosim.frames import FT_TO_M, LBF_TO_N, SLUG_TO_KG, structural_to_body_m
+from cosim.signals import AircraftState, Controls
+
+ROOT = Path(__file__).resolve().parent.parent
+AIRCRAFT_DIR = ROOT / "aircraft"
+
+TRIM_MODES = {"longitudinal": 0, "full": 1}
+TRIM_TURN = 5
+
+
+class AircraftError(RuntimeError):
+    """JSBSim failed: the message names the aircraft and what happened."""
+
+
+@dataclass(frozen=True)
+class InitialCondition:
+    alt_m: float = num(3048.0, 0.0, 20000.0)
+    vt_mps: float = num(243.84, 20.0, 700.0)
+    heading_deg: float = num(0.0, 0.0, 360.0)
+    lat_deg: float = num(0.0, -89.0, 89.0)
+    lon_deg: float = num(0.0, -180.0, 180.0)
+    gamma_deg: float = num(0.0, -30.0, 30.0)
+    bank_deg: float = num(0.0, -80.0, 80.0)  # non-zero: trim a steady coordinated turn
+
+
+@dataclass(frozen=True)
+class AircraftLimits:
+    """The envelope a scripted pilot stays inside."""
+
+    nz_max_g: float = num(2.5, 1.0, 9.5)
+    nz_min_g: float = num(0.0, -3.0, 1.0)
+    alpha_max_deg: float = num(15.0, 1.0, 40.0)
+    bank_max_deg: float = num(30.0, 0.0, 180.0)
+
+
+@dataclass(frozen=True)
+class AircraftConfig:
+    """One aircraft: which JSBSim model, where it starts, what it may fly."""
+
+    name: str
+    model: str
+    role: Literal["fighter", "business_jet", "transport"]
+    description: str = ""
+    model_dir: str | None = None  # a folder inside aircraft/ holding a (corrected) model copy
+    initial: InitialCondition = field(default_factory=InitialCondition)
+    trim: Literal["longitudinal", "full"] = "full"
+    afterburner_above: float | None = num(None, 0.0, 1.0)  # throttle above this lights it
+    limits: AircraftLimits = field(default_factory=AircraftLimits)
+    maneuvers: tuple[str, ...] = ("level",)
+
+
+def load_config(name_or_path: str | Path) -> AircraftConfig:
+    """`f16` → aircraft/f16.yaml; a path is read as given."""
+    path = Path(name_or_path)
+    if path.suffix not in (".yaml", ".yml"):
+        path = AIRCRAFT_DIR / f"{name_or_path}.yaml"
+        if not path.exists():
+            known = ", ".join(sorted(p.stem for p in AIRCRAFT_DIR.glob("*.yaml")))
+            raise config.ConfigError(f"{path}: no such aircraft '{name_or_path}', known: {known}")
+    return config.load(AircraftConfig, path)
+
+
+class _Silenced:
+    """Send the C++ library's stdout/stderr chatter to a file while a model loads."""
+
+    def __enter__(self):
+        self.log = tempfile.TemporaryFile(mode="w+")
+        self.saved = [os.dup(1), os.dup(2)]
+        os.dup2(self.log.fileno(), 1)
+        os.dup2(self.log.fileno(), 2)
+        return self
+
+    def __exit__(self, *exc):
+        os.dup2(self.saved[0], 1)
+        os.dup2(self.saved[1], 2)
+        for fd in self.saved:
+            os.close(fd)
+        self.log.seek(0)
+        self.text = self.log.read()
+        self.log.close()
+        return False
+
+
+class Aircraft:
+    """A JSBSim aircraft stepped at `dt_s`; `state` is the state after the last step."""
+
+    # inertial rates and their derivatives: what a gyro on the airframe measures
+    _RATES = ("velocities/pi-rad_sec", "velocities/qi-rad_sec", "velocities/ri-rad_sec")
+    _RATE_DOTS = (
+        "accelerations/pidot-rad_sec2",
+        "accelerations/qidot-rad_sec2",
+        "accelerations/ridot-rad_sec2",
+    )
+
+    def __init__(self, cfg: AircraftConfig, dt_s: float = 1.0 / 120.0) -> None:
+        self.cfg = cfg
+        self.dt_s = dt_s
+        jsbsim.FGJSBBase().debug_lvl = 0  # no start-up banner
+        root = jsbsim.get_default_root_dir()
+        self._outdir = tempfile.TemporaryDirectory(prefix="cosim-jsbsim-")
+        fdm = jsbsim.FGFDMExec(root)
+        fdm.set_debug_level(0)
+        fdm.set_output_path(self._outdir.name)  # models with <output> write here, not in cwd
+        with _Silenced() as quiet:
+            if cfg.model_dir is not None:
+                model_dir = AIRCRAFT_DIR / cfg.model_dir
+                ok = fdm.load_model_with_paths(
+                    cfg.model,
+                    str(model_dir),
+                    os.path.join(root, "engine"),
+                    os.path.join(root, "systems"),
+                )
+            else:
+                ok = fdm.load_model(cfg.model)
+        if not ok:
+            why = quiet.text.strip()[-300:]
+            raise AircraftError(f"{cfg.name}: JSBSim could not load model '{cfg.model}': {why}")
+        fdm.disable_output()
+        fdm.set_dt(dt_s)
+        self.fdm = fdm
+        pm = fdm.get_property_manager()
+        self._pm = pm
+        self._n_engines = 0
+        while pm.hasNode(f"propulsion/engine[{self._n_engines}]/thrust-lbs"):
+            self._n_engines += 1
+        self._nodes: dict[str, object] = {}
+        self._throttle_nodes = [
+            self._node(f"fcs/throttle-cmd-norm[{i}]") for i in range(self._n_engines)
+        ]
+        self._ctl_nodes = [
+            self._node(f"fcs/{n}-cmd-norm") for n in ("elevator", "aileron", "rudder")
+        ]
+        self.trim_controls = Controls()
+        self.state: AircraftState
+        self.reset()
+
+    def _node(self, name: str):
+        node = self._nodes.get(name)
+        if node is None:
+            node = self._pm.get_node(name, False)
+            if node is None:
+                raise AircraftError(
+                    f"{self.cfg.name}: model '{self.cfg.model}' has no property {name}"
+                )
+            self._nodes[name] = node
+        return node
+
+    def _get(self, name: str) -> float:
+        return self._node(name).get_double_value()
+
+    def reset(self, ic: InitialCondition | None = None) -> AircraftState:
+        """Apply the initial condition, start the engines, raise the gear and trim."""
+        ic = ic or self.cfg.initial
+        fdm = self.fdm
+        fdm["ic/h-sl-ft"] = ic.alt_m / FT_TO_M
+        fdm["ic/vt-fps"] = ic.vt_mps / FT_TO_M
+        fdm["ic/psi-true-deg"] = ic.heading_deg
+        fdm["ic/lat-geod-deg"] = ic.lat_deg
+        fdm["ic/long-gc-deg"] = ic.lon_deg
+        fdm["ic/gamma-deg"] = ic.gamma_deg
+        fdm["ic/phi-deg"] = ic.bank_deg
+        fdm["ic/beta-deg"] = 0.0
+        for i in range(3):
+            fdm[f"ic/{'pqr'[i]}-rad_sec"] = 0.0
+        if not fdm.run_ic():
+            raise AircraftError(f"{self.cfg.name}: JSBSim rejected the initial condition {ic}")
+        fdm["propulsion/set-running"] = -1  # all engines; without it a trim "succeeds" engine-dead
+        fdm["gear/gear-cmd-norm"] = 0.0
+        fdm["gear/gear-pos-norm"] = 0.0
+        with _Silenced():
+            try:
+                fdm.do_trim(TRIM_TURN if ic.bank_deg else TRIM_MODES[self.cfg.trim])
+            except jsbsim.TrimFailureError:
+                raise AircraftError(
+                    f"{self.cfg.name}: trim failed at {ic.alt_m:g} m, {ic.vt_mps:g} m/s, "
+                    f"heading {ic.heading_deg:g} deg, bank {ic.bank_deg:g} deg"
+                ) from None
+        running = [self._get(f"propulsion/engine[{i}]/set-running") for i in range(self._n_engines)]
+        if not all(r > 0 for r in running):
+            raise AircraftError(f"{self.cfg.name}: engines not running after trim ({running})")
+        self.trim_controls = self.controls()
+        self.state = self._read_state()
+        self._check(self.state, "after trim")
+        return self.state
+
+    def controls(self) -> Controls:
+        e, a, r = (n.get_double_value() for n in self._ctl_nodes)
+        thr = self._throttle_nodes[0].get_double_value() if self._throttle_nodes else 0.0
+        return Controls(elevator=e, aileron=a, rudder=r, throttle=thr)
+
+    def set_controls(self, c: Controls) -> None:
+        for node, v in zip(self._ctl_nodes, (c.elevator, c.aileron, c.rudder)):
+            node.set_double_value(v)
+        for node in self._throttle_nodes:
+            node.set_double_value(c.throttle)
+
+    def step(self, c: Controls | None = None) -> AircraftState:
+        """Apply controls (if given), advance one dt, return the new state."""
+        if c is not None:
+            self.set_controls(c)
+        if not self.fdm.run():
+            raise AircraftError(
+                f"{self.cfg.name}: JSBSim run() returned False at t={self.state.t_s:.3f} s"
+            )
+        self.state = self._read_state()
+        self._check(self.state, f"at t={self.state.t_s:.3f} s")
+        return self.state
+
+    def get_property(self, name: str) -> float:
+        """Read any JSBSim property by name (for diagnostics and tests)."""
+        return self._get(name)
+
+    def _check(self, s: AircraftState, when: str) -> None:
+        values = (s.alt_m, s.vt_mps, s.roll_rad, s.pitch_rad, *s.f_cg_B_mps2, *s.omega_B_rps)
+        if not all(math.isfinite(v) for v in values):
+            raise AircraftError(f"{self.cfg.name}: JSBSim state is not finite (NaN/inf) {when}")
+
+    def _read_state(self) -> AircraftState:
+        g = self._get
+        mass_kg = g("inertia/mass-slugs") * SLUG_TO_KG
+        force_N = np.array([g(f"forces/fb{a}-total-lbs") for a in "xyz"]) * LBF_TO_N
+        eye_in = np.array([g(f"metrics/eyepoint-{a}-in") for a in "xyz"])
+        cg_in = np.array([g(f"inertia/cg-{a}-in") for a in "xyz"])
+        throttle_pos = (
+            g("fcs/throttle-pos-norm") if self._pm.hasNode("fcs/throttle-pos-norm") else 0.0
+        )
+        return AircraftState(
+            t_s=g("simulation/sim-time-sec"),
+            lat_deg=g("position/lat-geod-deg"),
+            lon_deg=g("position/long-gc-deg"),
+            alt_m=g("position/h-sl-ft") * FT_TO_M,
+            vt_mps=g("velocities/vt-fps") * FT_TO_M,
+            roll_rad=g("attitude/phi-rad"),
+            pitch_rad=g("attitude/theta-rad"),
+            yaw_rad=g("attitude/psi-rad"),
+            alpha_rad=g("aero/alpha-rad"),
+            beta_rad=g("aero/beta-rad"),
+            mach=g("velocities/mach"),
+            g_mps2=g("accelerations/gravity-ft_sec2") * FT_TO_M,
+            f_cg_B_mps2=force_N / mass_kg,
+            omega_B_rps=np.array([g(n) for n in self._RATES]),
+            omega_dot_B_rps2=np.array([g(n) for n in self._RATE_DOTS]),
+            r_eye_B_m=structural_to_body_m(eye_in - cg_in),
+            v_N_mps=np.array([g(f"velocities/v-{d}-fps") for d in ("north", "east", "down")])
+            * FT_TO_M,
+            throttle_pos=throttle_pos,
+        )

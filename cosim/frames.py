@@ -1,0 +1,64 @@
+"""Rotations, frame changes and unit conversions.
+
+This is the only module that knows feet, pounds and degrees: everything else is SI and radians.
+Frames: aircraft body axes x forward, y right, z down; the local NED frame x north, y east, z down;
+JSBSim's structural frame x aft, y right, z up (inches).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+FT_TO_M = 0.3048
+IN_TO_M = 0.0254
+SLUG_TO_KG = 14.593902937
+LBF_TO_N = 4.4482216152605
+KT_TO_MPS = 1852.0 / 3600.0
+G0_MPS2 = 9.80665  # standard gravity, used only where a "g" unit is asked for
+DEG = np.pi / 180.0
+
+
+def deg(rad: float | np.ndarray) -> float | np.ndarray:
+    return np.asarray(rad) / DEG if isinstance(rad, np.ndarray) else rad / DEG
+
+
+def rad(deg_: float | np.ndarray) -> float | np.ndarray:
+    return np.asarray(deg_) * DEG if isinstance(deg_, np.ndarray) else deg_ * DEG
+
+
+def structural_to_body_m(xyz_in: np.ndarray) -> np.ndarray:
+    """A vector in JSBSim structural axes (in, x aft, z up) to body axes (m, x fwd, z down)."""
+    x, y, z = xyz_in
+    return np.array([-x, y, -z]) * IN_TO_M
+
+
+def R_nb(roll_rad: float, pitch_rad: float, yaw_rad: float) -> np.ndarray:
+    """Rotation matrix from body to NED (v_N = R_nb @ v_B), 3-2-1 Euler angles."""
+    cf, sf = np.cos(roll_rad), np.sin(roll_rad)
+    ct, st = np.cos(pitch_rad), np.sin(pitch_rad)
+    cp, sp = np.cos(yaw_rad), np.sin(yaw_rad)
+    return np.array(
+        [
+            [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
+            [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
+            [-st, sf * ct, cf * ct],
+        ]
+    )
+
+
+def euler_from_R_nb(R: np.ndarray) -> tuple[float, float, float]:
+    """Inverse of `R_nb`: (roll, pitch, yaw) in rad; pitch in [-pi/2, pi/2]."""
+    pitch = -np.arcsin(np.clip(R[2, 0], -1.0, 1.0))
+    roll = np.arctan2(R[2, 1], R[2, 2])
+    yaw = np.arctan2(R[1, 0], R[0, 0])
+    return float(roll), float(pitch), float(yaw)
+
+
+def wrap_deg_360(angle_deg: float) -> float:
+    """Angle in [0, 360)."""
+    return float(angle_deg % 360.0)
+
+
+def wrap_deg_180(angle_deg: float) -> float:
+    """Angle in [-180, 180)."""
+    return float((angle_deg + 180.0) % 360.0 - 180.0)

@@ -1,0 +1,1 @@
+"""Jobs: what users run (fly, campaign, delay test, session, ...), each built on `cosim.run`."""

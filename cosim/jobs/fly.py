@@ -1,0 +1,13 @@
+"""`cosim fly`: one run, written to a folder."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from cosim.run import Run, RunSpec, write_outputs
+
+
+def fly(spec: RunSpec, out_dir: str | Path) -> Path:
+    """Fly `spec` as fast as possible and write log.csv and summary.json into `out_dir`."""
+    result = Run(spec).execute()
+    return write_outputs(result, out_dir)

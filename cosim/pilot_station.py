@@ -1,0 +1,19 @@
+"""Specific force and angular motion at the pilot's eye point P.
+
+f_P = F/m + ω̇ × r + ω × (ω × r), r = eye point − CG in body axes, all from the *current* frame.
+JSBSim's own `accelerations/a-pilot-*` uses the forces of the previous step (its Auxiliary model
+runs before the forces are recomputed), so it lags this value by one step.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cosim.signals import AircraftState, Cue
+
+
+def cue_at_eye(s: AircraftState) -> Cue:
+    """The cue an accelerometer and a gyro at the eye point would read, body axes."""
+    w, wd, r = s.omega_B_rps, s.omega_dot_B_rps2, s.r_eye_B_m
+    f = s.f_cg_B_mps2 + np.cross(wd, r) + np.cross(w, np.cross(w, r))
+    return Cue(f_P_B_mps2=f, omega_B_rps=w.copy(), omega_dot_B_rps2=wd.copy())

@@ -1,0 +1,78 @@
+"""Collects each recorded frame's signals into named columns; writes them as CSV.
+
+Columns are declared once (name → how to read it from the frame), so a later block adds its
+columns by adding entries, without touching the writer. Numbers are written with `repr`-exact
+17-significant-digit formatting, so equal runs give identical bytes.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+
+class Recorder:
+    """Rows of named values. `record(frame)` reads every column's getter from `frame`."""
+
+    def __init__(self, columns: Sequence[tuple[str, Callable[[Any], float | str]]]) -> None:
+        names = [n for n, _ in columns]
+        if len(set(names)) != len(names):
+            raise ValueError(f"duplicate recorder columns: {names}")
+        self.names = names
+        self._getters = [g for _, g in columns]
+        self.rows: list[tuple] = []
+
+    def record(self, frame: Any) -> None:
+        self.rows.append(tuple(g(frame) for g in self._getters))
+
+    def column(self, name: str) -> np.ndarray:
+        i = self.names.index(name)
+        return np.array([r[i] for r in self.rows])
+
+    def to_csv_text(self) -> str:
+        buf = io.StringIO()
+        w = csv.writer(buf, lineterminator="\n")
+        w.writerow(self.names)
+        for r in self.rows:
+            w.writerow([v if isinstance(v, str) else _fmt(v) for v in r])
+        return buf.getvalue()
+
+    def write_csv(self, path: str | Path) -> None:
+        write_atomic(path, self.to_csv_text())
+
+
+def _fmt(v: float | int) -> str:
+    # shortest round-trip repr: exact, and identical bytes for identical values
+    if isinstance(v, (bool, int, np.integer)):
+        return str(int(v))
+    return repr(float(v))
+
+
+def write_atomic(path: str | Path, text: str) -> None:
+    """Write a file so that readers see the old content or the new, never a half-written one."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def read_csv(path: str | Path) -> dict[str, np.ndarray]:
+    """Read a log written by `Recorder` back into columns (numbers as float, others as str)."""
+    with open(path, newline="") as fh:
+        rows = list(csv.reader(fh))
+    header, body = rows[0], rows[1:]
+    out: dict[str, np.ndarray] = {}
+    for i, name in enumerate(header):
+        col = [r[i] for r in body]
+        try:
+            out[name] = np.array([float(v) for v in col])
+        except ValueError:
+            out[name] = np.array(col)
+    return out

@@ -1,0 +1,123 @@
+"""The JSBSim adapter and the pilot-station cue, against physics and JSBSim's own output."""
+
+import dataclasses
+import os
+
+import numpy as np
+import pytest
+
+from cosim.aircraft import Aircraft, AircraftError, load_config
+from cosim.frames import FT_TO_M, G0_MPS2
+from cosim.pilot_station import cue_at_eye
+from cosim.signals import Controls
+
+AIRCRAFT = ["f16", "global5000", "b737"]
+
+
+@pytest.mark.parametrize("name", AIRCRAFT)
+def test_each_aircraft_trims_and_holds_level_flight_hands_off(name):
+    ac = Aircraft(load_config(name))
+    ic = ac.cfg.initial
+    s = ac.state
+    assert s.alt_m == pytest.approx(ic.alt_m, abs=0.01)
+    assert s.vt_mps == pytest.approx(ic.vt_mps, abs=0.01)
+    for _ in range(10 * 120):
+        s = ac.step()
+    # trimmed means steady: 10 s later still at the same height and speed, wings level
+    assert s.alt_m == pytest.approx(ic.alt_m, abs=5.0)
+    assert s.vt_mps == pytest.approx(ic.vt_mps, abs=1.0)
+    assert abs(np.degrees(s.roll_rad)) < 0.5
+
+
+@pytest.mark.parametrize("name", AIRCRAFT)
+def test_level_trim_specific_force_is_gravity_along_the_pitched_body(name):
+    ac = Aircraft(load_config(name))
+    s = ac.step()
+    f = cue_at_eye(s).f_P_B_mps2
+    th, g = s.pitch_rad, s.g_mps2
+    expected = g * np.array([np.sin(th), 0.0, -np.cos(th)])
+    # 0.5 % of g: Earth rotation and path curvature account for ~0.4 % at the equator
+    assert np.abs(f - expected).max() < 0.005 * g
+    assert s.nz_g == pytest.approx(1.0, abs=0.012)
+
+
+def test_steady_coordinated_60_deg_turn_pulls_2g_without_side_force():
+    cfg = load_config("f16")
+    ac = Aircraft(cfg)
+    ac.reset(dataclasses.replace(cfg.initial, bank_deg=60.0))
+    s = ac.step()
+    f = cue_at_eye(s).f_P_B_mps2
+    assert np.degrees(s.roll_rad) == pytest.approx(60.0, abs=0.5)
+    assert abs(f[2]) == pytest.approx(2 * G0_MPS2, rel=0.03)
+    assert abs(f[1]) < 0.3
+
+
+def test_transport_trims_in_a_30_deg_turn():
+    cfg = load_config("b737")
+    ac = Aircraft(cfg)
+    s = ac.reset(dataclasses.replace(cfg.initial, bank_deg=30.0))
+    f = cue_at_eye(s).f_P_B_mps2
+    assert abs(f[2]) == pytest.approx(G0_MPS2 / np.cos(np.radians(30)), rel=0.03)
+
+
+def test_cue_matches_jsbsim_a_pilot_of_the_next_step_over_a_maneuvering_flight():
+    ac = Aircraft(load_config("f16"))
+    trim = ac.trim_controls
+    errs, peak_q = [], 0.0
+    for k in range(20 * 120):
+        t = k / 120
+        c = Controls(
+            elevator=-0.25 * np.sin(2 * np.pi * 0.2 * t) - 0.1,  # pulls and pushes, about 1-3 g
+            aileron=0.2 * np.sin(2 * np.pi * 0.1 * t),
+            rudder=0.0,
+            throttle=trim.throttle,
+        )
+        mine = cue_at_eye(ac.state).f_P_B_mps2
+        s = ac.step(c)
+        jsb = (
+            np.array([ac.get_property(f"accelerations/a-pilot-{a}-ft_sec2") for a in "xyz"])
+            * FT_TO_M
+        )
+        errs.append(np.abs(mine - jsb).max())
+        peak_q = max(peak_q, abs(s.omega_B_rps[1]))
+    assert peak_q > 0.1, "the flight must actually manoeuvre"
+    # residual: JSBSim combines this step's rates with last step's forces in its ω×(ω×r) term
+    assert max(errs) < 1e-3 * G0_MPS2
+
+
+def test_eye_point_is_read_from_the_model():
+    s = Aircraft(load_config("f16")).state
+    # the f16 eye point is about 12.0 ft forward and 2.8 ft above the CG
+    assert s.r_eye_B_m[0] == pytest.approx(12.0 * FT_TO_M, abs=0.1)
+    assert s.r_eye_B_m[2] == pytest.approx(-2.8 * FT_TO_M, abs=0.1)
+
+
+def test_failed_trim_names_the_aircraft_and_condition():
+    cfg = load_config("f16")
+    bad = dataclasses.replace(
+        cfg, initial=dataclasses.replace(cfg.initial, alt_m=18000.0, vt_mps=40.0)
+    )
+    with pytest.raises(AircraftError, match=r"f16: trim failed at 18000 m, 40 m/s"):
+        Aircraft(bad)
+
+
+def test_nan_controls_become_an_error_not_a_silent_nan():
+    ac = Aircraft(load_config("f16"))
+    with pytest.raises(AircraftError, match="f16: .*(not finite|returned False)"):
+        for _ in range(120):
+            ac.step(Controls(elevator=float("nan"), throttle=0.5))
+
+
+def test_models_write_no_files_in_the_working_directory(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    for name in AIRCRAFT:
+        ac = Aircraft(load_config(name))
+        for _ in range(30):
+            ac.step()
+    assert os.listdir(tmp_path) == []
+
+
+def test_two_aircraft_with_sockets_removed_load_side_by_side():
+    # the stock 737 binds ports 5137/5139; the patched copy must not, so two coexist quietly
+    a, b = Aircraft(load_config("b737")), Aircraft(load_config("b737"))
+    assert a.state.alt_m == b.state.alt_m

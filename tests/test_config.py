@@ -1,0 +1,105 @@
+"""Each kind of configuration mistake gives a ConfigError naming the file, the key and the rule."""
+
+import math
+from dataclasses import dataclass, field
+from typing import Literal
+
+import pytest
+
+from cosim import config
+from cosim.aircraft import AircraftConfig, load_config
+from cosim.config import ConfigError, num
+
+
+@dataclass(frozen=True)
+class Inner:
+    gain: float = num(1.0, 0.0, 10.0)
+    mode: Literal["a", "b"] = "a"
+
+
+@dataclass(frozen=True)
+class Outer:
+    name: str
+    count: int = num(1, 1, 5)
+    inner: Inner = field(default_factory=Inner)
+    values: tuple[float, ...] = ()
+    flag: bool = False
+
+
+def build(data):
+    return config.build(Outer, data, "spec.yaml")
+
+
+def test_valid_data_builds_frozen_dataclasses():
+    o = build({"name": "x", "count": 2, "inner": {"gain": 2.5, "mode": "b"}, "values": [1, 2.5]})
+    assert o == Outer("x", 2, Inner(2.5, "b"), (1.0, 2.5))
+    with pytest.raises(AttributeError):
+        o.count = 3
+
+
+@pytest.mark.parametrize(
+    "data,pattern",
+    [
+        (
+            {"name": "x", "colour": 1},
+            r"^spec\.yaml: colour: unknown key, allowed keys: count, flag, inner, name, values$",
+        ),
+        ({"name": "x", "inner": {"gian": 1}}, r"^spec\.yaml: inner\.gian: unknown key"),
+        ({}, r"^spec\.yaml: name: missing key"),
+        ({"name": 3}, r"^spec\.yaml: name: expected a string"),
+        ({"name": "x", "count": 2.5}, r"^spec\.yaml: count: expected an integer"),
+        ({"name": "x", "count": True}, r"^spec\.yaml: count: expected an integer"),
+        ({"name": "x", "count": 9}, r"^spec\.yaml: count: 9 is out of range, allowed \[1, 5\]$"),
+        (
+            {"name": "x", "inner": {"gain": -1}},
+            r"^spec\.yaml: inner\.gain: -1 is out of range, allowed \[0, 10\]",
+        ),
+        (
+            {"name": "x", "inner": {"gain": math.nan}},
+            r"^spec\.yaml: inner\.gain: must be a finite number",
+        ),
+        ({"name": "x", "inner": {"gain": "fast"}}, r"^spec\.yaml: inner\.gain: expected a number"),
+        (
+            {"name": "x", "inner": {"mode": "c"}},
+            r"^spec\.yaml: inner\.mode: 'c' is not allowed, expected one of 'a', 'b'",
+        ),
+        ({"name": "x", "values": [1, "two"]}, r"^spec\.yaml: values\[1\]: expected a number"),
+        ({"name": "x", "flag": "yes"}, r"^spec\.yaml: flag: expected true or false"),
+        ({"name": "x", "inner": 5}, r"^spec\.yaml: inner: expected a mapping"),
+        ([1, 2], r"^spec\.yaml: <top level>: expected a mapping"),
+    ],
+)
+def test_each_mistake_names_file_key_and_rule(data, pattern):
+    with pytest.raises(ConfigError, match=pattern) as e:
+        build(data)
+    assert "\n" not in str(e.value)
+
+
+def test_yaml_syntax_error_names_the_file_and_line(tmp_path):
+    p = tmp_path / "bad.yaml"
+    p.write_text("name: f16\nmodel: [unclosed\n")
+    with pytest.raises(ConfigError, match=r"bad\.yaml: YAML syntax error at line \d+"):
+        config.load(AircraftConfig, p)
+
+
+def test_missing_file_is_a_config_error(tmp_path):
+    with pytest.raises(ConfigError, match="cannot read"):
+        config.load(AircraftConfig, tmp_path / "none.yaml")
+
+
+def test_unknown_aircraft_lists_the_known_ones():
+    with pytest.raises(ConfigError, match="known: .*f16"):
+        load_config("concorde")
+
+
+def test_every_aircraft_yaml_loads():
+    for name in ("f16", "global5000", "b737"):
+        cfg = load_config(name)
+        assert cfg.name == name and "level" in cfg.maneuvers
+
+
+def test_config_hash_changes_with_any_parameter():
+    a = build({"name": "x"})
+    b = build({"name": "x", "inner": {"gain": 1.0000001}})
+    assert config.config_hash(a) == config.config_hash(build({"name": "x"}))
+    assert config.config_hash(a) != config.config_hash(b)
