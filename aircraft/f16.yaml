@@ -2,6 +2,7 @@
 name: f16
 model: f16
 model_dir: models   # corrected copy: flaperon sign (aircraft/models/README.md)
+yaw_damper_property: fcs/yaw-rate-norm
 role: fighter
 description: >-
   F-16 from the jsbsim package. Elevator is a g / pitch-rate command (negative = pull),
@@ -20,3 +21,20 @@ limits:
   alpha_max_deg: 25.0
   bank_max_deg: 180.0
 maneuvers: [level, turn, loop, immelmann, roll, pitch_doublet, step, climb, descent]
+pilot:              # scripted-pilot gains (cosim/pilots/laws.py, PilotGains)
+  q_ff: 2.0         # the FCS is a pitch-rate command (6.2 per rad/s inside), fed partly
+  nz_kp: 1.5
+  nz_ki: 1.0
+  p_ff: 0.31821     # aileron is a roll-rate command: full stick = 3.14 rad/s
+  p_kp: 0.0
+  bank_kp: 2.0
+  cancel_yaw_damper: true   # the damper (rudder + 100 r) would fight steady turns
+  beta_kp: 0.0
+  beta_ki: 0.0
+  speed_kp: 0.05
+  speed_ki: 0.01
+  elevator_min: -1.0
+  elevator_max: 0.44
+  alt_kp: 0.2
+  vs_kp: 0.03
+  heading_kp: 1.0

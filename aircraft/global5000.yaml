@@ -16,3 +16,20 @@ limits:
   alpha_max_deg: 12.0
   bank_max_deg: 30.0
 maneuvers: [level, turn, climb, descent, step, pitch_doublet]
+pilot:              # scripted-pilot gains (cosim/pilots/laws.py, PilotGains)
+  q_ff: 0.0         # a conventional elevator: no rate-command FCS to feed
+  nz_kp: 0.15
+  nz_ki: 0.4
+  q_kd: 0.0
+  p_ff: 0.3
+  p_kp: 1.5
+  bank_kp: 2.0
+  beta_kp: 0.0
+  beta_ki: 0.0
+  speed_kp: 0.05
+  speed_ki: 0.01
+  elevator_min: -1.0
+  elevator_max: 1.0
+  alt_kp: 0.1
+  vs_kp: 0.03
+  heading_kp: 1.0

@@ -21,6 +21,7 @@ import numpy as np
 from cosim import config
 from cosim.config import num
 from cosim.frames import FT_TO_M, LBF_TO_N, SLUG_TO_KG, structural_to_body_m
+from cosim.pilots.laws import PilotGains
 from cosim.signals import AircraftState, Controls
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -69,6 +70,9 @@ class AircraftConfig:
     afterburner_above: float | None = num(None, 0.0, 1.0)  # throttle above this lights it
     limits: AircraftLimits = field(default_factory=AircraftLimits)
     maneuvers: tuple[str, ...] = ("level",)
+    pilot: PilotGains = field(default_factory=PilotGains)
+    # an FCS yaw-damper term (rudder-command units) the scripted pilot may cancel in turns
+    yaw_damper_property: str | None = None
 
 
 def load_config(name_or_path: str | Path) -> AircraftConfig:
@@ -154,6 +158,10 @@ class Aircraft:
         ]
         self.trim_controls = Controls()
         self.state: AircraftState
+        self._yaw_trim_node = pm.get_node("fcs/yaw-trim-cmd-norm", False)
+        self._yaw_damper_node = (
+            self._node(cfg.yaw_damper_property) if cfg.yaw_damper_property else None
+        )
         self.reset()
 
     def _node(self, name: str):
@@ -174,6 +182,7 @@ class Aircraft:
         """Apply the initial condition, start the engines, raise the gear and trim."""
         ic = ic or self.cfg.initial
         fdm = self.fdm
+        self.set_controls(Controls(throttle=0.5))  # a previous flight's stick must not bias trim
         fdm["ic/h-sl-ft"] = ic.alt_m / FT_TO_M
         fdm["ic/vt-fps"] = ic.vt_mps / FT_TO_M
         fdm["ic/psi-true-deg"] = ic.heading_deg
@@ -184,8 +193,10 @@ class Aircraft:
         fdm["ic/beta-deg"] = 0.0
         for i in range(3):
             fdm[f"ic/{'pqr'[i]}-rad_sec"] = 0.0
-        if not fdm.run_ic():
-            raise AircraftError(f"{self.cfg.name}: JSBSim rejected the initial condition {ic}")
+        # resets every model (FCS integrators, fuel burnt, engines) before running the IC, so a
+        # reset after a flight trims exactly like a fresh load
+        with _Silenced():
+            fdm.reset_to_initial_conditions(0)
         fdm["propulsion/set-running"] = -1  # all engines; without it a trim "succeeds" engine-dead
         fdm["gear/gear-cmd-norm"] = 0.0
         fdm["gear/gear-pos-norm"] = 0.0
@@ -208,13 +219,16 @@ class Aircraft:
     def controls(self) -> Controls:
         e, a, r = (n.get_double_value() for n in self._ctl_nodes)
         thr = self._throttle_nodes[0].get_double_value() if self._throttle_nodes else 0.0
-        return Controls(elevator=e, aileron=a, rudder=r, throttle=thr)
+        yt = self._yaw_trim_node.get_double_value() if self._yaw_trim_node is not None else 0.0
+        return Controls(elevator=e, aileron=a, rudder=r, throttle=thr, yaw_trim=yt)
 
     def set_controls(self, c: Controls) -> None:
         for node, v in zip(self._ctl_nodes, (c.elevator, c.aileron, c.rudder)):
             node.set_double_value(v)
         for node in self._throttle_nodes:
             node.set_double_value(c.throttle)
+        if self._yaw_trim_node is not None:
+            self._yaw_trim_node.set_double_value(c.yaw_trim)
 
     def step(self, c: Controls | None = None) -> AircraftState:
         """Apply controls (if given), advance one dt, return the new state."""
@@ -266,4 +280,5 @@ class Aircraft:
             v_N_mps=np.array([g(f"velocities/v-{d}-fps") for d in ("north", "east", "down")])
             * FT_TO_M,
             throttle_pos=throttle_pos,
+            yaw_damper=self._yaw_damper_node.get_double_value() if self._yaw_damper_node else 0.0,
         )

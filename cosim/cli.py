@@ -34,14 +34,19 @@ def _fly(args: argparse.Namespace) -> int:
         RunSpec,
         {
             "aircraft": args.aircraft,
-            "duration_s": args.duration,
+            "duration_s": args.duration if args.duration or args.plan else 30.0,
             "base_hz": args.rate,
+            "pilot_hz": args.rate,
+            "record_hz": args.rate,
             "seed": args.seed,
+            "plan": args.plan,
+            "profile": args.profile if args.plan else None,
         },
         "command line",
     )
     out = fly(spec, args.out)
-    print(f"wrote {out / 'log.csv'} and {out / 'summary.json'}")
+    files = sorted(p.name for p in out.iterdir() if p.suffix in (".csv", ".json", ".png"))
+    print(f"wrote {', '.join(files)} in {out}")
     return 0
 
 
@@ -64,7 +69,19 @@ def build_parser() -> argparse.ArgumentParser:
         "OUT/log.csv (one row per frame, SI units) and OUT/summary.json.",
     )
     f.add_argument("--aircraft", default="f16", help="aircraft name in aircraft/ (default f16)")
-    f.add_argument("--duration", type=float, default=30.0, help="seconds of flight (default 30)")
+    f.add_argument(
+        "--plan",
+        default=None,
+        help="flight plan in scripts/plans/ (fighter, transport, ...); without one the aircraft "
+        "flies trimmed level flight hands-off",
+    )
+    f.add_argument("--profile", default="smooth", help="pilot profile of the plan (default smooth)")
+    f.add_argument(
+        "--duration",
+        type=float,
+        default=None,
+        help="seconds of flight (default: until the plan ends; 30 s without a plan)",
+    )
     f.add_argument("--rate", type=float, default=120.0, help="base rate in Hz (default 120)")
     f.add_argument("--seed", type=int, default=0, help="pilot variability seed (default 0)")
     f.add_argument("--out", required=True, help="output folder")

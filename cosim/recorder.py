@@ -35,6 +35,11 @@ class Recorder:
         i = self.names.index(name)
         return np.array([r[i] for r in self.rows])
 
+    def columns(self) -> dict[str, np.ndarray]:
+        """All columns by name, as `read_csv` returns them from the written file."""
+        cols = list(zip(*self.rows)) if self.rows else [()] * len(self.names)
+        return {n: np.array(c) for n, c in zip(self.names, cols)}
+
     def to_csv_text(self) -> str:
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")

@@ -22,6 +22,8 @@ from cosim.aircraft import Aircraft, AircraftConfig, load_config
 from cosim.config import num
 from cosim.pilot_station import cue_at_eye
 from cosim.pilots import HandsOff, Pilot
+from cosim.pilots.plan import ScriptedPilot, check_for_aircraft, load_plan
+from cosim.pilots.stats import segment_stats
 from cosim.recorder import Recorder, write_atomic
 from cosim.scheduler import Clock, FastClock, FrameStats, Scheduler, Task
 from cosim.signals import AircraftState, Controls, Cue
@@ -34,13 +36,22 @@ class RunSpec:
     """What to fly: the aircraft, the flight, the rates and the seed."""
 
     aircraft: str = "f16"
-    duration_s: float = num(30.0, 0.0, 36000.0, open_lo=True)
+    duration_s: float | None = num(None, 0.0, 36000.0, open_lo=True)  # None: until the plan ends
     base_hz: float = num(120.0, 10.0, 2000.0)
     pilot_hz: float = num(120.0, 1.0, 2000.0)
     record_hz: float = num(120.0, 1.0, 2000.0)
     seed: int = num(0, 0, 2**31 - 1)
     plan: str | None = None
     profile: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.plan is None and self.duration_s is None:
+            raise ValueError("duration_s: a flight without a plan needs a duration")
+        if self.plan is not None and self.profile is None:
+            raise ValueError("profile: a plan is flown with a profile (e.g. smooth, aggressive)")
+
+
+MAX_PLAN_DURATION_S = 3600.0  # a plan that has not ended by then is stopped
 
 
 @dataclass
@@ -91,6 +102,7 @@ class RunResult:
     stats: FrameStats
     frames: int
     duration_s: float
+    plan_completed: bool = False
     error: str | None = None
 
 
@@ -100,7 +112,24 @@ class Run:
     def __init__(self, spec: RunSpec, pilot: Pilot | None = None) -> None:
         self.spec = spec
         self.ac_cfg = load_config(spec.aircraft)
+        self.plan = None
+        if spec.plan is not None:
+            self.plan, plan_src = load_plan(spec.plan)
+            check_for_aircraft(
+                self.plan, plan_src, self.ac_cfg, f"aircraft/{self.ac_cfg.name}.yaml"
+            )
         self.aircraft = Aircraft(self.ac_cfg, dt_s=1.0 / spec.base_hz)
+        if pilot is None and self.plan is not None:
+            pilot = ScriptedPilot(
+                self.plan,
+                spec.profile,
+                self.ac_cfg,
+                self.aircraft.trim_controls,
+                speed_mps=self.ac_cfg.initial.vt_mps,
+                dt_s=1.0 / spec.pilot_hz,
+                seed=spec.seed,
+                plan_source=plan_src,
+            )
         self.pilot: Pilot = pilot or HandsOff(self.aircraft.trim_controls)
         self.frame = Frame(state=self.aircraft.state, cue=cue_at_eye(self.aircraft.state))
         self.frame.controls = self.aircraft.trim_controls
@@ -131,7 +160,8 @@ class Run:
         self.recorder.record(self.frame)
 
     def execute(self, clock: Clock | None = None) -> RunResult:
-        n = int(round(self.spec.duration_s * self.spec.base_hz))
+        duration = self.spec.duration_s or MAX_PLAN_DURATION_S
+        n = int(round(duration * self.spec.base_hz))
         stats = self.scheduler.run(n, clock or FastClock(), stop=lambda: self.pilot.done)
         return RunResult(
             spec=self.spec,
@@ -140,6 +170,7 @@ class Run:
             stats=stats,
             frames=self.scheduler.tick,
             duration_s=self.scheduler.time_s(),
+            plan_completed=self.plan is not None and self.pilot.done,
         )
 
 
@@ -164,6 +195,7 @@ def summary(result: RunResult) -> dict:
         "aircraft": result.aircraft.name,
         "jsbsim_model": result.aircraft.model,
         "flight": {"plan": spec.plan or "hands-off", "profile": spec.profile},
+        "plan_completed": result.plan_completed,
         "mca": None,
         "platform": None,
         "seed": spec.seed,
@@ -177,13 +209,23 @@ def summary(result: RunResult) -> dict:
         "versions": versions(),
         "config_hash": config.config_hash(spec, result.aircraft),
         "spec": config.to_plain(spec),
+        "maneuvers": segment_stats(result.recorder.columns()) if result.recorder.rows else [],
         "realtime": result.stats.summary(),
     }
+
+
+def _title(result: RunResult) -> str:
+    spec = result.spec
+    return f"{result.aircraft.name}: {spec.plan} plan, {spec.profile}, seed {spec.seed}"
 
 
 def write_outputs(result: RunResult, out_dir: str | Path) -> Path:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     result.recorder.write_csv(out / "log.csv")
+    if result.spec.plan is not None:
+        from cosim.report import plot_flight_path
+
+        plot_flight_path(result.recorder, out / "flight_path.png", title=_title(result))
     write_atomic(out / "summary.json", json.dumps(summary(result), indent=2) + "\n")
     return out

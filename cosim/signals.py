@@ -19,12 +19,14 @@ class Controls:
 
     elevator, aileron, rudder in [-1, 1] (f16: elevator is a g command, negative = pull);
     throttle in [0, 1] (f16: 0.5 = military power, above that afterburner).
+    yaw_trim: the yaw trim input, where the model has one (the f16's cancels its yaw damper).
     """
 
     elevator: float = 0.0
     aileron: float = 0.0
     rudder: float = 0.0
     throttle: float = 0.5
+    yaw_trim: float = 0.0
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -54,6 +56,7 @@ class AircraftState:
     r_eye_B_m: np.ndarray = field(repr=False)
     v_N_mps: np.ndarray = field(repr=False)
     throttle_pos: float = 0.0
+    yaw_damper: float = 0.0  # the FCS's yaw-damper term, where the aircraft YAML names one
 
     @property
     def nz_g(self) -> float:

@@ -6,7 +6,10 @@ upgrade; `tests/test_models.py` checks the committed copies equal this script's 
 
 - f16: the stock flaperon summer adds the left and right flaperons, so aileron (which enters both
   with the same sign) acts as a symmetric flap (summer = -2 * aileron) and the trailing-edge flap
-  (opposite signs) cancels. Negating the left input makes the summer 2 * flap, as intended.
+  (opposite signs) cancels. Negating the left input makes the summer 2 * flap, as intended. The
+  gain after it (1.4324 = 1 / (2 * 0.349)) is the inverse of the one that turns 2 * flap-norm
+  into radians (0.349 / 2); once the flap is no longer cancelled, the stock gain gives 2.9 rad of
+  "flap" (8 times the lift of the real 20 deg) whenever the flaps deploy below 250 kt.
 - 737: the model opens a telnet and a QTJSBSIM input socket (ports 5137, 5139) when loaded; the
   two <input> elements are removed so runs open no sockets and can run in parallel.
 """
@@ -24,10 +27,24 @@ ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "aircraft" / "models"
 
 F16_OLD = """   <summer name="fcs/flaperon-summer">
-    <input>fcs/left-flaperon-norm</input>"""
+    <input>fcs/left-flaperon-norm</input>
+    <input>fcs/right-flaperon-norm</input>
+   </summer>
+
+   <pure_gain name="fcs/flaperon-mix-rad">
+    <input>fcs/flaperon-summer</input>
+    <gain>1.4324</gain>"""
 F16_NEW = """   <!-- cosim: left input negated: stock sum made aileron a symmetric flap -->
    <summer name="fcs/flaperon-summer">
-    <input>-fcs/left-flaperon-norm</input>"""
+    <input>-fcs/left-flaperon-norm</input>
+    <input>fcs/right-flaperon-norm</input>
+   </summer>
+
+   <!-- cosim: the summer is 2 x flap-norm and full flap is 0.349 rad: gain 0.349/2, not
+        its inverse 1/(2 x 0.349) = 1.4324, which gave 8x the flap lift below 250 kt -->
+   <pure_gain name="fcs/flaperon-mix-rad">
+    <input>fcs/flaperon-summer</input>
+    <gain>0.1745</gain>"""
 
 B737_OLD = """ <!-- this is the telnet interface -->
  <input port="5137" />

@@ -121,3 +121,14 @@ def test_two_aircraft_with_sockets_removed_load_side_by_side():
     # the stock 737 binds ports 5137/5139; the patched copy must not, so two coexist quietly
     a, b = Aircraft(load_config("b737")), Aircraft(load_config("b737"))
     assert a.state.alt_m == b.state.alt_m
+
+
+def test_reset_after_a_flight_trims_like_a_fresh_load():
+    fresh = Aircraft(load_config("b737")).state
+    ac = Aircraft(load_config("b737"))
+    for _ in range(120 * 60):  # a minute of pulling and rolling at high power burns fuel
+        ac.step(Controls(elevator=-0.05, aileron=0.02, rudder=0.0, throttle=0.9))
+    again = ac.reset()
+    assert again.alt_m == fresh.alt_m and again.vt_mps == pytest.approx(fresh.vt_mps, abs=1e-9)
+    assert again.pitch_rad == pytest.approx(fresh.pitch_rad, abs=1e-9)
+    np.testing.assert_allclose(again.f_cg_B_mps2, fresh.f_cg_B_mps2, atol=1e-9)

@@ -465,9 +465,11 @@
     <input>fcs/right-flaperon-norm</input>
    </summer>
 
+   <!-- cosim: the summer is 2 x flap-norm and full flap is 0.349 rad: gain 0.349/2, not
+        its inverse 1/(2 x 0.349) = 1.4324, which gave 8x the flap lift below 250 kt -->
    <pure_gain name="fcs/flaperon-mix-rad">
     <input>fcs/flaperon-summer</input>
-    <gain>1.4324</gain>
+    <gain>0.1745</gain>
    </pure_gain>
 
    <aerosurface_scale name="fcs/left-aileron-control">
