@@ -23,6 +23,7 @@ pilot:              # scripted-pilot gains (cosim/pilots/laws.py, PilotGains)
   q_ff: 0.0         # a conventional elevator: no rate-command FCS to feed
   nz_kp: 0.05
   nz_ki: 0.4
+  nz_lag_s: 0.1
   q_kd: 0.0
   p_ff: 0.3
   p_kp: 1.5

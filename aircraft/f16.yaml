@@ -23,7 +23,8 @@ limits:
 maneuvers: [level, turn, loop, immelmann, roll, pitch_doublet, step, climb, descent]
 pilot:              # scripted-pilot gains (cosim/pilots/laws.py, PilotGains)
   q_ff: 2.0         # the FCS is a pitch-rate command (6.2 per rad/s inside), fed partly
-  nz_kp: 1.5
+  nz_kp: 1.0
+  nz_lag_s: 0.05    # the pilot senses nz with a lag; without it the loop limit-cycles at 60 Hz
   nz_ki: 1.0
   p_ff: 0.31821     # aileron is a roll-rate command: full stick = 3.14 rad/s
   p_kp: 0.0

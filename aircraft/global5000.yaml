@@ -20,6 +20,7 @@ pilot:              # scripted-pilot gains (cosim/pilots/laws.py, PilotGains)
   q_ff: 0.0         # a conventional elevator: no rate-command FCS to feed
   nz_kp: 0.15
   nz_ki: 0.4
+  nz_lag_s: 0.0     # no lag: with 0.1 s this loop oscillates (0.65 g rms error)
   q_kd: 0.0
   p_ff: 0.3
   p_kp: 1.5

@@ -50,6 +50,24 @@ def _fly(args: argparse.Namespace) -> int:
     return 0
 
 
+def _bode(args: argparse.Namespace) -> int:
+    from cosim.jobs.bode import bode
+
+    mcas = [m for m in args.mca.split(",") if m]
+    dt = 1.0 / args.rate if args.discrete else None
+    out = bode(args.platform, mcas, args.out, dt_s=dt)
+    print(f"wrote bode.csv, bode.png in {out}")
+    return 0
+
+
+def _replay(args: argparse.Namespace) -> int:
+    from cosim.jobs.replay import replay
+
+    out = replay(args.log, args.platform, args.mca, args.out)
+    print(f"wrote log.csv, summary.json in {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     from cosim import __version__
 
@@ -86,6 +104,41 @@ def build_parser() -> argparse.ArgumentParser:
     f.add_argument("--seed", type=int, default=0, help="pilot variability seed (default 0)")
     f.add_argument("--out", required=True, help="output folder")
     f.set_defaults(func=_fly)
+
+    b = sub.add_parser(
+        "bode",
+        help="frequency responses of MCA channels (bode.csv, bode.png)",
+        description="Write OUT/bode.csv (mca, channel, axis, omega_rps, mag_db, phase_deg) and "
+        "OUT/bode.png for each MCA's translational, rotational, tilt and rail filters, from the "
+        "filter objects the MCA runs.",
+    )
+    b.add_argument(
+        "--platform", default="sivor", help="platform folder in platforms/ (default sivor)"
+    )
+    b.add_argument(
+        "--mca", default="baseline,tuned", help="comma-separated presets (default baseline,tuned)"
+    )
+    b.add_argument(
+        "--discrete", action="store_true", help="the discretized filters, not the continuous ones"
+    )
+    b.add_argument(
+        "--rate", type=float, default=120.0, help="frame rate for --discrete (default 120)"
+    )
+    b.add_argument("--out", required=True, help="output folder")
+    b.set_defaults(func=_bode)
+
+    r = sub.add_parser(
+        "replay",
+        help="run an MCA on a recorded flight's log.csv",
+        description="Step an MCA on the aircraft cues of a recorded log.csv and write OUT/log.csv "
+        "with what an ideal platform (the commanded pose) makes the pilot feel (sim_*), the "
+        "vestibular outputs (vest_*) and the commands (cmd_*, rail_m), plus OUT/summary.json.",
+    )
+    r.add_argument("log", help="a log.csv written by cosim fly (or another cosim run)")
+    r.add_argument("--platform", default="sivor", help="platform folder (default sivor)")
+    r.add_argument("--mca", default="tuned", help="MCA preset of the platform (default tuned)")
+    r.add_argument("--out", required=True, help="output folder")
+    r.set_defaults(func=_replay)
     return p
 
 

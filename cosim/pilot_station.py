@@ -16,4 +16,10 @@ def cue_at_eye(s: AircraftState) -> Cue:
     """The cue an accelerometer and a gyro at the eye point would read, body axes."""
     w, wd, r = s.omega_B_rps, s.omega_dot_B_rps2, s.r_eye_B_m
     f = s.f_cg_B_mps2 + np.cross(wd, r) + np.cross(w, np.cross(w, r))
-    return Cue(f_P_B_mps2=f, omega_B_rps=w.copy(), omega_dot_B_rps2=wd.copy())
+    return Cue(f, w.copy(), wd.copy(), gravity_B(s.roll_rad, s.pitch_rad, s.g_mps2))
+
+
+def gravity_B(roll_rad: float, pitch_rad: float, g_mps2: float) -> np.ndarray:
+    """Gravity (0, 0, g) in NED expressed in body axes."""
+    cth = np.cos(pitch_rad)
+    return g_mps2 * np.array([-np.sin(pitch_rad), cth * np.sin(roll_rad), cth * np.cos(roll_rad)])

@@ -74,3 +74,35 @@ def plot_flight_path(
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
+
+
+def plot_bode(rows: list[tuple], path: str | Path, title: str = "") -> Path:
+    """Magnitude and phase of each channel and axis, one column per channel (seed 2, Fig. 9)."""
+    channels = ["translational", "rotational", "tilt", "rail"]
+    short = {"translational": "T", "rotational": "R", "tilt": "Tilt", "rail": "Rail"}
+    mcas = list(dict.fromkeys(r[0] for r in rows))
+    styles = ["-", "--", ":", "-."]
+    fig, axes = plt.subplots(2, 4, figsize=(15, 6.5), sharex=True)
+    for j, ch in enumerate(channels):
+        for k, mca in enumerate(mcas):
+            sel = [r for r in rows if r[0] == mca and r[1] == ch]
+            for i, axis in enumerate(dict.fromkeys(r[2] for r in sel)):
+                pts = np.array([(r[3], r[4], r[5]) for r in sel if r[2] == axis])
+                label = f"{mca} {short[ch]}{axis}"
+                colour = f"C{i}"
+                axes[0, j].semilogx(pts[:, 0], pts[:, 1], styles[k % 4], color=colour, label=label)
+                axes[1, j].semilogx(pts[:, 0], pts[:, 2], styles[k % 4], color=colour, label=label)
+        axes[0, j].set_title(ch)
+        axes[0, j].grid(True, which="both", alpha=0.3)
+        axes[1, j].grid(True, which="both", alpha=0.3)
+        axes[1, j].set_xlabel("ω [rad/s]")
+        axes[0, j].legend(fontsize=7)
+        axes[0, j].set_ylim(-60, 10)
+    axes[0, 0].set_ylabel("magnitude [dB]")
+    axes[1, 0].set_ylabel("phase [deg]")
+    fig.suptitle(title or "MCA channels")
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path

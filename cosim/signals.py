@@ -70,8 +70,23 @@ class AircraftState:
 
 @dataclass(frozen=True, slots=True, eq=False)
 class Cue:
-    """Motion at the pilot's eye point P: what the MCA is asked to reproduce."""
+    """Motion at the pilot's eye point P: what the MCA is asked to reproduce.
+
+    g_B_mps2 is gravity in the same body axes, so f + g is the eye point's acceleration.
+    """
 
     f_P_B_mps2: np.ndarray
     omega_B_rps: np.ndarray
     omega_dot_B_rps2: np.ndarray
+    g_B_mps2: np.ndarray
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class MotionCommand:
+    """What an MCA asks of the platform, in the simulator's inertial frame at neutral (x forward,
+    y right, z down): the eye point's displacement from neutral (the rail's share included),
+    the cockpit's attitude (roll, pitch, yaw; 3-2-1), and the rail's share of the x travel."""
+
+    pos_I_m: np.ndarray
+    euler_rad: np.ndarray
+    rail_m: float

@@ -253,3 +253,15 @@ def test_transport_plan_flies_on_the_business_jet_and_the_transport(tmp_path, ai
     for name, a, b in segment_runs(cols["segment"]):
         if name == "level":
             assert np.abs(cols["alt_m"][a:b] - cols["alt_m"][a]).max() < 50
+
+
+@pytest.mark.parametrize("profile", ["smooth", "aggressive"])
+def test_pilot_inputs_are_smooth_no_limit_cycle_at_the_frame_rate(fighter, profile):
+    cols = fighter[profile][0]
+    for ch in ("ac_fz", "ac_fx"):
+        x = cols[ch] - np.mean(cols[ch])
+        spec = np.abs(np.fft.rfft(x)) ** 2
+        freq = np.fft.rfftfreq(len(x), 1 / 120)
+        # seed 2 finds nothing above 6 Hz in the pilot's flights; a 60 Hz limit cycle would
+        assert spec[freq > 6].sum() / spec.sum() < 0.01, ch
+        assert np.median(np.abs(np.diff(cols[ch]))) < 0.05, ch

@@ -49,6 +49,9 @@ class PilotGains:
     alt_kp: float = num(0.2, 0.0, 2.0)  # m/s of climb per m of altitude error
     vs_kp: float = num(0.03, 0.0, 1.0)  # g per m/s of vertical-speed error
     heading_kp: float = num(1.0, 0.0, 10.0)  # rad of bank per rad of heading error
+    # the pilot reacts to a lagged load factor (first order): no pilot closes a loop at 60 Hz, and
+    # without it the nz loop limit-cycles at the frame rate through the FCS
+    nz_lag_s: float = num(0.1, 0.0, 2.0)
 
 
 @dataclass(frozen=True, slots=True)
@@ -95,17 +98,18 @@ class FlightControl:
         self.alpha_max = alpha_max_rad
         # explicit state
         self.nz_cmd = 1.0
+        self.nz_felt = 1.0  # the pilot's lagged sense of load factor
         self.p_cmd = 0.0
         self.nz_int = 0.0
         self.beta_int = 0.0
         self.speed_int = 0.0
 
     def reset_to(self, state: AircraftState) -> None:
-        self.nz_cmd = state.nz_g
+        self.nz_cmd = self.nz_felt = state.nz_g
 
     def step(self, d: Demand, s: AircraftState) -> Controls:
         if d.raw is not None:
-            self.nz_cmd, self.p_cmd = s.nz_g, s.omega_B_rps[0]
+            self.nz_cmd, self.p_cmd, self.nz_felt = s.nz_g, s.omega_B_rps[0], s.nz_g
             return d.raw
         k, dt = self.k, self.dt
         # load factor: envelope, then the g-onset limit (what pilots fly), then alpha protection
@@ -117,7 +121,11 @@ class FlightControl:
             nz_cmd = min(nz_cmd, s.nz_g - 4.0 * (s.alpha_rad - self.alpha_max))
         g = s.g_mps2
         q_cmd = g / max(s.vt_mps, 1.0) * (nz_cmd - math.cos(s.pitch_rad) * math.cos(s.roll_rad))
-        e = nz_cmd - s.nz_g
+        if k.nz_lag_s > 0:
+            self.nz_felt += (s.nz_g - self.nz_felt) * min(1.0, dt / k.nz_lag_s)
+        else:
+            self.nz_felt = s.nz_g
+        e = nz_cmd - self.nz_felt
         q = s.omega_B_rps[1]
         elev_unsat = -(k.q_ff * q_cmd + k.nz_kp * e + k.nz_ki * self.nz_int) + k.q_kd * (q - q_cmd)
         elevator = min(max(elev_unsat + self.trim.elevator, k.elevator_min), k.elevator_max)

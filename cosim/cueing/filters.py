@@ -1,0 +1,129 @@
+"""Linear filters designed in continuous time, discretized once, stepped as state space.
+
+A filter is written as its paper prints it (a python-control `TransferFunction`), discretized
+once at the run's dt with a named method, and stepped frame by frame with the stored matrices.
+Bode plots and offline filtering use the same objects, so what is plotted is what runs.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import control as ct
+import numpy as np
+from scipy import signal as sps
+
+# first-order (triangle) hold: the input is taken as linear between frames. Of the methods
+# scipy offers it is the one whose gain stays within 1 % of every seed filter below a tenth of
+# Nyquist at 120 Hz (tustin is 1.6 % off on the rail low-pass roll-off, zoh 15 % on eq. 3).
+DISCRETIZATION = "foh"
+
+
+def s_tf() -> ct.TransferFunction:
+    return ct.tf("s")
+
+
+def hp2(zeta: float, wn: float) -> ct.TransferFunction:
+    """Seed 2 eq. (3): second-order high-pass s² / (s² + 2ζωn s + ωn²)."""
+    return ct.tf([1.0, 0.0, 0.0], [1.0, 2.0 * zeta * wn, wn * wn])
+
+
+def hp1(wn: float) -> ct.TransferFunction:
+    """Seed 2 eq. (4): first-order high-pass s / (s + ωn)."""
+    return ct.tf([1.0, 0.0], [1.0, wn])
+
+
+def lp2(zeta: float, wn: float) -> ct.TransferFunction:
+    """Seed 2 eq. (5): second-order low-pass ωn² / (s² + 2ζωn s + ωn²)."""
+    return ct.tf([wn * wn], [1.0, 2.0 * zeta * wn, wn * wn])
+
+
+def integrated(g: ct.TransferFunction, times: int) -> ct.TransferFunction:
+    """g followed by `times` integrators, with the cancelling s factors removed exactly."""
+    num = np.atleast_1d(np.squeeze(g.num[0][0])).astype(float)
+    den = np.atleast_1d(np.squeeze(g.den[0][0])).astype(float)
+    for _ in range(times):
+        if abs(num[-1]) > 0.0:
+            den = np.polymul(den, [1.0, 0.0])
+        else:
+            num = num[:-1]
+    return ct.tf(num, den)
+
+
+class DiscreteSS:
+    """A SISO filter: the continuous `tf`, discretized at `dt_s`, stepped with (A, B, C, D).
+
+    The state is explicit (`x`); `reset(u0)` puts it at the steady state of a constant input, so a
+    run that starts in a trimmed condition starts without a transient.
+    """
+
+    def __init__(self, tf: ct.TransferFunction, dt_s: float, method: str = DISCRETIZATION) -> None:
+        self.tf = tf
+        self.dt_s = dt_s
+        self.method = method
+        num = np.atleast_1d(np.squeeze(tf.num[0][0])).astype(float)
+        den = np.atleast_1d(np.squeeze(tf.den[0][0])).astype(float)
+        if len(num) > len(den):
+            raise ValueError(f"improper transfer function {tf}")
+        A, B, C, D = sps.tf2ss(num, den)
+        Ad, Bd, Cd, Dd, _ = sps.cont2discrete((A, B, C, D), dt_s, method=method)
+        self.A, self.B = np.asarray(Ad), np.asarray(Bd)[:, 0]
+        self.C, self.D = np.asarray(Cd)[0], float(np.asarray(Dd)[0, 0])
+        self.n = self.A.shape[0]
+        self.x = np.zeros(self.n)
+
+    def reset(self, u0: float = 0.0) -> None:
+        if self.n == 0:
+            return
+        self.x = np.linalg.solve(np.eye(self.n) - self.A, self.B * u0)
+
+    def step(self, u: float) -> float:
+        """Output for this frame's input, then advance the state."""
+        x = self.x
+        y = float(self.C @ x) + self.D * u if self.n else self.D * u
+        if self.n:
+            self.x = self.A @ x + self.B * u
+        return y
+
+    def run(self, u: np.ndarray, u0: float | None = None) -> np.ndarray:
+        """Filter a whole signal offline (same matrices; starts from `reset(u0)` if given)."""
+        x0 = np.zeros(self.n)
+        if u0 is not None and self.n:
+            x0 = np.linalg.solve(np.eye(self.n) - self.A, self.B * u0)
+        if self.n == 0:
+            return self.D * np.asarray(u, float)
+        sys = (self.A, self.B[:, None], self.C[None, :], np.array([[self.D]]), self.dt_s)
+        _, y, _ = sps.dlsim(sys, np.asarray(u, float), x0=x0)
+        return y[:, 0]
+
+    def freqresp(self, omega_rps: np.ndarray) -> np.ndarray:
+        """Complex response of the discrete filter at the given frequencies."""
+        z = np.exp(1j * np.asarray(omega_rps) * self.dt_s)
+        num, den = sps.ss2tf(self.A, self.B[:, None], self.C[None, :], np.array([[self.D]]))
+        return np.polyval(num[0], z) / np.polyval(den, z)
+
+
+class AxisFilters:
+    """Three SISO filters, one per axis (x, y, z), stepped together on a 3-vector."""
+
+    def __init__(self, tfs: Sequence[ct.TransferFunction], dt_s: float) -> None:
+        self.f = [DiscreteSS(tf, dt_s) for tf in tfs]
+
+    def reset(self, u0: Sequence[float] = (0.0, 0.0, 0.0)) -> None:
+        for f, u in zip(self.f, u0):
+            f.reset(u)
+
+    def step(self, u: Sequence[float]) -> np.ndarray:
+        return np.array([f.step(float(v)) for f, v in zip(self.f, u)])
+
+    def run(self, u: np.ndarray, u0: Sequence[float] | None = None) -> np.ndarray:
+        u = np.asarray(u, float)
+        cols = [f.run(u[:, i], None if u0 is None else u0[i]) for i, f in enumerate(self.f)]
+        return np.stack(cols, axis=1)
+
+
+def continuous_response(tf: ct.TransferFunction, omega_rps: np.ndarray) -> np.ndarray:
+    num = np.atleast_1d(np.squeeze(tf.num[0][0])).astype(float)
+    den = np.atleast_1d(np.squeeze(tf.den[0][0])).astype(float)
+    s = 1j * np.asarray(omega_rps)
+    return np.polyval(num, s) / np.polyval(den, s)

@@ -1,0 +1,172 @@
+"""SIVOR classical washout (seed 2, section 2.4, Figure 6), a block: parameters + state + step.
+
+Per frame, from the cue at the eye point (specific force f, angular rate ω, gravity g in body axes):
+
+1. Scaling and limiting of each input (gain, then a hard limit), per axis.
+2. Translational channel, x/y/z: the eye point's acceleration a = f + g (the part of the specific
+   force that is not gravity) through eq. (3), s²/(s² + 2ζωn s + ωn²), integrated twice to a
+   cockpit displacement: 1/(s² + 2ζωn s + ωn²). A sustained acceleration a leaves the cockpit at
+   a/ωn² with zero velocity.
+3. Rotational channel, roll/pitch/yaw: ω through eq. (4), s/(s + ωn), integrated once to an angle:
+   1/(s + ωn). A sustained rate Ω leaves the cockpit at Ω/ωn (small angles: the integrated body
+   rate is taken as the Euler angle).
+4. Tilt coordination: the longitudinal and lateral specific force through eq. (5),
+   ωn²/(s² + 2ζωn s + ωn²), turned into a pitch and roll tilt through gravity:
+   θ = asin(LPx/g), φ = −asin(LPy/g), so that the tilted cockpit feels f = g·sinθ forward. The
+   ratio is clipped to the sine of `max_tilt_deg` (aggressive fighter flight has |f_x| > g for
+   tens of seconds) and the tilt rate to `rate_limit_dps` (0 = off, as seed 2 prints it; 3 °/s
+   keeps it below the canals' threshold, Groen & Bles).
+5. Rail channel: how we read seed 2's "second order low-pass filter that can also be represented
+   by Equation 5" (its Figure 6 is not in the text): the longitudinal displacement of step 2 is
+   split by eq. (5) with the rail's ζ and ωn; the low-frequency part goes to the rail, within
+   ±`travel_m`, and the arm carries the rest. The rail's share is reported in `rail_m`; the total
+   displacement `pos_I_m[0]` is unchanged, so the rail moves *how* the travel is made, not *what*
+   is cued.
+
+The cockpit attitude is the rotational angle plus the tilt (yaw has no tilt). Every filter is a
+python-control transfer function discretized once (`cosim.cueing.filters`).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import control as ct
+import numpy as np
+
+from cosim.config import num
+from cosim.cueing.filters import AxisFilters, DiscreteSS, hp1, hp2, integrated, lp2
+from cosim.frames import G0_MPS2
+from cosim.signals import Cue, MotionCommand
+
+Vec3 = tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class Scaling:
+    """Gain and hard limit on each input, per axis (x, y, z / roll, pitch, yaw)."""
+
+    f_gain: Vec3 = (1.0, 1.0, 1.0)
+    f_limit_mps2: Vec3 = (100.0, 100.0, 100.0)
+    omega_gain: Vec3 = (1.0, 1.0, 1.0)
+    omega_limit_dps: Vec3 = (1000.0, 1000.0, 1000.0)
+
+
+@dataclass(frozen=True)
+class Translational:
+    zeta: Vec3 = (1.0, 1.0, 1.0)
+    wn_rps: Vec3 = (2.5, 4.0, 4.0)
+
+
+@dataclass(frozen=True)
+class Rotational:
+    wn_rps: Vec3 = (1.0, 1.0, 1.0)
+
+
+@dataclass(frozen=True)
+class Tilt:
+    zeta: tuple[float, float] = (1.0, 1.0)  # x (pitch tilt), y (roll tilt)
+    wn_rps: tuple[float, float] = (5.0, 8.0)
+    rate_limit_dps: float = num(0.0, 0.0, 90.0)  # 0 = no limit
+    max_tilt_deg: float = num(30.0, 1.0, 89.0)
+
+
+@dataclass(frozen=True)
+class Rail:
+    zeta: float = num(0.7, 0.05, 5.0)
+    wn_rps: float = num(0.6283, 0.001, 100.0, open_lo=True)
+    travel_m: float = num(2.0, 0.0, 20.0)
+
+
+@dataclass(frozen=True)
+class WashoutParams:
+    """A classical-washout preset (platforms/<platform>/<name>.yaml)."""
+
+    name: str
+    kind: str = "washout"
+    description: str = ""
+    scaling: Scaling = field(default_factory=Scaling)
+    translational: Translational = field(default_factory=Translational)
+    rotational: Rotational = field(default_factory=Rotational)
+    tilt: Tilt = field(default_factory=Tilt)
+    rail: Rail = field(default_factory=Rail)
+
+    def __post_init__(self) -> None:
+        for name, vals in (
+            ("translational.zeta", self.translational.zeta),
+            ("translational.wn_rps", self.translational.wn_rps),
+            ("rotational.wn_rps", self.rotational.wn_rps),
+            ("tilt.zeta", self.tilt.zeta),
+            ("tilt.wn_rps", self.tilt.wn_rps),
+        ):
+            if any(not (v > 0) for v in vals):
+                raise ValueError(f"{name}: every value must be > 0, got {list(vals)}")
+
+    # the seed's transfer functions, as printed: what the MCA runs and the Bode plot shows
+    def channel_tfs(self) -> dict[str, list[ct.TransferFunction]]:
+        tr, ro, ti, ra = self.translational, self.rotational, self.tilt, self.rail
+        return {
+            "translational": [hp2(z, w) for z, w in zip(tr.zeta, tr.wn_rps)],
+            "rotational": [hp1(w) for w in ro.wn_rps],
+            "tilt": [lp2(z, w) for z, w in zip(ti.zeta, ti.wn_rps)],
+            "rail": [lp2(ra.zeta, ra.wn_rps)],
+        }
+
+
+class ClassicalWashout:
+    """The washout block. `reset(cue)` starts it in steady state for that cue."""
+
+    def __init__(self, p: WashoutParams, dt_s: float) -> None:
+        self.p = p
+        self.dt_s = dt_s
+        tfs = p.channel_tfs()
+        self.pos = AxisFilters([integrated(g, 2) for g in tfs["translational"]], dt_s)
+        self.ang = AxisFilters([integrated(g, 1) for g in tfs["rotational"]], dt_s)
+        self.tilt_lp = AxisFilters(tfs["tilt"], dt_s)
+        self.rail_lp = DiscreteSS(tfs["rail"][0], dt_s)
+        sc = p.scaling
+        self.f_gain, self.f_lim = np.array(sc.f_gain), np.array(sc.f_limit_mps2)
+        self.w_gain, self.w_lim = np.array(sc.omega_gain), np.radians(sc.omega_limit_dps)
+        self.sin_max = math.sin(math.radians(p.tilt.max_tilt_deg))
+        self.tilt_step = math.radians(p.tilt.rate_limit_dps) * dt_s
+        self.tilt = np.zeros(2)  # (pitch tilt θ, roll tilt φ), explicit state for the rate limit
+        self.saturated = 0  # frames where an input limit or the tilt bound clipped
+
+    def _inputs(self, cue: Cue) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        f = np.clip(self.f_gain * cue.f_P_B_mps2, -self.f_lim, self.f_lim)
+        a = np.clip(self.f_gain * (cue.f_P_B_mps2 + cue.g_B_mps2), -self.f_lim, self.f_lim)
+        w = np.clip(self.w_gain * cue.omega_B_rps, -self.w_lim, self.w_lim)
+        return f, a, w
+
+    def _tilt_target(self, lp_xy: np.ndarray) -> np.ndarray:
+        r = lp_xy / G0_MPS2
+        if abs(r[0]) > self.sin_max or abs(r[1]) > self.sin_max:
+            self.saturated += 1
+        r = np.clip(r, -self.sin_max, self.sin_max)
+        return np.array([math.asin(r[0]), -math.asin(r[1])])
+
+    def reset(self, cue: Cue) -> MotionCommand:
+        f, a, w = self._inputs(cue)
+        self.pos.reset(a)
+        self.ang.reset(w)
+        self.tilt_lp.reset((f[0], f[1], 0.0))
+        self.tilt = self._tilt_target(f[:2])
+        x0 = self.pos.f[0]
+        self.rail_lp.reset(float(x0.C @ x0.x) + x0.D * a[0])
+        self.saturated = 0
+        return self.step(cue)
+
+    def step(self, cue: Cue) -> MotionCommand:
+        f, a, w = self._inputs(cue)
+        pos = self.pos.step(a)
+        ang = self.ang.step(w)
+        lp = self.tilt_lp.step((f[0], f[1], 0.0))
+        target = self._tilt_target(lp[:2])
+        if self.tilt_step > 0:
+            target = self.tilt + np.clip(target - self.tilt, -self.tilt_step, self.tilt_step)
+        self.tilt = target
+        travel = self.p.rail.travel_m
+        rail = min(max(self.rail_lp.step(pos[0]), -travel), travel)
+        euler = np.array([ang[0] + self.tilt[1], ang[1] + self.tilt[0], ang[2]])
+        return MotionCommand(pos_I_m=pos, euler_rad=euler, rail_m=rail)

@@ -1,0 +1,1 @@
+"""Motion platforms: kinematics, limits, the PyBullet adapter, and the felt motion."""

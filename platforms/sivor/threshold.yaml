@@ -1,0 +1,16 @@
+# Seed 1's cueing along separate degrees of freedom (physical and differential thresholds,
+# Table 1 forecast times), in front of the baseline washout.
+name: threshold
+kind: threshold
+description: seed-1 threshold cueing per degree of freedom, feeding the baseline washout
+gate:
+  intensity_gain: 1.0
+  return_s: 2.0
+  realign_s: 5.0
+  forecast: true
+washout:
+  name: baseline
+  translational: {zeta: [1.0, 1.0, 1.0], wn_rps: [2.5, 4.0, 4.0]}
+  rotational: {wn_rps: [1.0, 1.0, 1.0]}
+  tilt: {zeta: [1.0, 1.0], wn_rps: [5.0, 8.0], rate_limit_dps: 0.0, max_tilt_deg: 30.0}
+  rail: {zeta: 0.7, wn_rps: 0.6283, travel_m: 2.0}

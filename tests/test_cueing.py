@@ -1,0 +1,341 @@
+"""Perception models and MCAs against the seeds' formulas and analytic responses."""
+
+import math
+
+import numpy as np
+import pytest
+
+from cosim.cueing import build_mca, list_presets, load_preset
+from cosim.cueing.filters import DiscreteSS, continuous_response, hp1, hp2, lp2
+from cosim.cueing.threshold import CueLogic
+from cosim.cueing.washout import ClassicalWashout
+from cosim.frames import G0_MPS2
+from cosim.perception import SEED1_DOFS, Vestibular, otolith_tf, scc_tf
+from cosim.signals import Cue
+
+DT = 1.0 / 120.0
+OMEGAS = np.array([0.03, 0.1, 0.5, 1.0, 3.0, 10.0, 30.0])
+G = np.array([0.0, 0.0, G0_MPS2])
+
+
+def cue(f=(0.0, 0.0, -G0_MPS2), w=(0.0, 0.0, 0.0)):
+    return Cue(np.array(f, float), np.array(w, float), np.zeros(3), G.copy())
+
+
+# ---- transfer functions as the seeds print them -------------------------------------------
+
+
+SEED_FORMULAS = {
+    "otolith": (otolith_tf(), lambda s: (4 * s + 0.4) / (0.08 * s**2 + 5.016 * s + 1)),
+    "scc": (scc_tf(), lambda s: 458.4 * s**2 / (458.4 * s**2 + 85.73 * s + 1)),
+    "hp2": (hp2(1.0, 2.5), lambda s: s**2 / (s**2 + 2 * 1.0 * 2.5 * s + 2.5**2)),
+    "hp1": (hp1(1.42), lambda s: s / (s + 1.42)),
+    "lp2": (lp2(0.7, 0.6283), lambda s: 0.6283**2 / (s**2 + 2 * 0.7 * 0.6283 * s + 0.6283**2)),
+}
+
+
+@pytest.mark.parametrize("name", SEED_FORMULAS)
+def test_continuous_response_equals_the_printed_formula(name):
+    tf, formula = SEED_FORMULAS[name]
+    got = continuous_response(tf, OMEGAS)
+    want = formula(1j * OMEGAS)
+    np.testing.assert_allclose(got, want, rtol=1e-9)
+
+
+@pytest.mark.parametrize("name", SEED_FORMULAS)
+def test_discretized_gain_within_1_percent_below_a_tenth_of_nyquist(name):
+    tf, formula = SEED_FORMULAS[name]
+    f = DiscreteSS(tf, DT)
+    w = np.linspace(0.05, 0.1 * math.pi / DT, 40)
+    np.testing.assert_allclose(np.abs(f.freqresp(w)), np.abs(formula(1j * w)), rtol=0.01)
+
+
+@pytest.mark.parametrize(
+    "name,initial,final",
+    [
+        ("otolith", 0.0, 0.4),
+        ("scc", 1.0, 0.0),
+        ("hp2", 1.0, 0.0),
+        ("hp1", 1.0, 0.0),
+        ("lp2", 0.0, 1.0),
+    ],
+)
+def test_step_responses_start_and_end_where_the_formula_says(name, initial, final):
+    from scipy import signal as sps
+
+    tf = SEED_FORMULAS[name][0]
+    # initial value theorem: y(0+) = G(s → ∞); final value: G(0)
+    assert abs(continuous_response(tf, np.array([1e9]))[0]) == pytest.approx(initial, abs=1e-6)
+    assert continuous_response(tf, np.array([0.0]))[0].real == pytest.approx(final, abs=1e-12)
+    n = int(600 / DT)
+    y = DiscreteSS(tf, DT).run(np.ones(n))
+    assert y[-1] == pytest.approx(final, abs=2e-3)
+    # the discrete filter is the continuous one under a first-order hold: lsim interpolates
+    # its input linearly too, from 0 one frame before the step
+    num, den = tf.num[0][0], tf.den[0][0]
+    _, yc, _ = sps.lsim((num, den), np.r_[0.0, np.ones(n)], np.arange(n + 1) * DT)
+    np.testing.assert_allclose(y, yc[1:], atol=1e-6)
+
+
+def test_offline_and_frame_by_frame_filtering_agree():
+    rng = np.random.default_rng(0)
+    u = rng.standard_normal((2000, 3))
+    v_off = Vestibular(DT)
+    offline = v_off.otolith(u), v_off.scc(u)
+    v_rt = Vestibular(DT)
+    v_rt.reset(u[0], u[0])
+    online = np.array([np.concatenate(v_rt.step(ui, ui)) for ui in u])
+    np.testing.assert_allclose(online[:, :3], offline[0], atol=1e-12)
+    np.testing.assert_allclose(online[:, 3:], offline[1], atol=1e-12)
+
+
+def test_vestibular_starts_in_steady_state_for_a_trimmed_signal():
+    f = np.tile([0.5, 0.0, -9.8], (500, 1))
+    out = Vestibular(DT).otolith(f)
+    np.testing.assert_allclose(out, 0.4 * f, atol=1e-9)
+
+
+def test_seed1_models_are_the_printed_coefficients():
+    d = SEED1_DOFS
+    assert (d["longitudinal"].a1, d["longitudinal"].a2, d["longitudinal"].threshold) == (
+        1.64,
+        0.21,
+        0.23,
+    )
+    assert (d["vertical"].a2, d["vertical"].threshold, d["vertical"].diff_threshold) == (
+        0.25,
+        0.626,
+        2.5,
+    )
+    assert (d["lateral"].a2, d["lateral"].threshold, d["lateral"].diff_threshold) == (
+        0.20,
+        0.16,
+        1.5,
+    )
+    assert (d["roll"].a0, d["roll"].a1, d["roll"].a2, d["roll"].threshold) == (
+        9.8,
+        10.06,
+        0.55,
+        2.65,
+    )
+    assert (d["yaw"].a0, d["yaw"].a1, d["yaw"].a2, d["yaw"].threshold) == (9.8, 10.11, 1.10, 1.70)
+    assert [d[n].forecast_s for n in ("longitudinal", "vertical", "lateral", "roll", "yaw")] == [
+        0.1,
+        0.15,
+        0.2,
+        0.3,
+        0.3,
+    ]
+    assert [d[n].diff_threshold for n in ("longitudinal", "roll", "yaw")] == [0.15, 2.5, 0.5]
+
+
+# ---- presets ---------------------------------------------------------------------------------
+
+
+def test_presets_are_seed_2_numbers_key_by_key():
+    b, t = load_preset("sivor", "baseline"), load_preset("sivor", "tuned")
+    assert b.translational.zeta == (1.0, 1.0, 1.0) and b.translational.wn_rps == (2.5, 4.0, 4.0)
+    assert b.rotational.wn_rps == (1.0, 1.0, 1.0)
+    assert b.tilt.zeta == (1.0, 1.0) and b.tilt.wn_rps == (5.0, 8.0)
+    assert (b.rail.zeta, b.rail.wn_rps, b.rail.travel_m) == (0.7, 0.6283, 2.0)
+    assert t.translational.wn_rps == (0.782, 1.723, 1.723)
+    assert t.rotational.wn_rps == (1.42, 0.75, 0.8)
+    assert t.tilt.wn_rps == (1.564, 3.446)
+    assert (t.rail.wn_rps, t.rail.travel_m) == (0.11, 3.5)
+    assert b.tilt.rate_limit_dps == 0.0 and t.tilt.rate_limit_dps == 0.0
+
+
+def test_every_preset_loads_runs_and_is_deterministic():
+    names = list_presets("sivor")
+    assert {"baseline", "tuned", "threshold", "tuned-tiltlimit"} <= set(names)
+    rng = np.random.default_rng(1)
+    cues = [
+        cue(f=(rng.normal(), rng.normal(), -9.8 + rng.normal()), w=rng.normal(size=3) * 0.1)
+        for _ in range(600)
+    ]
+    for n in names:
+        runs = []
+        for _ in range(2):
+            m = build_mca(load_preset("sivor", n), DT)
+            m.reset(cues[0])
+            out = np.array([np.r_[c.pos_I_m, c.euler_rad, c.rail_m] for c in map(m.step, cues)])
+            runs.append(out)
+        assert np.all(np.isfinite(runs[0])), n
+        assert runs[0].tobytes() == runs[1].tobytes(), n
+
+
+# ---- washout analytic responses -------------------------------------------------------------
+
+
+def _settle(mca, c, seconds=120.0):
+    out = [mca.step(c) for _ in range(int(seconds / DT))]
+    return out
+
+
+@pytest.mark.parametrize("preset", ["baseline", "tuned"])
+def test_sustained_longitudinal_specific_force_gives_tilt_with_g_sin_theta_equal_a(preset):
+    m = ClassicalWashout(load_preset("sivor", preset), DT)
+    m.reset(cue())
+    a = 1.5
+    out = _settle(m, cue(f=(a, 0.0, -G0_MPS2)))
+    assert G0_MPS2 * math.sin(out[-1].euler_rad[1]) == pytest.approx(a, rel=1e-6)
+    # lateral: the cockpit rolls left wing down to make +f_y
+    m.reset(cue())
+    out = _settle(m, cue(f=(0.0, a, -G0_MPS2)))
+    assert -G0_MPS2 * math.sin(out[-1].euler_rad[0]) == pytest.approx(a, rel=1e-6)
+
+
+def test_tilt_never_faster_than_its_rate_limit_and_still_reaches_g_sin_theta():
+    p = load_preset("sivor", "tuned-tiltlimit")
+    m = ClassicalWashout(p, DT)
+    m.reset(cue())
+    a = 3.0
+    out = _settle(m, cue(f=(a, 0.0, -G0_MPS2)), seconds=200)
+    pitch = np.array([o.euler_rad[1] for o in out])
+    rate_dps = np.degrees(np.abs(np.diff(pitch))) / DT
+    assert rate_dps.max() <= p.tilt.rate_limit_dps * (1 + 1e-9)
+    assert rate_dps.max() > 0.99 * p.tilt.rate_limit_dps  # the limit is actually reached
+    assert G0_MPS2 * math.sin(pitch[-1]) == pytest.approx(a, rel=1e-6)
+
+
+def test_tilt_is_bounded_when_the_longitudinal_force_exceeds_g():
+    p = load_preset("sivor", "baseline")
+    m = ClassicalWashout(p, DT)
+    m.reset(cue())
+    out = _settle(m, cue(f=(12.0, 0.0, -G0_MPS2)), seconds=20)
+    assert math.degrees(max(o.euler_rad[1] for o in out)) == pytest.approx(p.tilt.max_tilt_deg)
+    assert m.saturated > 0
+
+
+@pytest.mark.parametrize("preset", ["baseline", "tuned"])
+@pytest.mark.parametrize("axis", [0, 1, 2])
+def test_acceleration_step_washes_out_to_rest_at_a_over_wn_squared(preset, axis):
+    p = load_preset("sivor", preset)
+    m = ClassicalWashout(p, DT)
+    m.reset(cue())
+    a = 0.5
+    f = np.array([0.0, 0.0, -G0_MPS2])
+    f[axis] += a
+    out = _settle(m, cue(f=f))
+    pos = np.array([o.pos_I_m[axis] for o in out])
+    wn = p.translational.wn_rps[axis]
+    assert pos[-1] == pytest.approx(a / wn**2, rel=1e-4)
+    assert abs(pos[-1] - pos[-2]) / DT < 1e-6  # velocity washed out
+
+
+@pytest.mark.parametrize("preset", ["baseline", "tuned"])
+@pytest.mark.parametrize("axis", [0, 1, 2])
+def test_rate_step_washes_out_and_the_angle_settles_at_rate_over_wn(preset, axis):
+    p = load_preset("sivor", preset)
+    m = ClassicalWashout(p, DT)
+    m.reset(cue())
+    rate = math.radians(5.0)
+    w = np.zeros(3)
+    w[axis] = rate
+    out = _settle(m, cue(w=w), seconds=60)
+    ang = np.array([o.euler_rad[axis] for o in out])
+    wn = p.rotational.wn_rps[axis]
+    assert ang[-1] == pytest.approx(rate / wn, rel=1e-4)
+    assert abs(ang[-1] - ang[-2]) / DT < 1e-6
+
+
+def test_rail_takes_the_low_frequency_travel_within_its_limit():
+    p = load_preset("sivor", "tuned")
+    m = ClassicalWashout(p, DT)
+    m.reset(cue())
+    out = _settle(m, cue(f=(0.5, 0.0, -G0_MPS2)), seconds=300)
+    assert out[-1].rail_m == pytest.approx(out[-1].pos_I_m[0], rel=1e-3)  # DC gain 1
+    m.reset(cue())
+    out = _settle(m, cue(f=(5.0, 0.0, -G0_MPS2)), seconds=300)
+    assert max(abs(o.rail_m) for o in out) == pytest.approx(p.rail.travel_m)
+
+
+def test_reset_starts_in_steady_state_for_the_initial_cue():
+    m = ClassicalWashout(load_preset("sivor", "baseline"), DT)
+    c0 = cue(f=(0.4, 0.0, -9.79))
+    first = m.reset(c0)
+    later = _settle(m, c0, seconds=5)[-1]
+    np.testing.assert_allclose(later.pos_I_m, first.pos_I_m, atol=1e-12)
+    np.testing.assert_allclose(later.euler_rad, first.euler_rad, atol=1e-12)
+
+
+# ---- seed 1: cueing along separate degrees of freedom (Fig. 4 cases) ------------------------
+
+LAT = SEED1_DOFS["lateral"]  # Ω_t = 0.16, Ω̇_t = 1.5
+
+
+def _run_logic(om, om_dot, dt=0.01, return_s=1.0):
+    logic = CueLogic(LAT, return_s)
+    events = []
+    for i, (a, b) in enumerate(zip(om, om_dot)):
+        e = logic.update(i * dt, a, b)
+        if e:
+            events.append(e)
+    return events
+
+
+def _pulses(spec, n=1000, dt=0.01):
+    """Piecewise-constant Ω̄ from (t0, t1, value) triples; Ω̄̇ small."""
+    t = np.arange(n) * dt
+    om = np.zeros(n)
+    for t0, t1, v in spec:
+        om[(t >= t0) & (t < t1)] = v
+    return om, np.zeros(n)
+
+
+def test_fig4_opposite_sign_while_a_cue_is_simulated_is_simulated():
+    om, od = _pulses([(1.0, 2.0, 0.3), (2.2, 3.0, -0.3)])  # curves 4, 5: t2, t4
+    ev = _run_logic(om, od)
+    assert [(e.sign, e.simulated) for e in ev] == [(1, True), (-1, True)]
+    assert "opposite" in ev[1].reason
+
+
+def test_fig4_same_sign_while_a_cue_is_simulated_is_not():
+    om, od = _pulses([(1.0, 2.0, 0.3), (2.5, 3.0, 0.3)])  # curve 1: t3 (within return_s)
+    ev = _run_logic(om, od)
+    assert [(e.sign, e.simulated) for e in ev] == [(1, True), (1, False)]
+
+
+def test_fig4_after_the_cue_completes_any_sign_is_simulated():
+    om, od = _pulses([(1.0, 2.0, 0.3), (4.0, 5.0, 0.3), (7.0, 8.0, -0.3)])  # curves 2, 3: t5, t6
+    ev = _run_logic(om, od)
+    assert [(e.sign, e.simulated) for e in ev] == [(1, True), (1, True), (-1, True)]
+
+
+def test_fig4_differential_threshold_above_the_physical_one_starts_a_cue():
+    n = 600
+    om = np.full(n, 0.3)
+    od = np.zeros(n)
+    od[300:] = 2.0  # |dΩ̄/dt| rises through 1.5 while |Ω̄| > Ω_t (curves 2, 3: t3, t5)
+    ev = _run_logic(om, od)
+    assert [(e.kind, e.simulated) for e in ev] == [("physical", True), ("differential", True)]
+    assert ev[1].t_s == pytest.approx(3.0)
+
+
+def test_fig4_differential_crossing_below_the_physical_threshold_is_not_perceived():
+    n = 600
+    om = np.full(n, 0.1)  # below Ω_t = 0.16 (curve 1, t4)
+    od = np.zeros(n)
+    od[300:] = 2.0
+    assert _run_logic(om, od) == []
+
+
+def test_fig4_above_threshold_without_reaching_the_differential_one_gives_no_new_cue():
+    n = 600
+    om = np.full(n, 0.3)
+    od = np.full(n, 1.4)  # curve 2: never reaches 1.5
+    ev = _run_logic(om, od)
+    assert [(e.kind, e.simulated) for e in ev] == [("physical", True)]
+
+
+def test_threshold_gate_cues_a_lateral_onset_and_holds_below_threshold():
+    from cosim.cueing.threshold import GateParams, ThresholdGate
+
+    g = ThresholdGate(GateParams(), DT)
+    g.reset(cue())
+    tiny = [g.step(cue(f=(0.0, 0.01 * math.sin(0.5 * k * DT), -G0_MPS2))) for k in range(600)]
+    assert g.events == []  # imperceptible: nothing cued
+    big = [g.step(cue(f=(0.0, 1.0, -G0_MPS2))) for _ in range(240)]
+    assert [(e.dof, e.sign, e.simulated) for e in g.events][:1] == [("lateral", 1, True)]
+    assert big[-1].f_P_B_mps2[1] == pytest.approx(1.0, abs=0.05)
+    assert max(abs(c.f_P_B_mps2[1]) for c in tiny) < 0.011

@@ -1,0 +1,108 @@
+"""`cosim replay` and `cosim bode`: an MCA on a recorded F-16 flight, checked independently."""
+
+import csv
+import math
+
+import numpy as np
+import pytest
+from scipy import signal as sps
+
+from cosim.cueing.filters import continuous_response, hp2
+from cosim.jobs.fly import fly
+from cosim.metrics import CHANNELS, flight_metrics
+from cosim.recorder import read_csv
+from cosim.run import RunSpec
+
+
+@pytest.fixture(scope="module")
+def replayed(tmp_path_factory):
+    from cosim.jobs.replay import replay
+
+    d = tmp_path_factory.mktemp("rp")
+    fly(RunSpec("f16", plan="fighter", profile="aggressive"), d / "flight")
+    replay(d / "flight" / "log.csv", "sivor", "tuned", d / "replay")
+    return read_csv(d / "replay" / "log.csv")
+
+
+def test_replay_writes_every_design_column(replayed):
+    need = (
+        "t segment ac_fx ac_fy ac_fz ac_p ac_q ac_r sim_fx sim_fy sim_fz sim_p sim_q sim_r".split()
+    )
+    need += [f"vest_{s}_{a}" for s in ("ac", "sim") for a in ("fx", "fy", "fz", "p", "q", "r")]
+    need += "alt_m heading_deg pitch_deg roll_deg nz_g rail_m".split()
+    assert set(need) <= set(replayed)
+    for n in need[2:]:
+        assert np.all(np.isfinite(replayed[n])), n
+
+
+def test_vestibular_columns_match_an_independent_lsim_of_the_seed_formulas(replayed):
+    t = replayed["t"] - replayed["t"][0]
+    oto = ([4.0, 0.4], [0.08, 5.016, 1.0])
+    scc = ([458.4, 0.0, 0.0], [458.4, 85.73, 1.0])
+    for side in ("ac", "sim"):
+        for col, tf in (
+            (f"{side}_fz", oto),
+            (f"{side}_fx", oto),
+            (f"{side}_q", scc),
+            (f"{side}_p", scc),
+        ):
+            u = replayed[col]
+            # start in steady state: subtract the initial level, filter, add the DC gain's part back
+            dc = tf[0][-1] / tf[1][-1]
+            _, y, _ = sps.lsim(tf, u - u[0], t)
+            want = y + dc * u[0]
+            got = replayed[f"vest_{col}"]
+            scale = max(np.abs(want).max(), 1e-9)
+            assert np.abs(got - want).max() < 1e-3 * scale + 1e-6, col
+
+
+def test_metrics_recomputed_with_plain_numpy(replayed):
+    rows = {(r["segment"], r["channel"]): r for r in flight_metrics(replayed)}
+    for ch, (ac, sim, _unit, thr, k) in CHANNELS.items():
+        a, f = replayed[ac] * k, replayed[sim] * k
+        e = a - f
+        e[np.abs(e) <= thr] = 0.0
+        assert rows[("whole", ch)]["rmse"] == pytest.approx(math.sqrt(np.mean(e * e)), rel=1e-12)
+        assert rows[("whole", ch)]["rxy"] == pytest.approx(
+            np.dot(a, f) / math.sqrt(np.dot(a, a) * np.dot(f, f)), rel=1e-12
+        )
+        sel = replayed["segment"] == "loop"
+        e2 = a[sel] - f[sel]
+        e2[np.abs(e2) <= thr] = 0.0
+        assert rows[("loop", ch)]["rmse"] == pytest.approx(math.sqrt(np.mean(e2 * e2)), rel=1e-12)
+
+
+def test_washout_cues_the_fighter_forward_force_in_phase(replayed):
+    # seed 2 and the reference study: whole-flight Rxy on otolith x is high and positive; a
+    # negative value would be a sign error in tilt or in the frame change
+    rows = {(r["segment"], r["channel"]): r for r in flight_metrics(replayed)}
+    assert rows[("whole", "otolith_x")]["rxy"] > 0.7
+    assert set(r[0] for r in rows) == {"whole", "turn180", "turn360", "loop", "immelmann"}
+
+
+def test_replay_rejects_a_log_without_the_cue_columns(tmp_path, cosim_cli):
+    bad = tmp_path / "bad.csv"
+    bad.write_text("t,alt_m\n0,1\n0.1,2\n0.2,3\n")
+    code, _, err = cosim_cli("replay", str(bad), "--mca", "tuned", "--out", "o")
+    assert code == 2 and "missing columns ac_fx" in err and "bad.csv" in err
+    assert len(err.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
+
+
+def test_bode_csv_matches_the_seed_formula(tmp_path):
+    from cosim.jobs.bode import bode
+
+    out = bode("sivor", ["baseline", "tuned"], tmp_path)
+    with open(out / "bode.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert {r["channel"] for r in rows} == {"translational", "rotational", "tilt", "rail"}
+    assert {r["mca"] for r in rows} == {"baseline", "tuned"}
+    sel = [
+        r
+        for r in rows
+        if r["mca"] == "tuned" and r["channel"] == "translational" and r["axis"] == "x"
+    ]
+    w = np.array([float(r["omega_rps"]) for r in sel])
+    mag = np.array([float(r["mag_db"]) for r in sel])
+    want = 20 * np.log10(np.abs(continuous_response(hp2(1.0, 0.782), w)))
+    np.testing.assert_allclose(mag, want, atol=1e-9)
+    assert (out / "bode.png").stat().st_size > 20_000
