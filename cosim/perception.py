@@ -161,3 +161,42 @@ def vestibular_columns(cols: dict, dt_s: float) -> dict[str, np.ndarray]:
         for i, a in enumerate("pqr"):
             out[f"vest_{side}_{a}"] = wo[:, i]
     return out
+
+
+def onset_delays(cols: dict, dt_s: float, window_s: float = 2.0) -> dict[str, dict]:
+    """Per seed-1 degree of freedom: when the pilot would perceive each motion cue in the
+    aircraft (|Ω| rising through Ω_t on the ac_* signals) and in the simulator (the same on
+    sim_*), matched in order by sign within `window_s`; the delay is simulator − aircraft."""
+    t = np.asarray(cols["t"], float)
+    out: dict[str, dict] = {}
+    for name, dof in SEED1_DOFS.items():
+        sides = {}
+        for side in ("ac", "sim"):
+            f = np.stack([cols[f"{side}_f{a}"] for a in "xyz"], axis=1)
+            w = np.stack([cols[f"{side}_{a}"] for a in "pqr"], axis=1)
+            om = perception_function(name, dof_input(name, f, w, dt_s), dt_s)
+            sides[side] = onset_times(om, t, dof.threshold)
+        delays, missed, j = [], 0, 0
+        sim = sides["sim"]
+        for t_ac, sign in sides["ac"]:
+            while j < len(sim) and sim[j][0] < t_ac - window_s:
+                j += 1
+            k = j
+            while k < len(sim) and sim[k][0] <= t_ac + window_s and sim[k][1] != sign:
+                k += 1
+            if k < len(sim) and sim[k][0] <= t_ac + window_s:
+                delays.append(sim[k][0] - t_ac)
+                j = k + 1
+            else:
+                missed += 1
+        d = np.array(delays)
+        out[name] = {
+            "aircraft_onsets": len(sides["ac"]),
+            "simulator_onsets": len(sim),
+            "matched": len(delays),
+            "missed": missed,
+            "aircraft_onset_s": [round(x[0], 4) for x in sides["ac"]],
+            "delay_ms_median": float(np.median(d) * 1e3) if len(d) else None,
+            "delay_ms_max": float(np.max(d) * 1e3) if len(d) else None,
+        }
+    return out

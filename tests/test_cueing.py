@@ -339,3 +339,33 @@ def test_threshold_gate_cues_a_lateral_onset_and_holds_below_threshold():
     assert [(e.dof, e.sign, e.simulated) for e in g.events][:1] == [("lateral", 1, True)]
     assert big[-1].f_P_B_mps2[1] == pytest.approx(1.0, abs=0.05)
     assert max(abs(c.f_P_B_mps2[1]) for c in tiny) < 0.011
+
+
+def test_onset_delays_measure_a_known_simulator_lag_per_degree_of_freedom():
+    from cosim.perception import onset_delays
+
+    t = np.arange(0, 30, DT)
+    lag = 0.1
+    ramp = lambda t0: np.clip((t - t0) / 0.5, 0, 1)  # noqa: E731
+
+    def sig(shift):
+        return {
+            "fx": 0.0 * t,
+            "fy": 1.0 * (ramp(5 + shift) - ramp(15 + shift)),  # lateral onset, then its reverse
+            "fz": -G0_MPS2 + 0.0 * t,
+            "p": np.radians(8.0) * (ramp(20 + shift) - ramp(21 + shift)),
+            "q": 0.0 * t,
+            "r": 0.0 * t,
+        }
+
+    cols = {"t": t}
+    for side, shift in (("ac", 0.0), ("sim", lag)):
+        for k, v in sig(shift).items():
+            cols[f"{side}_{k}"] = v
+    rep = onset_delays(cols, DT)
+    assert rep["lateral"]["aircraft_onsets"] >= 2 and rep["lateral"]["missed"] == 0
+    assert rep["lateral"]["delay_ms_median"] == pytest.approx(100.0, abs=1000 * DT)
+    assert rep["roll"]["matched"] >= 1 and rep["roll"]["delay_ms_max"] == pytest.approx(
+        100.0, abs=1000 * DT
+    )
+    assert rep["longitudinal"]["aircraft_onsets"] == 0

@@ -17,7 +17,7 @@ from cosim import config
 from cosim.config import ConfigError
 from cosim.cueing import build_mca, load_preset
 from cosim.frames import G0_MPS2
-from cosim.perception import vestibular_columns
+from cosim.perception import onset_delays, vestibular_columns
 from cosim.pilot_station import gravity_B
 from cosim.platforms.felt import FeltMotion, cockpit_R
 from cosim.recorder import read_csv, write_atomic
@@ -96,6 +96,8 @@ def replay(log_path: str | Path, platform: str, mca: str, out_dir: str | Path) -
         "frames": n,
         "duration_s": float(cols["t"][-1] - cols["t"][0] + dt),
         "mca_saturated_frames": int(getattr(m, "saturated", 0)),
+        "perception_onsets": onset_delays(out_cols, dt),
+        "cue_events": [e.__dict__ for e in getattr(m, "events", [])][:1000],
         "versions": versions(),
         "config_hash": config.config_hash(params),
     }
