@@ -1,0 +1,134 @@
+"""PyBullet adapter: the platform's URDF in a physics client, driven kinematically each frame,
+with collision and clearance queries. The only place that knows PyBullet (z-up world).
+
+Self collision is on, excluding parent/child pairs; pairs that always touch by construction
+(the carriage on the rail bed) are filtered. Clearance is the least signed distance between the
+cockpit and every arm link not attached to it (links 1–4), the carriage, the rail bed and the
+floor, capped at `query_m`; a negative value is a penetration.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pybullet as pb
+
+from cosim.platforms.config import PlatformSpec
+
+MOVING = ["rail_joint", "a1", "a2", "a3", "a4", "a5", "a6"]
+CLEARANCE_LINKS = ["rail", "carriage", "link1", "link2", "link3", "link4"]
+
+
+class PlatformError(RuntimeError):
+    pass
+
+
+@dataclass
+class Contact:
+    colliding: bool
+    clearance_m: float
+    nearest: str  # what the cockpit is closest to
+
+
+class BulletPlatform:
+    """The URDF in PyBullet (DIRECT by default, GUI on request)."""
+
+    def __init__(self, spec: PlatformSpec, gui: bool = False) -> None:
+        self.spec = spec
+        self.query_m = spec.safety.clearance_query_m
+        self.cid = pb.connect(pb.GUI if gui else pb.DIRECT)
+        if self.cid < 0:
+            raise PlatformError("PyBullet could not connect (GUI needs a display)")
+        c = self.cid
+        if gui:
+            pb.configureDebugVisualizer(pb.COV_ENABLE_KEYBOARD_SHORTCUTS, 0, physicsClientId=c)
+        path = spec.folder / spec.urdf
+        flags = pb.URDF_USE_SELF_COLLISION | pb.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT
+        try:
+            self.robot = pb.loadURDF(str(path), useFixedBase=True, flags=flags, physicsClientId=c)
+        except pb.error as e:
+            raise PlatformError(f"{path}: PyBullet cannot load it: {e}") from None
+        floor_shape = pb.createCollisionShape(
+            pb.GEOM_BOX, halfExtents=[15, 8, 0.05], physicsClientId=c
+        )
+        floor_vis = pb.createVisualShape(
+            pb.GEOM_BOX,
+            halfExtents=[15, 8, 0.05],
+            rgbaColor=[0.85, 0.85, 0.8, 1],
+            physicsClientId=c,
+        )
+        self.floor = pb.createMultiBody(0, floor_shape, floor_vis, [0, 0, -0.05], physicsClientId=c)
+        self.link = {"rail": -1}
+        joints = {}
+        for i in range(pb.getNumJoints(self.robot, physicsClientId=c)):
+            info = pb.getJointInfo(self.robot, i, physicsClientId=c)
+            joints[info[1].decode()] = i
+            self.link[info[12].decode()] = i
+        self.joint_ids = [joints[n] for n in MOVING]
+        self.cockpit = self.link["cockpit"]
+        # the carriage always rests on the rail bed
+        pb.setCollisionFilterPair(
+            self.robot, self.robot, -1, self.link["carriage"], 0, physicsClientId=c
+        )
+        self.clearance_names = {self.link[n]: n for n in CLEARANCE_LINKS}
+
+    def close(self) -> None:
+        if pb.isConnected(self.cid):
+            pb.disconnect(self.cid)
+
+    def set_joints(self, q: np.ndarray) -> None:
+        pb.resetJointStatesMultiDof(
+            self.robot, self.joint_ids, [[float(v)] for v in q], physicsClientId=self.cid
+        )
+
+    def contact(self) -> Contact:
+        """Collision and clearance of the pose last set (collision detection run first)."""
+        c = self.cid
+        pb.performCollisionDetection(physicsClientId=c)
+        colliding = bool(pb.getContactPoints(self.robot, physicsClientId=c))
+        best, nearest = self.query_m, ""
+        # one query against the whole robot, then keep the links that count
+        for p in pb.getClosestPoints(
+            self.robot, self.robot, self.query_m, self.cockpit, physicsClientId=c
+        ):
+            name = self.clearance_names.get(p[4])
+            if name is not None and p[8] < best:
+                best, nearest = p[8], name
+        for p in pb.getClosestPoints(
+            self.robot, self.floor, self.query_m, self.cockpit, -1, physicsClientId=c
+        ):
+            if p[8] < best:
+                best, nearest = p[8], "floor"
+        return Contact(colliding or best < 0.0, float(best), nearest)
+
+    def link_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        st = pb.getLinkState(
+            self.robot, self.link[name], computeForwardKinematics=True, physicsClientId=self.cid
+        )
+        R = np.array(pb.getMatrixFromQuaternion(st[5])).reshape(3, 3)
+        return np.array(st[4]), R
+
+    def snapshot(self, q: np.ndarray, path, colliding: bool, size=(800, 600)) -> None:
+        """A headless (TinyRenderer) picture of the platform at q, the cockpit red if it
+        collides (seed 2's Figure 12)."""
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        c = self.cid
+        self.set_joints(q)
+        colour = [0.9, 0.1, 0.1, 1] if colliding else [0.2, 0.3, 0.7, 1]
+        pb.changeVisualShape(self.robot, self.cockpit, rgbaColor=colour, physicsClientId=c)
+        target = [float(q[0]) + 1.5, 0.0, 1.6]
+        view = pb.computeViewMatrixFromYawPitchRoll(target, 8.0, 50, -20, 0, 2, physicsClientId=c)
+        proj = pb.computeProjectionMatrixFOV(50, size[0] / size[1], 0.1, 50, physicsClientId=c)
+        w, h, rgb, _, _ = pb.getCameraImage(
+            size[0], size[1], view, proj, renderer=pb.ER_TINY_RENDERER, physicsClientId=c
+        )
+        img = np.reshape(np.asarray(rgb, dtype=np.uint8), (h, w, 4))[:, :, :3]
+        plt.imsave(str(path), img)
+        pb.changeVisualShape(
+            self.robot, self.cockpit, rgbaColor=[0.2, 0.3, 0.7, 1], physicsClientId=c
+        )

@@ -1,0 +1,105 @@
+"""The platform's data (platforms/<name>/platform.yaml) as frozen dataclasses."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+from cosim import config
+from cosim.config import ConfigError, num
+
+PLATFORMS_DIR = Path(__file__).resolve().parent.parent.parent / "platforms"
+
+Vec3 = tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class ArmGeometry:
+    a2_height_m: float = num(1.1, 0.1, 5.0)
+    a1_a2_offset_m: float = num(0.6, 0.0, 3.0)
+    a2_a3_m: float = num(1.4, 0.1, 5.0)
+    a3_offset_m: float = num(0.065, -1.0, 1.0)
+    a3_wrist_m: float = num(1.2, 0.1, 5.0)
+    wrist_flange_m: float = num(0.372, 0.0, 2.0)
+
+
+@dataclass(frozen=True)
+class RailSpec:
+    travel_m: float = num(3.5, 0.0, 20.0)
+    height_m: float = num(0.4, 0.0, 3.0)
+    speed_mps: float = num(2.5, 0.01, 20.0)
+    accel_mps2: float = num(6.8, 0.01, 50.0)
+
+
+@dataclass(frozen=True)
+class JointSpec:
+    name: str
+    lower_deg: float = num(-180.0, -360.0, 360.0)
+    upper_deg: float = num(180.0, -360.0, 360.0)
+    speed_dps: float = num(60.0, 0.1, 1000.0)
+    accel_dps2: float = num(100.0, 0.1, 10000.0)
+
+    def __post_init__(self) -> None:
+        if not self.lower_deg < self.upper_deg:
+            raise ValueError(f"joint {self.name}: lower_deg must be below upper_deg")
+
+
+@dataclass(frozen=True)
+class CockpitSpec:
+    size_m: Vec3 = (1.6, 1.1, 1.3)
+    back_to_flange_m: float = num(0.0, -1.0, 1.0)
+    eye_m: Vec3 = (0.85, 0.0, 0.3)
+    seat_m: Vec3 = (0.85, 0.0, -0.25)
+
+
+@dataclass(frozen=True)
+class Neutral:
+    eye_m: Vec3 = (3.0, 0.0, 2.0)
+    clearance_m: float = num(0.3, 0.0, 5.0)  # documented least clearance at neutral
+
+
+@dataclass(frozen=True)
+class Park:
+    rail_m: float = 0.0
+    joints_deg: tuple[float, float, float, float, float, float] = (0, -90, 110, 0, -20, 0)
+
+
+@dataclass(frozen=True)
+class Safety:
+    on_collision: Literal["halt", "continue"] = "halt"
+    clearance_query_m: float = num(1.0, 0.01, 10.0)
+    park_to_neutral_s: float = num(8.0, 0.5, 120.0)
+
+
+@dataclass(frozen=True)
+class PlatformSpec:
+    name: str
+    description: str = ""
+    urdf: str = "platform.urdf"
+    arm: ArmGeometry = field(default_factory=ArmGeometry)
+    rail: RailSpec = field(default_factory=RailSpec)
+    joints: tuple[JointSpec, ...] = ()
+    cockpit: CockpitSpec = field(default_factory=CockpitSpec)
+    neutral: Neutral = field(default_factory=Neutral)
+    park: Park = field(default_factory=Park)
+    safety: Safety = field(default_factory=Safety)
+
+    def __post_init__(self) -> None:
+        if len(self.joints) != 6:
+            raise ValueError(f"joints: a six-axis arm needs 6 joints, got {len(self.joints)}")
+
+    @property
+    def folder(self) -> Path:
+        return PLATFORMS_DIR / self.name
+
+
+def load_platform(name: str) -> PlatformSpec:
+    path = PLATFORMS_DIR / name / "platform.yaml"
+    if not path.exists():
+        known = ", ".join(sorted(p.parent.name for p in PLATFORMS_DIR.glob("*/platform.yaml")))
+        raise ConfigError(f"{path}: no such platform '{name}', known: {known}")
+    spec = config.load(PlatformSpec, path)
+    if spec.name != name:
+        raise ConfigError(f"{path}: name: '{spec.name}' must be the folder's name '{name}'")
+    return spec

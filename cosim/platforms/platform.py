@@ -1,0 +1,221 @@
+"""The motion platform block: MCA command → limited joint motion → felt motion, collisions.
+
+Per frame: the commanded eye pose (simulator frame) becomes a URDF pose; the closed-form IK
+finds the joints nearest the last frame's, the rail taking the MCA's rail share; an unreachable
+pose is pulled back toward neutral (bisection on the command's scale) to the nearest reachable
+one and counted as workspace saturation; the joint limiter keeps every joint inside its
+position, speed and acceleration limits; PyBullet checks the resulting pose for collisions and
+the cockpit's clearance; on a collision the platform halts (brakes to rest at its acceleration
+limits and stays) or records and continues, by config; the felt motion comes from the actual
+joints through forward kinematics.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.platforms.bullet import BulletPlatform
+from cosim.platforms.config import PlatformSpec
+from cosim.platforms.felt import FeltMotion
+from cosim.platforms.kinematics import Chain, Pose, sim_command_to_urdf, urdf_to_sim_pose
+from cosim.platforms.limiter import JointLimiter
+from cosim.signals import MotionCommand
+
+JOINT_NAMES = ("rail", "a1", "a2", "a3", "a4", "a5", "a6")
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class PlatformFrame:
+    """One frame of the platform: what the pilot feels and how safe it was."""
+
+    f_B_mps2: np.ndarray
+    omega_B_rps: np.ndarray
+    q: np.ndarray
+    collision: bool
+    clearance_m: float
+    saturated: bool
+    halted: bool
+
+
+class Platform:
+    """Block: parameters (spec), state (limiter, felt motion, halt), step(cmd)."""
+
+    def __init__(
+        self, spec: PlatformSpec, dt_s: float, gui: bool = False, on_collision: str | None = None
+    ) -> None:
+        self.spec = spec
+        self.dt_s = dt_s
+        self.chain = Chain(spec)
+        ch = self.chain
+        self.limiter = JointLimiter(ch.lower, ch.upper, ch.vmax, ch.amax, dt_s)
+        self.felt = FeltMotion(dt_s)
+        self.bullet = BulletPlatform(spec, gui=gui)
+        self.on_collision = on_collision or spec.safety.on_collision
+        self.neutral_eye = np.array(spec.neutral.eye_m, float)
+        self._neutral = list(spec.neutral.eye_m)
+        park = spec.park
+        self.q_park = np.array([park.rail_m, *np.radians(park.joints_deg)])
+        self.q_neutral = self.solve(MotionCommand(np.zeros(3), np.zeros(3), 0.0), self.q_park)
+        if self.q_neutral is None:
+            raise ValueError(f"{spec.name}: the neutral pose {spec.neutral.eye_m} is not reachable")
+        self.halted = False
+        self.saturations = 0
+        self.collisions = 0
+        self.nan_commands = 0
+        self.min_clearance = (math.inf, None, False)  # (clearance, q, colliding)
+        self.q_last_target = self.q_neutral.copy()
+
+    def close(self) -> None:
+        self.bullet.close()
+
+    # ---- kinematics of a command ------------------------------------------------------------
+    def target_pose(self, cmd: MotionCommand, scale: float = 1.0) -> tuple[Pose, float]:
+        if scale == 1.0:
+            pose = sim_command_to_urdf(self._neutral, cmd.pos_I_m, cmd.euler_rad)
+        else:
+            pose = sim_command_to_urdf(
+                self._neutral, [scale * v for v in cmd.pos_I_m], [scale * v for v in cmd.euler_rad]
+            )
+        travel = self.spec.rail.travel_m
+        rail = min(max(cmd.rail_m * scale, -travel), travel)
+        return pose, rail
+
+    def solve(
+        self, cmd: MotionCommand, q_prev: np.ndarray, scale: float = 1.0
+    ) -> np.ndarray | None:
+        pose, rail = self.target_pose(cmd, scale)
+        return self.chain.ik(pose, rail, q_prev)
+
+    def reachable(self, cmd: MotionCommand, q_prev: np.ndarray) -> tuple[np.ndarray, bool]:
+        """Joints for the command, or for the largest fraction of it that is reachable."""
+        q = self.solve(cmd, q_prev)
+        if q is not None:
+            return q, False
+        lo, hi, best = 0.0, 1.0, None
+        for _ in range(12):
+            mid = 0.5 * (lo + hi)
+            qm = self.solve(cmd, q_prev, mid)
+            if qm is None:
+                hi = mid
+            else:
+                lo, best = mid, qm
+        if best is None:
+            best = self.solve(cmd, q_prev, 0.0)
+        return (best if best is not None else q_prev.copy()), True
+
+    # ---- run ------------------------------------------------------------------------------------
+    def park_to(self, cmd0: MotionCommand) -> dict:
+        """Move from park to the first command's pose on a quintic in joint space, slow enough
+        for every limit; returns its duration, peak speed ratio and collisions on the way."""
+        q1, _ = self.reachable(cmd0, self.q_neutral)
+        q0 = self.q_park
+        d = np.abs(q1 - q0)
+        ch = self.chain
+        T = max(
+            self.spec.safety.park_to_neutral_s,
+            float(np.max(1.875 * d / ch.vmax)) * 1.05,
+            float(np.max(np.sqrt(5.7735 * d / ch.amax))) * 1.05,
+        )
+        n = max(2, int(math.ceil(T / self.dt_s)))
+        s = np.linspace(0.0, 1.0, n + 1)
+        blend = 10 * s**3 - 15 * s**4 + 6 * s**5
+        traj = q0[None, :] + blend[:, None] * (q1 - q0)[None, :]
+        v = np.diff(traj, axis=0) / self.dt_s
+        a = np.diff(v, axis=0) / self.dt_s
+        hits = 0
+        least = math.inf
+        for q in traj[:: max(1, n // 60)]:
+            self.bullet.set_joints(q)
+            c = self.bullet.contact()
+            hits += int(c.colliding)
+            least = min(least, c.clearance_m)
+        self.reset(q1)
+        return {
+            "duration_s": n * self.dt_s,
+            "peak_speed_ratio": float(np.max(np.abs(v) / ch.vmax)),
+            "peak_accel_ratio": float(np.max(np.abs(a) / ch.amax)) if len(a) else 0.0,
+            "collisions": hits,
+            "min_clearance_m": float(least),
+            "trajectory": traj,
+        }
+
+    def reset(self, q: np.ndarray) -> None:
+        self.limiter.reset(q)
+        eye = self.chain.eye(q)
+        p_sim, R_sim = urdf_to_sim_pose(self.neutral_eye, eye)
+        self.felt.reset(p_sim, R_sim)
+        self.q_last_target = q.copy()
+        self.halted = False
+
+    def step(self, cmd: MotionCommand) -> PlatformFrame:
+        lim = self.limiter
+        q_prev, v_prev = lim.q.copy(), lim.v.copy()
+        saturated = False
+        finite = (
+            np.all(np.isfinite(cmd.pos_I_m))
+            and np.all(np.isfinite(cmd.euler_rad))
+            and math.isfinite(cmd.rail_m)
+        )
+        if self.halted:
+            q = lim.brake()
+        else:
+            if finite:
+                target, saturated = self.reachable(cmd, self.q_last_target)
+                self.q_last_target = target
+            else:  # a NaN command never reaches the joints
+                self.nan_commands += 1
+                target = self.q_last_target
+            q = lim.step(target)
+        self.saturations += int(saturated)
+        self.bullet.set_joints(q)
+        contact = self.bullet.contact()
+        if contact.colliding:
+            self.collisions += 1
+            if self.on_collision == "halt" and not self.halted:
+                # the same frame: undo this frame's move and brake from where it was
+                self.halted = True
+                lim.q, lim.v = q_prev, v_prev
+                q = lim.brake()
+                self.bullet.set_joints(q)
+        if contact.clearance_m < self.min_clearance[0]:
+            self.min_clearance = (contact.clearance_m, q.copy(), contact.colliding)
+        eye = self.chain.eye(q)
+        p_sim, R_sim = urdf_to_sim_pose(self.neutral_eye, eye)
+        f, w = self.felt.step(p_sim, R_sim)
+        return PlatformFrame(
+            f, w, q.copy(), contact.colliding, contact.clearance_m, saturated, self.halted
+        )
+
+    def margins(self) -> dict[str, float]:
+        """From neutral, with the rail at 0, how far the eye can move (m) or the cockpit tilt (deg)
+        in each direction, reachable within joint limits and without collision."""
+        out = {}
+        probes = {
+            "x": (0, 1.0),
+            "y": (1, 1.0),
+            "z": (2, 1.0),
+            "roll": (3, math.radians(1)),
+            "pitch": (4, math.radians(1)),
+            "yaw": (5, math.radians(1)),
+        }
+        for name, (i, unit) in probes.items():
+            for sign, label in ((1, "+"), (-1, "-")):
+                lo, hi = 0.0, 3.0 if i < 3 else 180.0
+                for _ in range(20):
+                    mid = 0.5 * (lo + hi)
+                    v = np.zeros(6)
+                    v[i] = sign * mid * unit
+                    cmd = MotionCommand(v[:3], v[3:], 0.0)
+                    q = self.solve(cmd, self.q_neutral)
+                    ok = q is not None
+                    if ok:
+                        self.bullet.set_joints(q)
+                        ok = not self.bullet.contact().colliding
+                    lo, hi = (mid, hi) if ok else (lo, mid)
+                out[f"{label}{name}"] = round(lo, 3)
+        self.bullet.set_joints(self.q_neutral)
+        out["clearance_m"] = round(self.bullet.contact().clearance_m, 3)
+        return out

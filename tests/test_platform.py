@@ -1,0 +1,259 @@
+"""The KR 1000 titan-class arm on its rail: URDF, kinematics, limits, collisions, felt motion."""
+
+import importlib.util
+import math
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from cosim.frames import G0_MPS2
+from cosim.platforms.config import load_platform
+from cosim.platforms.kinematics import Chain
+from cosim.platforms.limiter import JointLimiter
+from cosim.platforms.platform import Platform
+from cosim.signals import MotionCommand
+from tests.conftest import ROOT
+
+DT = 1 / 120
+SPEC = load_platform("sivor")
+CHAIN = Chain(SPEC)
+
+
+@pytest.fixture(scope="module")
+def platform():
+    p = Platform(SPEC, DT, on_collision="continue")
+    yield p
+    p.close()
+
+
+def cmd(pos=(0.0, 0.0, 0.0), euler=(0.0, 0.0, 0.0), rail=0.0):
+    return MotionCommand(np.array(pos, float), np.array(euler, float), float(rail))
+
+
+def test_committed_urdf_matches_the_platform_yaml():
+    spec = importlib.util.spec_from_file_location("make_urdf", ROOT / "scripts" / "make_urdf.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    assert (SPEC.folder / SPEC.urdf).read_text() == mod.urdf(SPEC)
+
+
+def test_arm_dimensions_are_the_data_sheet():
+    a = SPEC.arm
+    assert (
+        a.a2_height_m,
+        a.a1_a2_offset_m,
+        a.a2_a3_m,
+        a.a3_offset_m,
+        a.a3_wrist_m,
+        a.wrist_flange_m,
+    ) == (
+        1.1,
+        0.6,
+        1.4,
+        0.065,
+        1.2,
+        0.372,
+    )
+    # reach: A1 axis to flange, stretched forward
+    q = np.zeros(7)
+    fl = CHAIN.frames(q)["flange"].p
+    assert math.hypot(
+        fl[0], fl[2] - SPEC.rail.height_m - a.a2_height_m + a.a3_offset_m
+    ) == pytest.approx(3.572, abs=1e-9)
+    speeds = [j.speed_dps for j in SPEC.joints]
+    assert speeds == [58.0, 50.0, 50.0, 60.0, 60.0, 84.0]
+
+
+def test_fk_of_ik_reproduces_1000_random_reachable_poses():
+    rng = np.random.default_rng(42)
+    worst = 0.0
+    for _ in range(1000):
+        q = CHAIN.lower + (CHAIN.upper - CHAIN.lower) * rng.random(7)
+        pose = CHAIN.eye(q)
+        sol = CHAIN.ik(pose, q[0], q)
+        assert sol is not None
+        back = CHAIN.eye(sol)
+        worst = max(worst, np.abs(back.p - pose.p).max(), np.abs(back.R - pose.R).max())
+        # nearest-to-previous: starting from q itself gives q back (angles mod 2π)
+        assert np.allclose((sol - q + math.pi) % (2 * math.pi) - math.pi, 0.0, atol=1e-7)
+    assert worst < 1e-9
+
+
+def test_ik_returns_up_to_eight_exact_solutions():
+    rng = np.random.default_rng(3)
+    counts = []
+    for _ in range(300):
+        q = CHAIN.lower + (CHAIN.upper - CHAIN.lower) * rng.random(7)
+        pose = CHAIN.eye(q)
+        sols = CHAIN.ik_all(pose, q[0])
+        counts.append(len(sols))
+        for s in sols:
+            e = CHAIN.eye(s)
+            assert np.abs(e.p - pose.p).max() < 1e-9 and np.abs(e.R - pose.R).max() < 1e-9
+    # 8 where the wrist can be reached facing and reaching over the base, 4 where only facing
+    assert set(counts) <= {4, 8} and 8 in counts and 4 in counts
+
+
+def test_fk_matches_pybullet_link_states(platform):
+    rng = np.random.default_rng(7)
+    for _ in range(200):
+        q = CHAIN.lower + (CHAIN.upper - CHAIN.lower) * rng.random(7)
+        platform.bullet.set_joints(q)
+        frames = CHAIN.frames(q)
+        for link, key in (("eye", "eye"), ("link5", "a5"), ("link3", "a3"), ("cockpit", "cockpit")):
+            p, R = platform.bullet.link_pose(link)
+            assert np.abs(p - frames[key].p).max() < 1e-6, link
+            assert np.abs(R - frames[key].R).max() < 1e-6, link
+
+
+def _hold(platform, c, seconds):
+    platform.reset(platform.q_neutral)
+    out = [platform.step(c) for _ in range(int(seconds / DT))]
+    return out
+
+
+@pytest.mark.parametrize("theta_deg", [-15.0, 10.0, 25.0])
+def test_tilted_cockpit_held_still_feels_g_sin_theta(platform, theta_deg):
+    th = math.radians(theta_deg)
+    out = _hold(platform, cmd(euler=(0.0, th, 0.0)), 6.0)
+    np.testing.assert_allclose(
+        out[-1].f_B_mps2, [G0_MPS2 * math.sin(th), 0.0, -G0_MPS2 * math.cos(th)], atol=1e-6
+    )
+    np.testing.assert_allclose(out[-1].omega_B_rps, 0.0, atol=1e-9)
+
+
+def test_rail_acceleration_at_neutral_is_felt_as_f_x(platform):
+    platform.reset(platform.q_neutral)
+    a = 1.0
+    felt, q = [], []
+    for k in range(1, 180):
+        x = 0.5 * a * (k * DT) ** 2
+        fr = platform.step(cmd(pos=(x, 0.0, 0.0), rail=x))
+        felt.append(fr.f_B_mps2)
+        q.append(fr.q)
+    felt, q = np.array(felt), np.array(q)
+    # after the first frames (the limiter's own jerk onset), the rail carries it exactly
+    np.testing.assert_allclose(felt[30:, 0], a, atol=1e-6)
+    np.testing.assert_allclose(felt[30:, 2], -G0_MPS2, atol=1e-6)
+    assert np.ptp(q[:, 1:], axis=0).max() < 1e-9  # the arm did not move: the rail took it
+
+
+def test_cockpit_driven_into_the_arm_is_a_collision_with_negative_clearance(platform):
+    # A5 folds the cockpit's back into the forearm (the rest of the arm at neutral)
+    q = platform.q_neutral.copy()
+    q[5] = math.radians(-112.0)
+    platform.bullet.set_joints(q)
+    c = platform.bullet.contact()
+    assert c.colliding and c.clearance_m < 0.0 and c.nearest in ("link3", "link4")
+    q[5] = math.radians(-80.0)
+    platform.bullet.set_joints(q)
+    c = platform.bullet.contact()
+    assert not c.colliding and c.clearance_m > 0.1
+
+
+def test_cockpit_driven_into_the_floor_is_a_collision(platform):
+    out = _hold(platform, cmd(pos=(0.0, 0.0, 1.4)), 6.0)  # z is down in the simulator frame
+    assert any(f.collision for f in out)
+    assert min(f.clearance_m for f in out) < 0.0
+
+
+def test_neutral_pose_is_clear_by_its_documented_margin(platform):
+    platform.bullet.set_joints(platform.q_neutral)
+    c = platform.bullet.contact()
+    assert not c.colliding and c.clearance_m >= SPEC.neutral.clearance_m
+    eye = CHAIN.eye(platform.q_neutral)
+    np.testing.assert_allclose(eye.p, SPEC.neutral.eye_m, atol=1e-12)
+    np.testing.assert_allclose(eye.R, np.eye(3), atol=1e-12)  # upright
+
+
+def test_halt_on_collision_brakes_within_limits_and_stays():
+    p = Platform(SPEC, DT, on_collision="halt")
+    try:
+        out = _hold(p, cmd(pos=(0.0, 0.0, 1.4)), 8.0)  # down into the rail bed
+        first = next(i for i, f in enumerate(out) if f.collision)
+        assert out[first].halted
+        q = np.array([f.q for f in out])
+        v = np.diff(q, axis=0) / DT
+        assert np.all(np.abs(np.diff(v, axis=0)) / DT <= CHAIN.amax * (1 + 1e-9))
+        assert np.allclose(q[-1], q[-2])  # at rest
+    finally:
+        p.close()
+
+
+def test_unreachable_pose_gives_the_nearest_feasible_one_and_counts_saturation(platform):
+    out = _hold(platform, cmd(pos=(0.0, 0.0, -5.0)), 4.0)  # 5 m up: beyond reach
+    assert all(f.saturated for f in out)
+    assert platform.saturations >= len(out)
+    eye = CHAIN.eye(out[-1].q)
+    assert eye.p[2] > SPEC.neutral.eye_m[2] + 1.0  # it went as far up as it could
+
+
+def test_park_to_neutral_is_smooth_and_within_limits(platform):
+    info = platform.park_to(cmd(euler=(0.0, math.radians(2.0), 0.0)))
+    assert info["peak_speed_ratio"] <= 1.0 and info["peak_accel_ratio"] <= 1.0
+    assert info["collisions"] == 0
+    traj = info["trajectory"]
+    np.testing.assert_allclose(traj[0], platform.q_park)
+    v = np.diff(traj, axis=0) / DT
+    assert np.abs(v[0]).max() < 1e-3 and np.abs(v[-1]).max() < 1e-3  # starts and ends at rest
+
+
+def test_nan_command_never_reaches_the_joints(platform):
+    platform.reset(platform.q_neutral)
+    platform.step(cmd(pos=(0.1, 0.0, 0.0)))
+    fr = platform.step(cmd(pos=(float("nan"), 0.0, 0.0)))
+    assert np.all(np.isfinite(fr.q)) and platform.nan_commands >= 1
+
+
+def _check_limits(qs, lower, upper, vmax, amax):
+    q = np.array(qs)
+    assert np.all(q >= lower - 1e-12) and np.all(q <= upper + 1e-12)
+    v = np.diff(q, axis=0) / DT
+    assert np.all(np.abs(v) <= vmax * (1 + 1e-9) + 1e-12)
+    a = np.diff(v, axis=0) / DT
+    assert np.all(np.abs(a) <= amax * (1 + 1e-6) + 1e-9)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.lists(
+        st.lists(st.one_of(st.floats(-10, 10), st.just(float("nan"))), min_size=7, max_size=7),
+        min_size=2,
+        max_size=60,
+    )
+)
+def test_limiter_never_exceeds_position_speed_or_acceleration(targets):
+    ch = CHAIN
+    lim = JointLimiter(ch.lower, ch.upper, ch.vmax, ch.amax, DT)
+    lim.reset((ch.lower + ch.upper) / 2)
+    qs = [lim.q.copy()]
+    for t in targets:
+        for _ in range(5):
+            qs.append(lim.step(np.array(t)).copy())
+    _check_limits(qs, ch.lower, ch.upper, ch.vmax, ch.amax)
+
+
+@settings(
+    max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(
+    st.lists(
+        st.tuples(
+            st.lists(st.floats(-3, 3), min_size=3, max_size=3),
+            st.lists(st.floats(-1.5, 1.5), min_size=3, max_size=3),
+            st.floats(-5, 5),
+        ),
+        min_size=1,
+        max_size=8,
+    )
+)
+def test_random_commands_never_drive_a_joint_past_its_limits(platform, seq):
+    platform.reset(platform.q_neutral)
+    qs = [platform.q_neutral]
+    for pos, eul, rail in seq:
+        c = cmd(pos, eul, rail)
+        for _ in range(6):
+            qs.append(platform.step(c).q)
+    _check_limits(qs, CHAIN.lower, CHAIN.upper, CHAIN.vmax, CHAIN.amax)
