@@ -41,6 +41,8 @@ def _fly(args: argparse.Namespace) -> int:
             "seed": args.seed,
             "plan": args.plan,
             "profile": args.profile if args.plan else None,
+            "mca": args.mca,
+            "platform": args.platform if args.mca else None,
         },
         "command line",
     )
@@ -66,6 +68,27 @@ def _replay(args: argparse.Namespace) -> int:
     out = replay(args.log, args.platform, args.mca, args.out)
     print(f"wrote log.csv, summary.json in {out}")
     return 0
+
+
+def _campaign(args: argparse.Namespace) -> int:
+    from cosim.jobs.campaign import run_campaign
+
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"cosim campaign: --workers must be >= 1, got {args.workers}")
+    res = run_campaign(
+        args.spec,
+        args.out,
+        workers=args.workers,
+        executor=args.executor,
+        address=args.address,
+        show_progress=not args.quiet,
+    )
+    n_fail = len(res.failed)
+    print(
+        f"{len(res.results)} runs ({res.skipped} already done, {n_fail} failed): "
+        f"report {res.out / 'report.md'}, metrics {res.out / 'metrics.csv'}"
+    )
+    return 1 if n_fail else 0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -100,6 +123,13 @@ def build_parser() -> argparse.ArgumentParser:
         default=None,
         help="seconds of flight (default: until the plan ends; 30 s without a plan)",
     )
+    f.add_argument(
+        "--mca",
+        default=None,
+        help="motion cueing preset of the platform (baseline, tuned, threshold, ...); without it "
+        "no motion is computed",
+    )
+    f.add_argument("--platform", default="sivor", help="motion platform (default sivor)")
     f.add_argument("--rate", type=float, default=120.0, help="base rate in Hz (default 120)")
     f.add_argument("--seed", type=int, default=0, help="pilot variability seed (default 0)")
     f.add_argument("--out", required=True, help="output folder")
@@ -139,6 +169,28 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--mca", default="tuned", help="MCA preset of the platform (default tuned)")
     r.add_argument("--out", required=True, help="output folder")
     r.set_defaults(func=_replay)
+
+    c = sub.add_parser(
+        "campaign",
+        help="run a campaign spec: flights x MCAs, metrics.csv, report.md, figures",
+        description="Run every (flight, MCA) of a campaign spec through the full chain and write "
+        "OUT/metrics.csv, OUT/report.md, figures, and one folder per run under OUT/runs/. "
+        "Rerunning resumes: runs already done with the same configuration are skipped.",
+    )
+    c.add_argument("spec", help="campaign YAML (e.g. scripts/campaigns/fighter-washout.yaml)")
+    c.add_argument("--out", required=True, help="output folder")
+    c.add_argument("--workers", type=int, default=None, help="parallel runs (default: the cores)")
+    c.add_argument(
+        "--executor",
+        choices=["process", "ray"],
+        default="process",
+        help="local process pool (default) or a Ray cluster",
+    )
+    c.add_argument(
+        "--address", default=None, help="Ray cluster address (default: a local instance)"
+    )
+    c.add_argument("--quiet", action="store_true", help="no progress bar")
+    c.set_defaults(func=_campaign)
     return p
 
 

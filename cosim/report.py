@@ -106,3 +106,306 @@ def plot_bode(rows: list[tuple], path: str | Path, title: str = "") -> Path:
     fig.savefig(path, dpi=100)
     plt.close(fig)
     return path
+
+
+# ---- campaign report ----------------------------------------------------------------------
+
+CHANNEL_LABELS = {
+    "otolith_x": "Otolith - Ax",
+    "otolith_y": "Otolith - Ay",
+    "otolith_z": "Otolith - Az",
+    "scc_x": "Semicircular - Ox",
+    "scc_y": "Semicircular - Oy",
+    "scc_z": "Semicircular - Oz",
+}
+
+
+def _row(cells: list[str]) -> str:
+    return "| " + " | ".join(cells) + " |"
+
+
+def _fmt3(x) -> str:
+    return "—" if x is None or (isinstance(x, float) and not np.isfinite(x)) else f"{x:.3f}"
+
+
+def figure13_table(flight: str, mcas: list[str], results: list[dict]) -> str:
+    """Seed 2's Figure 13 for one flight: RMSE and Rxy per channel, whole flight and each
+    maneuver, MCA columns side by side; RMSE below the perception threshold in bold."""
+    from cosim.metrics import CHANNELS
+
+    by = {
+        (r["mca"], m["segment"], m["channel"]): m
+        for r in results
+        if r["flight"] == flight
+        for m in r.get("metrics") or []
+    }
+    segments = []
+    for r in results:
+        if r["flight"] == flight:
+            for m in r.get("metrics") or []:
+                if m["segment"] not in segments:
+                    segments.append(m["segment"])
+    head = (
+        "| Pilot vestibular output | Metric | "
+        + " | ".join(f"{s} {m}" for s in segments for m in mcas)
+        + " |"
+    )
+    sep = "|---|---|" + "---|" * (len(segments) * len(mcas))
+    lines = [head, sep]
+    for ch, label in CHANNEL_LABELS.items():
+        unit, thr = CHANNELS[ch][2], CHANNELS[ch][3]
+        for metric in ("rmse", "rxy"):
+            cells = []
+            for s in segments:
+                for m in mcas:
+                    v = by.get((m, s, ch), {}).get(metric)
+                    txt = _fmt3(v)
+                    if metric == "rmse" and v is not None and np.isfinite(v) and v <= thr:
+                        txt = f"**{txt}**"
+                    cells.append(txt)
+            name = f"{label} [{unit}]" if metric == "rmse" else ""
+            lines.append(
+                f"| {name} | {'RMS' if metric == 'rmse' else 'Rxy'} | " + " | ".join(cells) + " |"
+            )
+    return "\n".join(lines)
+
+
+def campaign_report(spec, out: Path, results: list[dict]) -> Path:
+    from cosim.recorder import read_csv
+
+    out = Path(out)
+    flights = [f.label for f in spec.flights]
+    mcas = list(spec.mcas)
+    lines = [f"# Campaign `{spec.name}`", ""]
+    if spec.description:
+        lines += [spec.description, ""]
+    ok = [r for r in results if r.get("status") == "ok"]
+    lines += [
+        f"{len(results)} runs ({len(flights)} flights × {len(mcas)} MCAs) on platform "
+        f"`{spec.platform}`, {len(ok)} ok, {len(results) - len(ok)} failed. "
+        "Metrics follow seed 2: the error vest_ac − vest_sim is zero within the perception "
+        "threshold (0.08 m/s², 3 °/s); RMSE of "
+        "that error and zero-lag normalized cross-correlation Rxy of the vestibular outputs. "
+        "**Bold**: RMSE below the perception threshold. Numbers: `metrics.csv`.",
+        "",
+        "MCA columns: " + ", ".join(f"`{m}`" for m in mcas) + ".",
+        "",
+    ]
+    for fl in flights:
+        lines += [f"## Flight `{fl}`", "", figure13_table(fl, mcas, results), ""]
+    lines += [
+        "## Collision review",
+        "",
+        "Every run, checked in PyBullet frame by frame: the cockpit against the arm links, the "
+        "rail and the floor, and the arm against itself.",
+        "",
+    ]
+    head = ["run", "status", "collisions (events / frames)", "least clearance [m]", "nearest"]
+    head += ["workspace saturation [frames]", "MCA saturation [frames]", "snapshot"]
+    lines += [_row(head), _row(["---"] * len(head))]
+    for r in results:
+        p = r.get("platform") or {}
+        snap = Path(r.get("run", "")) / "least_clearance.png"
+        snap_link = f"[png](runs/{snap})" if (out / "runs" / snap).exists() else "—"
+        cells = [r["run"], str(r.get("status"))]
+        cells.append(f"{p.get('collisions', '—')} / {p.get('collision_frames', '—')}")
+        cells += [_fmt3(p.get("min_clearance_m")), str(p.get("min_clearance_to", "—"))]
+        cells += [
+            str(p.get("workspace_saturation_frames", "—")),
+            str(p.get("mca_saturation_frames", "—")),
+        ]
+        lines.append(_row(cells + [snap_link]))
+    lines.append("")
+    failed = [r for r in results if r.get("status") != "ok"]
+    if failed:
+        lines += ["## Failed runs", ""]
+        for r in failed:
+            lines.append(f"- `{r['run']}`: {r.get('error')}")
+        lines.append("")
+    if spec.onsets:
+        lines += [
+            "## Perception onsets per degree of freedom (seed 1)",
+            "",
+            "Aircraft onsets: |Ω| of the Young/Meiry model rising through the physical "
+            "threshold on the aircraft's cues; matched: the simulator's felt motion reaches it "
+            "with the same sign within 2 s; delay = simulator − aircraft.",
+            "",
+            _row(["run", "degree of freedom", "aircraft onsets", "matched", "missed"])[:-2]
+            + " | median delay [ms] | max delay [ms] |",
+            _row(["---"] * 7),
+        ]
+        for r in results:
+            for dof, o in (r.get("onsets") or {}).items():
+                med = "—" if o["delay_ms_median"] is None else f"{o['delay_ms_median']:.0f}"
+                mx = "—" if o["delay_ms_max"] is None else f"{o['delay_ms_max']:.0f}"
+                cells = [r["run"], dof, str(o["aircraft_onsets"]), str(o["matched"])]
+                lines.append(_row(cells + [str(o["missed"]), med, mx]))
+        lines.append("")
+    # spectral check and figures need the logs
+    logs = {}
+    for r in results:
+        p = out / "runs" / r["run"] / "log.csv"
+        if r.get("status") == "ok" and p.exists():
+            logs[r["run"]] = p
+    lines += [
+        "## Spectral check (seed 2, section 2.2)",
+        "",
+        "Share of each MCA input's power (mean removed) above 6 Hz, the arm's suggested resonance:",
+        "",
+        "| flight | ac_fx | ac_fy | ac_fz | ac_p | ac_q | ac_r |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    from cosim.metrics import high_frequency_share
+
+    flight_logs = {}
+    for fl in flights:
+        run = next((r["run"] for r in results if r["flight"] == fl and r["run"] in logs), None)
+        if run is None:
+            continue
+        c = read_csv(logs[run])
+        flight_logs[fl] = c
+        dt = float(np.median(np.diff(c["t"])))
+        shares = [
+            high_frequency_share(c[k], dt, 6.0)
+            for k in ("ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r")
+        ]
+        lines.append(f"| {fl} | " + " | ".join(f"{100 * s:.3f} %" for s in shares) + " |")
+    lines.append("")
+    if spec.figures:
+        figs = _campaign_figures(spec, out, results, logs, flight_logs)
+        lines += ["## Figures", ""] + [f"- [{title}]({name})" for title, name in figs] + [""]
+    path = out / "report.md"
+    from cosim.recorder import write_atomic
+
+    write_atomic(path, "\n".join(lines) + "\n")
+    return path
+
+
+def _shade_segments(ax, t, seg):
+    seen: dict[str, str] = {}
+    for name, a, b in segment_runs(np.asarray(seg)):
+        if name != "level":
+            ax.axvspan(t[a], t[b - 1], color=colour_of(name, seen), alpha=0.12, lw=0)
+
+
+def _campaign_figures(spec, out: Path, results, logs, flight_logs) -> list[tuple[str, str]]:
+    import shutil
+
+    from cosim.jobs.bode import bode
+    from cosim.metrics import CHANNELS, masked_error
+    from cosim.recorder import read_csv
+
+    figs = []
+    for fl, c in flight_logs.items():
+        t = c["t"]
+        run = next(r["run"] for r in results if r["flight"] == fl and r["run"] in logs)
+        src = out / "runs" / run / "flight_path.png"
+        if src.exists():
+            shutil.copyfile(src, out / f"flight_path_{fl}.png")
+            figs.append((f"Flight path, {fl} (Fig. 3)", f"flight_path_{fl}.png"))
+        # perceived motion (Figs 7, 8)
+        fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
+        for k, (ch, (ac, _sim, unit, _thr, scale)) in enumerate(CHANNELS.items()):
+            ax = axes[k % 3, k // 3]
+            _shade_segments(ax, t, c["segment"])
+            ax.plot(t, c[ac] * scale, lw=0.8, color="k")
+            ax.set_ylabel(f"{CHANNEL_LABELS[ch]} [{unit}]", fontsize=8)
+            ax.grid(alpha=0.3)
+        axes[-1, 0].set_xlabel("t [s]")
+        axes[-1, 1].set_xlabel("t [s]")
+        fig.suptitle(f"Perceived motion in the aircraft, {fl} (vestibular model, Figs 7/8)")
+        fig.tight_layout()
+        name = f"perceived_{fl}.png"
+        fig.savefig(out / name, dpi=90)
+        plt.close(fig)
+        figs.append((f"Perceived motion, {fl}", name))
+        # perception error per MCA (Figs 10, 11)
+        fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
+        for m_i, mca in enumerate(spec.mcas):
+            rname = f"{fl}__{mca}"
+            if rname not in logs:
+                continue
+            cm = read_csv(logs[rname])
+            for k, (ch, (ac, sim, unit, thr, scale)) in enumerate(CHANNELS.items()):
+                ax = axes[k % 3, k // 3]
+                if m_i == 0:
+                    _shade_segments(ax, cm["t"], cm["segment"])
+                e = masked_error(cm[ac] * scale, cm[sim] * scale, thr)
+                ax.plot(cm["t"], e, lw=0.7, label=mca, color=f"C{m_i}")
+                ax.set_ylabel(f"{CHANNEL_LABELS[ch]} [{unit}]", fontsize=8)
+                ax.grid(alpha=0.3)
+        axes[0, 0].legend(fontsize=8)
+        fig.suptitle(f"Perception error (masked by the thresholds), {fl} (Figs 10/11)")
+        fig.tight_layout()
+        name = f"error_{fl}.png"
+        fig.savefig(out / name, dpi=90)
+        plt.close(fig)
+        figs.append((f"Perception error, {fl}", name))
+        # spectrograms of the MCA inputs (Figs 4, 5)
+        from scipy import signal as sps
+
+        dt = float(np.median(np.diff(t)))
+        fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
+        for k, key in enumerate(("ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r")):
+            ax = axes[k % 3, k // 3]
+            f, tt, S = sps.spectrogram(
+                c[key] - np.mean(c[key]), fs=1 / dt, nperseg=512, noverlap=384
+            )
+            ax.pcolormesh(tt + t[0], f, 10 * np.log10(S + 1e-12), shading="auto", cmap="jet")
+            ax.set_ylim(0, 15)
+            ax.axhline(6.0, color="w", ls="--", lw=0.8)
+            for name_, a, _b in segment_runs(np.asarray(c["segment"])):
+                if name_ != "level":
+                    ax.axvline(t[a], color="w", ls=":", lw=0.8)
+            ax.set_ylabel(f"{key} f [Hz]", fontsize=8)
+        fig.suptitle(f"Spectrograms of the MCA inputs, {fl} (dB; dashed: 6 Hz; Figs 4/5)")
+        fig.tight_layout()
+        name = f"spectrogram_{fl}.png"
+        fig.savefig(out / name, dpi=90)
+        plt.close(fig)
+        figs.append((f"Spectrograms, {fl}", name))
+    bode(spec.platform, list(spec.mcas), out / "bode")
+    figs.append(("Bode plots of the MCA channels (Fig. 9)", "bode/bode.png"))
+    # workspace use per run: each joint and the rail against its limits
+    from cosim.platforms.config import load_platform
+    from cosim.platforms.kinematics import Chain
+
+    ch = Chain(load_platform(spec.platform))
+    names = [
+        "q_rail_m_joint",
+        "q_a1_rad",
+        "q_a2_rad",
+        "q_a3_rad",
+        "q_a4_rad",
+        "q_a5_rad",
+        "q_a6_rad",
+    ]
+    labels = ["rail [m]", "A1 [deg]", "A2 [deg]", "A3 [deg]", "A4 [deg]", "A5 [deg]", "A6 [deg]"]
+    for r in results:
+        if r["run"] not in logs:
+            continue
+        c = read_csv(logs[r["run"]])
+        fig, axes = plt.subplots(7, 1, figsize=(11, 11), sharex=True)
+        for i, (n, lab) in enumerate(zip(names, labels)):
+            k = 1.0 if i == 0 else 180 / np.pi
+            ax = axes[i]
+            ax.plot(c["t"], c[n] * k, lw=0.8)
+            ax.axhline(ch.lower[i] * k, color="r", lw=0.8)
+            ax.axhline(ch.upper[i] * k, color="r", lw=0.8)
+            ax.set_ylabel(lab, fontsize=8)
+            ax.grid(alpha=0.3)
+            if i in (4, 6):  # ±350°: show the used band, not the huge range
+                lo, hi = np.min(c[n] * k), np.max(c[n] * k)
+                ax.set_ylim(min(lo, -30) - 10, max(hi, 30) + 10)
+        col = np.flatnonzero(c["collision"] > 0)
+        for a in axes:
+            if len(col):
+                a.plot(c["t"][col], np.full(len(col), a.get_ylim()[0]), "|", color="r", ms=6)
+        axes[-1].set_xlabel("t [s]")
+        fig.suptitle(f"Workspace use, {r['run']} (red: limits; ticks: collision frames)")
+        fig.tight_layout()
+        name = f"workspace_{r['run']}.png"
+        fig.savefig(out / name, dpi=80)
+        plt.close(fig)
+        figs.append((f"Workspace use, {r['run']}", name))
+    return figs

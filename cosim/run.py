@@ -1,8 +1,11 @@
 """One run: assemble a chain of blocks from a spec and step it on the scheduler.
 
 Per tick, in order: pilot (reads the previous tick's aircraft state: the one feedback loop is
-broken by that one-tick delay) → aircraft → pilot station → recorder. Later stages (MCA, delay
-line, platform) slot in after the pilot station.
+broken by that one-tick delay) → aircraft → pilot station → MCA → delay line → platform →
+recorder. Without an MCA the chain stops at the pilot station. Before the first tick the MCA is
+put in steady state for the trimmed aircraft and the platform moves from park to the pose that
+matches it, so the flight starts without a transient. After the last tick the vestibular model
+runs over the recorded ac_* and sim_* signals (the vest_* columns).
 """
 
 from __future__ import annotations
@@ -12,6 +15,7 @@ import platform as _platform
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Literal
 
 import jsbsim
 import numpy as np
@@ -26,7 +30,7 @@ from cosim.pilots.plan import ScriptedPilot, check_for_aircraft, load_plan
 from cosim.pilots.stats import segment_stats
 from cosim.recorder import Recorder, write_atomic
 from cosim.scheduler import Clock, FastClock, FrameStats, Scheduler, Task
-from cosim.signals import AircraftState, Controls, Cue
+from cosim.signals import AircraftState, Controls, Cue, MotionCommand
 
 EARTH_RADIUS_M = 6378137.0
 
@@ -43,8 +47,16 @@ class RunSpec:
     seed: int = num(0, 0, 2**31 - 1)
     plan: str | None = None
     profile: str | None = None
+    mca: str | None = None  # a preset of the platform (platforms/<platform>/<mca>.yaml)
+    platform: str | None = None
+    on_collision: Literal["halt", "continue"] | None = None  # None: the platform's own setting
+    motion_delay_frames: int = num(0, 0, 1000)  # frames between the MCA and the platform
 
     def __post_init__(self) -> None:
+        if (self.mca is None) != (self.platform is None):
+            raise ValueError(
+                "mca, platform: a run with motion cueing needs both an MCA and a platform"
+            )
         if self.plan is None and self.duration_s is None:
             raise ValueError("duration_s: a flight without a plan needs a duration")
         if self.plan is not None and self.profile is None:
@@ -65,23 +77,42 @@ class Frame:
     cue: Cue | None = None
     north_m: float = 0.0
     east_m: float = 0.0
+    cmd: MotionCommand | None = None
+    plat: object | None = None  # PlatformFrame
 
 
-def log_columns() -> list[tuple[str, object]]:
-    """The log.csv columns that exist so far (DESIGN.md order), with their getters."""
+def _item(path: str, i: int):
+    """A getter for element i of a frame's vector attribute, e.g. _item("plat.q", 0)."""
+    first, attr = path.split(".")
 
-    def vec(attr: str, i: int):
-        return lambda f: getattr(f.cue, attr)[i]
+    def get(f):
+        return getattr(getattr(f, first), attr)[i]
 
+    return get
+
+
+def log_columns(motion: bool = False) -> list[tuple[str, object]]:
+    """The log.csv columns recorded each frame, with their getters (vest_* come after the run)."""
     cols: list[tuple[str, object]] = [("t", lambda f: f.t_s), ("segment", lambda f: f.segment)]
-    cols += [(f"ac_f{a}", vec("f_P_B_mps2", i)) for i, a in enumerate("xyz")]
-    cols += [(f"ac_{a}", vec("omega_B_rps", i)) for i, a in enumerate("pqr")]
+    cols += [(f"ac_f{a}", _item("cue.f_P_B_mps2", i)) for i, a in enumerate("xyz")]
+    cols += [(f"ac_{a}", _item("cue.omega_B_rps", i)) for i, a in enumerate("pqr")]
+    if motion:
+        cols += [(f"sim_f{a}", _item("plat.f_B_mps2", i)) for i, a in enumerate("xyz")]
+        cols += [(f"sim_{a}", _item("plat.omega_B_rps", i)) for i, a in enumerate("pqr")]
     cols += [
         ("alt_m", lambda f: f.state.alt_m),
         ("heading_deg", lambda f: f.state.heading_deg),
         ("pitch_deg", lambda f: float(np.degrees(f.state.pitch_rad))),
         ("roll_deg", lambda f: float(np.degrees(f.state.roll_rad))),
         ("nz_g", lambda f: f.state.nz_g),
+    ]
+    if motion:
+        cols += [
+            ("rail_m", _item("plat.q", 0)),
+            ("collision", lambda f: int(f.plat.collision)),
+            ("clearance_m", lambda f: f.plat.clearance_m),
+        ]
+    cols += [
         ("vt_mps", lambda f: f.state.vt_mps),
         ("alpha_deg", lambda f: float(np.degrees(f.state.alpha_rad))),
         ("north_m", lambda f: f.north_m),
@@ -91,7 +122,23 @@ def log_columns() -> list[tuple[str, object]]:
         ("ctl_rudder", lambda f: f.controls.rudder),
         ("ctl_throttle", lambda f: f.controls.throttle),
     ]
+    if motion:
+        cols += [(f"cmd_{a}_m", _item("cmd.pos_I_m", i)) for i, a in enumerate("xyz")]
+        cols += [
+            (f"cmd_{a}_rad", _item("cmd.euler_rad", i))
+            for i, a in enumerate(("roll", "pitch", "yaw"))
+        ]
+        cols += [
+            ("cmd_rail_m", lambda f: f.cmd.rail_m),
+            ("saturated", lambda f: int(f.plat.saturated)),
+            ("halted", lambda f: int(f.plat.halted)),
+        ]
+        cols += [(f"q_{n}", _item("plat.q", i)) for i, n in enumerate(JOINT_COLUMNS)]
     return cols
+
+
+JOINT_COLUMNS = ("rail_m_joint", "a1_rad", "a2_rad", "a3_rad", "a4_rad", "a5_rad", "a6_rad")
+VEST_COLUMNS = [f"vest_{s}_{a}" for s in ("ac", "sim") for a in ("fx", "fy", "fz", "p", "q", "r")]
 
 
 @dataclass
@@ -104,6 +151,7 @@ class RunResult:
     duration_s: float
     plan_completed: bool = False
     error: str | None = None
+    platform: dict | None = None  # safety summary of the platform, when there is one
 
 
 class Run:
@@ -134,15 +182,36 @@ class Run:
         self.frame = Frame(state=self.aircraft.state, cue=cue_at_eye(self.aircraft.state))
         self.frame.controls = self.aircraft.trim_controls
         self._lat0, self._lon0 = self.aircraft.state.lat_deg, self.aircraft.state.lon_deg
-        self.recorder = Recorder(log_columns())
-        self.scheduler = Scheduler(
-            [
-                Task("pilot", spec.pilot_hz, self._step_pilot),
-                Task("aircraft", spec.base_hz, self._step_aircraft),
-                Task("recorder", spec.record_hz, self._record),
-            ],
-            base_hz=spec.base_hz,
-        )
+        self.mca = self.platform = self.mca_params = None
+        self.park_info: dict | None = None
+        tasks = [
+            Task("pilot", spec.pilot_hz, self._step_pilot),
+            Task("aircraft", spec.base_hz, self._step_aircraft),
+        ]
+        if spec.mca is not None:
+            self._build_motion()
+            tasks.append(Task("motion", spec.base_hz, self._step_motion))
+        tasks.append(Task("recorder", spec.record_hz, self._record))
+        self.recorder = Recorder(log_columns(motion=self.mca is not None))
+        self.scheduler = Scheduler(tasks, base_hz=spec.base_hz)
+
+    def _build_motion(self) -> None:
+        from cosim.cueing import build_mca, load_preset
+        from cosim.delay import DelayLine
+        from cosim.platforms.config import load_platform
+        from cosim.platforms.platform import Platform
+
+        spec = self.spec
+        dt = 1.0 / spec.base_hz
+        self.platform_spec = load_platform(spec.platform)
+        self.mca_params = load_preset(spec.platform, spec.mca)
+        self.mca = build_mca(self.mca_params, dt)
+        self.platform = Platform(self.platform_spec, dt, on_collision=spec.on_collision)
+        self.delay = DelayLine(spec.motion_delay_frames)
+        cmd0 = self.mca.reset(self.frame.cue)
+        self.delay.reset(cmd0)
+        self.park_info = self.platform.park_to(cmd0)
+        self.frame.cmd = cmd0
 
     def _step_pilot(self, k: int) -> None:
         self.frame.controls = self.pilot.step(self.frame.state)
@@ -156,14 +225,38 @@ class Run:
         f.north_m = np.radians(s.lat_deg - self._lat0) * EARTH_RADIUS_M
         f.east_m = np.radians(s.lon_deg - self._lon0) * EARTH_RADIUS_M * np.cos(lat0)
 
+    def _step_motion(self, k: int) -> None:
+        f = self.frame
+        f.cmd = self.mca.step(f.cue)
+        f.plat = self.platform.step(self.delay.step(f.cmd))
+
     def _record(self, k: int) -> None:
         self.recorder.record(self.frame)
 
-    def execute(self, clock: Clock | None = None) -> RunResult:
+    def execute(self, clock: Clock | None = None, progress=None) -> RunResult:
+        """Step to the end of the plan (or the duration). An exception inside a block ends the
+        run: the frames recorded so far are kept and the error is in the result."""
         duration = self.spec.duration_s or MAX_PLAN_DURATION_S
         n = int(round(duration * self.spec.base_hz))
-        stats = self.scheduler.run(n, clock or FastClock(), stop=lambda: self.pilot.done)
-        return RunResult(
+        error = None
+        stats = FrameStats(1.0 / self.spec.base_hz)
+        chunk = int(10 * self.spec.base_hz)  # report progress every 10 s of flight
+        try:
+            done = 0
+            while done < n:
+                part = self.scheduler.run(
+                    min(chunk, n - done), clock or FastClock(), stop=lambda: self.pilot.done
+                )
+                stats.compute_s += part.compute_s
+                stats.lateness_s += part.lateness_s
+                done += part.frames
+                if progress is not None:
+                    progress(self.scheduler.time_s())
+                if self.pilot.done or part.frames < min(chunk, n - done + part.frames):
+                    break
+        except Exception as e:  # noqa: BLE001 - any block failure ends this run, not the campaign
+            error = f"{type(e).__name__}: {e}"
+        result = RunResult(
             spec=self.spec,
             aircraft=self.ac_cfg,
             recorder=self.recorder,
@@ -171,7 +264,35 @@ class Run:
             frames=self.scheduler.tick,
             duration_s=self.scheduler.time_s(),
             plan_completed=self.plan is not None and self.pilot.done,
+            error=error,
         )
+        if self.platform is not None:
+            result.platform = self._platform_summary()
+            self.platform_done()
+        return result
+
+    def _platform_summary(self) -> dict:
+        p = self.platform
+        least, q_least, colliding, nearest = p.min_clearance
+        info = dict(self.park_info or {})
+        info.pop("trajectory", None)
+        return {
+            "collisions": p.collision_events,
+            "collision_frames": p.collisions,
+            "min_clearance_m": None if q_least is None else float(least),
+            "min_clearance_q": None if q_least is None else [float(v) for v in q_least],
+            "min_clearance_colliding": bool(colliding),
+            "min_clearance_to": nearest,
+            "workspace_saturation_frames": p.saturations,
+            "mca_saturation_frames": int(getattr(self.mca, "saturated", 0)),
+            "nan_commands": p.nan_commands,
+            "halted": p.halted,
+            "on_collision": p.on_collision,
+            "park_to_neutral": info,
+        }
+
+    def platform_done(self) -> None:
+        """Snapshot data is taken; the PyBullet client can go (unless a snapshot is wanted)."""
 
 
 def versions() -> dict[str, str]:
@@ -196,18 +317,24 @@ def summary(result: RunResult) -> dict:
         "jsbsim_model": result.aircraft.model,
         "flight": {"plan": spec.plan or "hands-off", "profile": spec.profile},
         "plan_completed": result.plan_completed,
-        "mca": None,
-        "platform": None,
+        "mca": spec.mca,
+        "platform": spec.platform,
         "seed": spec.seed,
         "duration_s": result.duration_s,
         "frames": result.frames,
         "recorded_rows": len(result.recorder.rows),
-        "collisions": None,
-        "min_clearance_m": None,
-        "workspace_saturation": None,
+        "collisions": None if result.platform is None else result.platform["collisions"],
+        "min_clearance_m": None if result.platform is None else result.platform["min_clearance_m"],
+        "workspace_saturation": None
+        if result.platform is None
+        else {
+            "platform_frames": result.platform["workspace_saturation_frames"],
+            "mca_frames": result.platform["mca_saturation_frames"],
+        },
+        "platform_detail": result.platform,
         "error": result.error,
         "versions": versions(),
-        "config_hash": config.config_hash(spec, result.aircraft),
+        "config_hash": run_hash(spec),
         "spec": config.to_plain(spec),
         "maneuvers": segment_stats(result.recorder.columns()) if result.recorder.rows else [],
         "realtime": result.stats.summary(),
@@ -219,13 +346,71 @@ def _title(result: RunResult) -> str:
     return f"{result.aircraft.name}: {spec.plan} plan, {spec.profile}, seed {spec.seed}"
 
 
-def write_outputs(result: RunResult, out_dir: str | Path) -> Path:
+def run_hash(spec: RunSpec) -> str:
+    """Hash of everything that decides a run's result: the spec and every file it reads."""
+    from cosim.pilots.plan import PLANS_DIR
+
+    parts: list = [config.to_plain(spec), config.to_plain(load_config(spec.aircraft))]
+    if spec.plan is not None:
+        path = (
+            Path(spec.plan)
+            if spec.plan.endswith((".yaml", ".yml"))
+            else PLANS_DIR / f"{spec.plan}.yaml"
+        )
+        parts.append(path.read_text() if path.exists() else spec.plan)
+    if spec.platform is not None:
+        from cosim.cueing import preset_path
+        from cosim.platforms.config import load_platform
+
+        pspec = load_platform(spec.platform)
+        parts += [config.to_plain(pspec), preset_path(spec.platform, spec.mca).read_text()]
+    parts.append(cosim.__version__)
+    return config.config_hash(*parts)
+
+
+def log_text(result: RunResult) -> str:
+    """log.csv: the recorded columns plus vest_*, in DESIGN.md's order."""
+    from cosim.perception import vestibular_columns
+
+    cols = result.recorder.columns()
+    if "sim_fx" in cols and len(cols["t"]) > 1:
+        cols.update(vestibular_columns(cols, 1.0 / result.spec.record_hz))
+    first = [n for n in DESIGN_ORDER if n in cols]
+    names = first + [n for n in cols if n not in first]
+    rec = Recorder([(n, None) for n in names])
+    rec.rows = list(zip(*(cols[n].tolist() for n in names))) if len(cols["t"]) else []
+    return rec.to_csv_text()
+
+
+DESIGN_ORDER = (
+    ["t", "segment", "ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r"]
+    + ["sim_fx", "sim_fy", "sim_fz", "sim_p", "sim_q", "sim_r"]
+    + VEST_COLUMNS
+    + [
+        "alt_m",
+        "heading_deg",
+        "pitch_deg",
+        "roll_deg",
+        "nz_g",
+        "rail_m",
+        "collision",
+        "clearance_m",
+    ]
+)
+
+
+def write_outputs(result: RunResult, out_dir: str | Path, run: Run | None = None) -> Path:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    result.recorder.write_csv(out / "log.csv")
-    if result.spec.plan is not None:
+    write_atomic(out / "log.csv", log_text(result))
+    if result.spec.plan is not None and result.recorder.rows:
         from cosim.report import plot_flight_path
 
         plot_flight_path(result.recorder, out / "flight_path.png", title=_title(result))
+    if run is not None and run.platform is not None:
+        least, q, colliding, _ = run.platform.min_clearance
+        if q is not None:
+            run.platform.bullet.snapshot(q, out / "least_clearance.png", colliding)
+        run.platform.close()
     write_atomic(out / "summary.json", json.dumps(summary(result), indent=2) + "\n")
     return out

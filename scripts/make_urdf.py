@@ -132,7 +132,7 @@ def urdf(spec: PlatformSpec) -> str:
         )
     )
     L2 = a.a2_a3_m
-    out.append(_link("link2", _box((L2 + 0.3, 0.42, 0.42), (L2 / 2, 0, 0)), 300.0))
+    out.append(_link("link2", _box((L2 + 0.2, 0.36, 0.36), (L2 / 2, 0, 0)), 300.0))
     lo, hi, v = lim("a3")
     out.append(_joint("a3", "revolute", "link2", "link3", (L2, 0, 0), (0, 1, 0), lo, hi, v))
     out.append(_link("link3", _box((0.75, 0.5, 0.5), (0.1, 0, -a.a3_offset_m / 2)), 200.0))
@@ -142,7 +142,7 @@ def urdf(spec: PlatformSpec) -> str:
     )
     L4 = a.a3_wrist_m - A4_X
     out.append(
-        _link("link4", _cyl(0.2, L4 - 0.25, ((L4 - 0.25) / 2, 0, 0), (0, math.pi / 2, 0)), 100.0)
+        _link("link4", _cyl(0.16, L4 - 0.25, ((L4 - 0.25) / 2, 0, 0), (0, math.pi / 2, 0)), 100.0)
     )
     lo, hi, v = lim("a5")
     out.append(_joint("a5", "revolute", "link4", "link5", (L4, 0, 0), (0, 1, 0), lo, hi, v))

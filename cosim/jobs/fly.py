@@ -8,6 +8,7 @@ from cosim.run import Run, RunSpec, write_outputs
 
 
 def fly(spec: RunSpec, out_dir: str | Path) -> Path:
-    """Fly `spec` as fast as possible and write log.csv and summary.json into `out_dir`."""
-    result = Run(spec).execute()
-    return write_outputs(result, out_dir)
+    """Fly `spec` as fast as possible and write log.csv, summary.json and figures to `out_dir`."""
+    run = Run(spec)
+    result = run.execute()
+    return write_outputs(result, out_dir, run)

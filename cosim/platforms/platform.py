@@ -63,9 +63,11 @@ class Platform:
             raise ValueError(f"{spec.name}: the neutral pose {spec.neutral.eye_m} is not reachable")
         self.halted = False
         self.saturations = 0
-        self.collisions = 0
+        self.collisions = 0  # frames in collision
+        self.collision_events = 0  # collisions that began (rising edges)
+        self._was_colliding = False
         self.nan_commands = 0
-        self.min_clearance = (math.inf, None, False)  # (clearance, q, colliding)
+        self.min_clearance = (math.inf, None, False, "")  # (clearance, q, colliding, nearest)
         self.q_last_target = self.q_neutral.copy()
 
     def close(self) -> None:
@@ -172,6 +174,9 @@ class Platform:
         self.saturations += int(saturated)
         self.bullet.set_joints(q)
         contact = self.bullet.contact()
+        if contact.colliding and not self._was_colliding:
+            self.collision_events += 1
+        self._was_colliding = contact.colliding
         if contact.colliding:
             self.collisions += 1
             if self.on_collision == "halt" and not self.halted:
@@ -181,7 +186,7 @@ class Platform:
                 q = lim.brake()
                 self.bullet.set_joints(q)
         if contact.clearance_m < self.min_clearance[0]:
-            self.min_clearance = (contact.clearance_m, q.copy(), contact.colliding)
+            self.min_clearance = (contact.clearance_m, q.copy(), contact.colliding, contact.nearest)
         eye = self.chain.eye(q)
         p_sim, R_sim = urdf_to_sim_pose(self.neutral_eye, eye)
         f, w = self.felt.step(p_sim, R_sim)

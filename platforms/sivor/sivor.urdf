@@ -38,8 +38,8 @@
   </joint>
   <link name="link2">
     <inertial><mass value="300"/><origin xyz="0 0 0"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
-    <visual><origin xyz="0.7 0 0" rpy="0 0 0"/><geometry><box size="1.7 0.42 0.42"/></geometry><material name="c0.6_0.6_0.6_1"><color rgba="0.6 0.6 0.6 1"/></material></visual>
-    <collision><origin xyz="0.7 0 0" rpy="0 0 0"/><geometry><box size="1.7 0.42 0.42"/></geometry></collision>
+    <visual><origin xyz="0.7 0 0" rpy="0 0 0"/><geometry><box size="1.6 0.36 0.36"/></geometry><material name="c0.6_0.6_0.6_1"><color rgba="0.6 0.6 0.6 1"/></material></visual>
+    <collision><origin xyz="0.7 0 0" rpy="0 0 0"/><geometry><box size="1.6 0.36 0.36"/></geometry></collision>
   </link>
   <joint name="a3" type="revolute">
     <parent link="link2"/><child link="link3"/>
@@ -60,8 +60,8 @@
   </joint>
   <link name="link4">
     <inertial><mass value="100"/><origin xyz="0 0 0"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
-    <visual><origin xyz="0.225 0 0" rpy="0 1.5708 0"/><geometry><cylinder radius="0.2" length="0.45"/></geometry><material name="c1.0_0.45_0.0_1"><color rgba="1.0 0.45 0.0 1"/></material></visual>
-    <collision><origin xyz="0.225 0 0" rpy="0 1.5708 0"/><geometry><cylinder radius="0.2" length="0.45"/></geometry></collision>
+    <visual><origin xyz="0.225 0 0" rpy="0 1.5708 0"/><geometry><cylinder radius="0.16" length="0.45"/></geometry><material name="c1.0_0.45_0.0_1"><color rgba="1.0 0.45 0.0 1"/></material></visual>
+    <collision><origin xyz="0.225 0 0" rpy="0 1.5708 0"/><geometry><cylinder radius="0.16" length="0.45"/></geometry></collision>
   </link>
   <joint name="a5" type="revolute">
     <parent link="link4"/><child link="link5"/>

@@ -1,0 +1,29 @@
+"""Delay lines: a value comes out exactly n frames after it went in (n ≥ 0), a block."""
+
+from __future__ import annotations
+
+from collections import deque
+from typing import Generic, TypeVar
+
+T = TypeVar("T")
+
+
+class DelayLine(Generic[T]):
+    """Fixed delay of `frames` frames; before it fills it repeats the first value it was given."""
+
+    def __init__(self, frames: int) -> None:
+        if frames < 0:
+            raise ValueError(f"a delay line needs frames >= 0, got {frames}")
+        self.frames = frames
+        self.buf: deque[T] = deque()
+
+    def reset(self, value: T) -> None:
+        self.buf = deque([value] * self.frames)
+
+    def step(self, value: T) -> T:
+        if self.frames == 0:
+            return value
+        if not self.buf:
+            self.reset(value)
+        self.buf.append(value)
+        return self.buf.popleft()

@@ -1,0 +1,368 @@
+"""`cosim campaign`: flights × MCAs through the full chain, metrics, report, figures.
+
+A spec (YAML, `CampaignSpec`) lists flights (aircraft, plan, profile, seed) and MCAs of one
+platform. Each (flight, MCA) is one run of the full chain, in its own folder
+`OUT/runs/<flight>__<mca>/` with log.csv, summary.json, figures and a `result.json` that records
+the run's config hash, status, error and metrics. Runs go to a process pool (`--workers N`) or a
+Ray cluster (`--executor ray`); a run that fails is recorded with its error and the others go on;
+rerunning the same spec skips every run whose result.json holds an ok result for the same hash.
+Results are assembled in spec order, so metrics.csv is byte-identical whatever the executor and
+the number of workers.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import shutil
+import time
+import traceback
+from collections.abc import Callable
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal
+
+from cosim import config
+from cosim.config import ConfigError, num
+from cosim.recorder import write_atomic
+
+METRICS_COLUMNS = ["flight", "mca", "segment", "channel", "unit", "rmse", "rxy"]
+
+
+@dataclass(frozen=True)
+class FlightSpec:
+    aircraft: str
+    plan: str
+    profile: str
+    seed: int = num(0, 0, 2**31 - 1)
+    name: str | None = None  # default: <aircraft>-<plan>-<profile>[-s<seed>]
+
+    @property
+    def label(self) -> str:
+        if self.name:
+            return self.name
+        base = f"{self.aircraft}-{self.plan}-{self.profile}"
+        return base if self.seed == 0 else f"{base}-s{self.seed}"
+
+
+@dataclass(frozen=True)
+class CampaignSpec:
+    name: str
+    description: str = ""
+    flights: tuple[FlightSpec, ...] = ()
+    mcas: tuple[str, ...] = ()
+    platform: str = "sivor"
+    base_hz: float = num(120.0, 10.0, 2000.0)
+    on_collision: Literal["halt", "continue"] | None = "continue"
+    duration_s: float | None = num(None, 0.0, 36000.0, open_lo=True)  # cap, for short versions
+    figures: bool = True
+    onsets: bool = False  # seed-1 perception onset delays per degree of freedom in the report
+
+    def __post_init__(self) -> None:
+        if not self.flights:
+            raise ValueError("flights: a campaign needs at least one flight")
+        if not self.mcas:
+            raise ValueError("mcas: a campaign needs at least one MCA")
+        labels = [f.label for f in self.flights]
+        if len(set(labels)) != len(labels):
+            raise ValueError(f"flights: two flights share a name ({labels}); give them `name`s")
+        for lab in labels + list(self.mcas):
+            if not lab or any(c in lab for c in "/\\") or lab.startswith(".") or ".." in lab:
+                raise ValueError(
+                    f"flights/mcas: '{lab}' cannot be used as a folder name inside the output"
+                )
+
+
+def load_spec(path: str | Path) -> CampaignSpec:
+    path = Path(path)
+    spec = config.load(CampaignSpec, path)
+    # validate every name now, so a typo fails before hours of flying
+    from cosim.aircraft import load_config
+    from cosim.cueing import load_preset
+    from cosim.pilots.plan import check_for_aircraft, load_plan
+
+    for i, f in enumerate(spec.flights):
+        try:
+            ac = load_config(f.aircraft)
+            plan, src = load_plan(f.plan)
+            check_for_aircraft(plan, src, ac, f"aircraft/{ac.name}.yaml")
+            if f.profile not in plan.profiles:
+                raise ConfigError(
+                    f"no profile '{f.profile}' in {src}, known: {', '.join(plan.profiles)}"
+                )
+        except ConfigError as e:
+            raise ConfigError(f"{path}: flights[{i}]: {e}") from None
+    for i, m in enumerate(spec.mcas):
+        try:
+            load_preset(spec.platform, m)
+        except ConfigError as e:
+            raise ConfigError(f"{path}: mcas[{i}]: {e}") from None
+    return spec
+
+
+@dataclass(frozen=True)
+class RunJob:
+    flight: str
+    mca: str
+    run_spec: dict
+    out_dir: str
+    hash: str
+
+    @property
+    def name(self) -> str:
+        return f"{self.flight}__{self.mca}"
+
+
+def plan_jobs(spec: CampaignSpec, out: Path) -> list[RunJob]:
+    from cosim.run import RunSpec, run_hash
+
+    jobs = []
+    for f in spec.flights:
+        for m in spec.mcas:
+            rs = RunSpec(
+                aircraft=f.aircraft,
+                plan=f.plan,
+                profile=f.profile,
+                seed=f.seed,
+                mca=m,
+                platform=spec.platform,
+                base_hz=spec.base_hz,
+                pilot_hz=spec.base_hz,
+                record_hz=spec.base_hz,
+                on_collision=spec.on_collision,
+                duration_s=spec.duration_s,
+            )
+            d = out / "runs" / f"{f.label}__{m}"
+            jobs.append(RunJob(f.label, m, config.to_plain(rs), str(d), run_hash(rs)))
+    return jobs
+
+
+def execute_job(
+    job: RunJob, progress: Callable[[str, float], None] | None = None, onsets: bool = False
+) -> dict:
+    """Fly one run and write its folder; never raises: a failure is a result with an error."""
+    from cosim.metrics import flight_metrics
+    from cosim.recorder import read_csv
+    from cosim.run import Run, RunSpec, write_outputs
+
+    t0 = time.perf_counter()
+    out = Path(job.out_dir)
+    result = {"run": job.name, "flight": job.flight, "mca": job.mca, "hash": job.hash}
+    try:
+        spec = config.build(RunSpec, job.run_spec, job.name)
+        run = Run(spec)
+        res = run.execute(progress=(lambda t: progress(job.name, t)) if progress else None)
+        write_outputs(res, out, run)
+        cols = read_csv(out / "log.csv")
+        result["metrics"] = flight_metrics(cols) if len(cols["t"]) > 2 else []
+        summary = json.loads((out / "summary.json").read_text())
+        result["summary"] = {
+            k: summary.get(k)
+            for k in (
+                "frames",
+                "duration_s",
+                "collisions",
+                "min_clearance_m",
+                "workspace_saturation",
+                "plan_completed",
+            )
+        }
+        result["platform"] = summary.get("platform_detail")
+        if onsets:
+            from cosim.perception import onset_delays
+
+            result["onsets"] = onset_delays(cols, 1.0 / spec.record_hz)
+        result["status"] = "failed" if res.error else "ok"
+        result["error"] = res.error
+    except Exception as e:  # noqa: BLE001 - a failed run is recorded, the campaign goes on
+        result["status"] = "failed"
+        result["error"] = f"{type(e).__name__}: {e}"
+        result["traceback"] = traceback.format_exc(limit=5)
+    result["wall_s"] = round(time.perf_counter() - t0, 3)
+    out.mkdir(parents=True, exist_ok=True)
+    write_atomic(out / "result.json", json.dumps(result, indent=1) + "\n")
+    return result
+
+
+def _cached(job: RunJob) -> dict | None:
+    p = Path(job.out_dir) / "result.json"
+    try:
+        r = json.loads(p.read_text())
+    except (OSError, ValueError):
+        return None
+    return r if r.get("hash") == job.hash and r.get("status") == "ok" else None
+
+
+def _worker(job: RunJob, queue, onsets: bool) -> dict:
+    def progress(name: str, t: float) -> None:
+        if queue is not None:
+            queue.put((name, t))
+
+    return execute_job(job, progress, onsets)
+
+
+@dataclass
+class CampaignResult:
+    out: Path
+    results: list[dict] = field(default_factory=list)
+    skipped: int = 0
+
+    @property
+    def failed(self) -> list[dict]:
+        return [r for r in self.results if r.get("status") != "ok"]
+
+
+def run_campaign(
+    spec_path: str | Path,
+    out_dir: str | Path,
+    workers: int | None = None,
+    executor: str = "process",
+    address: str | None = None,
+    show_progress: bool = True,
+) -> CampaignResult:
+    spec = load_spec(spec_path)
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    jobs = plan_jobs(spec, out)
+    workers = workers or os.cpu_count() or 1
+    done: dict[str, dict] = {}
+    todo = []
+    for j in jobs:
+        cached = _cached(j)
+        if cached is not None:
+            done[j.name] = cached
+        else:
+            todo.append(j)
+    bar = _progress_bar(len(jobs), len(done), show_progress)
+    try:
+        if executor == "ray":
+            done.update(_run_ray(todo, address, spec.onsets, bar))
+        elif workers <= 1 or len(todo) <= 1:
+            for j in todo:
+                done[j.name] = execute_job(
+                    j, lambda n, t: bar.set_postfix_str(f"{n} t={t:.0f}s"), spec.onsets
+                )
+                bar.update(1)
+        else:
+            done.update(_run_pool(todo, workers, spec.onsets, bar))
+    finally:
+        bar.close()
+    results = [done[j.name] for j in jobs]
+    write_campaign_outputs(spec, out, results, Path(spec_path))
+    return CampaignResult(out, results, skipped=len(jobs) - len(todo))
+
+
+def _progress_bar(total: int, initial: int, show: bool):
+    from tqdm import tqdm
+
+    return tqdm(total=total, initial=initial, unit="run", disable=not show, dynamic_ncols=True)
+
+
+def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar) -> dict[str, dict]:
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")
+    out: dict[str, dict] = {}
+    with ctx.Manager() as manager:
+        queue = manager.Queue()
+        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+            futures = {pool.submit(_worker, j, queue, onsets): j for j in todo}
+            latest: dict[str, float] = {}
+            pending = set(futures)
+            while pending:
+                finished, pending = wait(pending, timeout=0.5, return_when=FIRST_COMPLETED)
+                while not queue.empty():
+                    name, t = queue.get_nowait()
+                    latest[name] = t
+                for fut in finished:
+                    j = futures[fut]
+                    try:
+                        out[j.name] = fut.result()
+                    except Exception as e:  # noqa: BLE001 - a dead worker: record it, go on
+                        out[j.name] = {
+                            "run": j.name,
+                            "flight": j.flight,
+                            "mca": j.mca,
+                            "hash": j.hash,
+                            "status": "failed",
+                            "error": f"worker died: {type(e).__name__}: {e}",
+                        }
+                    latest.pop(j.name, None)
+                    bar.update(1)
+                if latest:
+                    bar.set_postfix_str(
+                        ", ".join(f"{n} t={t:.0f}s" for n, t in sorted(latest.items()))
+                    )
+    return out
+
+
+def _run_ray(todo: list[RunJob], address: str | None, onsets: bool, bar) -> dict[str, dict]:
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError(
+            "--executor ray: Ray is not installed (pip install 'cosim[ray]')"
+        ) from None
+    started_here = not ray.is_initialized()
+    if started_here:
+        ray.init(address=address, include_dashboard=False, log_to_driver=False)
+    try:
+        remote = ray.remote(execute_job)
+        refs = {remote.remote(j, None, onsets): j for j in todo}
+        out: dict[str, dict] = {}
+        pending = list(refs)
+        while pending:
+            ready, pending = ray.wait(pending, num_returns=1)
+            for r in ready:
+                j = refs[r]
+                try:
+                    out[j.name] = ray.get(r)
+                except Exception as e:  # noqa: BLE001
+                    out[j.name] = {
+                        "run": j.name,
+                        "flight": j.flight,
+                        "mca": j.mca,
+                        "hash": j.hash,
+                        "status": "failed",
+                        "error": f"ray task failed: {e}",
+                    }
+                bar.update(1)
+        return out
+    finally:
+        if started_here:
+            ray.shutdown()
+
+
+def metrics_csv(results: list[dict]) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(METRICS_COLUMNS)
+    for r in results:
+        for m in r.get("metrics") or []:
+            w.writerow(
+                [
+                    r["flight"],
+                    r["mca"],
+                    m["segment"],
+                    m["channel"],
+                    m["unit"],
+                    repr(float(m["rmse"])),
+                    repr(float(m["rxy"])),
+                ]
+            )
+    return buf.getvalue()
+
+
+def write_campaign_outputs(
+    spec: CampaignSpec, out: Path, results: list[dict], spec_path: Path
+) -> None:
+    from cosim.report import campaign_report
+
+    write_atomic(out / "metrics.csv", metrics_csv(results))
+    shutil.copyfile(spec_path, out / "campaign.yaml") if spec_path.resolve() != (
+        out / "campaign.yaml"
+    ).resolve() else None
+    campaign_report(spec, out, results)
