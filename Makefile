@@ -4,7 +4,8 @@ PYTHON ?= python3
 VENV := .venv
 STAMP := $(VENV)/.installed
 BIN := $(VENV)/bin
-CAMPAIGN_OUT ?= runs/fly-f16
+CAMPAIGN ?= scripts/campaigns/fighter-washout.yaml
+CAMPAIGN_OUT ?= runs/fighter-washout
 
 .PHONY: setup test test-all lint format campaign clean
 
@@ -32,10 +33,10 @@ test: lint
 test-all: lint
 	$(BIN)/python -m pytest -q -n auto tests
 
-# The main job. Until the campaign exists it is a 60 s hands-off F-16 flight.
+# The main job: seed 2's experiment (F-16, smooth and aggressive, washout baseline vs tuned).
 campaign: $(STAMP)
-	$(BIN)/cosim fly --aircraft f16 --duration 60 --out $(CAMPAIGN_OUT)
-	@echo "results in $(CAMPAIGN_OUT)/"
+	$(BIN)/cosim campaign $(CAMPAIGN) --out $(CAMPAIGN_OUT)
+	@echo "report: $(CAMPAIGN_OUT)/report.md"
 
 clean:
 	rm -rf $(VENV) runs .pytest_cache

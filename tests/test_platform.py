@@ -153,7 +153,16 @@ def test_cockpit_driven_into_the_arm_is_a_collision_with_negative_clearance(plat
     assert not c.colliding and c.clearance_m > 0.1
 
 
-def test_cockpit_driven_into_the_floor_is_a_collision(platform):
+@pytest.fixture(scope="module")
+def raw_platform():
+    """Without the workspace limiter, so a command can drive the cockpit into things."""
+    p = Platform(SPEC, DT, on_collision="continue", limit_workspace=False)
+    yield p
+    p.close()
+
+
+def test_cockpit_driven_into_the_floor_is_a_collision(raw_platform):
+    platform = raw_platform
     out = _hold(platform, cmd(pos=(0.0, 0.0, 1.4)), 6.0)  # z is down in the simulator frame
     assert any(f.collision for f in out)
     assert min(f.clearance_m for f in out) < 0.0
@@ -169,7 +178,7 @@ def test_neutral_pose_is_clear_by_its_documented_margin(platform):
 
 
 def test_halt_on_collision_brakes_within_limits_and_stays():
-    p = Platform(SPEC, DT, on_collision="halt")
+    p = Platform(SPEC, DT, on_collision="halt", limit_workspace=False)
     try:
         out = _hold(p, cmd(pos=(0.0, 0.0, 1.4)), 8.0)  # down into the rail bed
         first = next(i for i, f in enumerate(out) if f.collision)
@@ -183,11 +192,27 @@ def test_halt_on_collision_brakes_within_limits_and_stays():
 
 
 def test_unreachable_pose_gives_the_nearest_feasible_one_and_counts_saturation(platform):
-    out = _hold(platform, cmd(pos=(0.0, 0.0, -5.0)), 4.0)  # 5 m up: beyond reach
+    tilt = math.radians(10.0)
+    out = _hold(platform, cmd(pos=(0.0, 0.0, -5.0), euler=(0.0, tilt, 0.0)), 6.0)  # 5 m up
     assert all(f.saturated for f in out)
-    assert platform.saturations >= len(out)
     eye = CHAIN.eye(out[-1].q)
-    assert eye.p[2] > SPEC.neutral.eye_m[2] + 1.0  # it went as far up as it could
+    up = eye.p[2] - SPEC.neutral.eye_m[2]
+    # it went up to the workspace limiter's bound on that axis, keeping the commanded attitude
+    assert up == pytest.approx(0.9 * platform.box["-z"], rel=0.02)
+    np.testing.assert_allclose(
+        out[-1].f_B_mps2, [G0_MPS2 * math.sin(tilt), 0.0, -G0_MPS2 * math.cos(tilt)], atol=1e-6
+    )
+    assert not any(f.collision for f in out)
+
+
+def test_workspace_limiter_is_smooth_across_its_bound(platform):
+    # a ramp through the x bound: the limited command keeps a continuous slope
+    xs = np.linspace(0.0, 3.0, 3001)
+    lim = np.array([platform.limit_command(cmd(pos=(x, 0.0, 0.0)))[0].pos_I_m[0] for x in xs])
+    slope = np.diff(lim) / np.diff(xs)
+    assert np.all(np.abs(np.diff(slope)) < 0.01)
+    assert lim.max() <= 0.9 * platform.box["+x"] + 1e-12
+    np.testing.assert_allclose(lim[xs < 0.5], xs[xs < 0.5])  # untouched well inside
 
 
 def test_park_to_neutral_is_smooth_and_within_limits(platform):

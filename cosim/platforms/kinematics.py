@@ -125,9 +125,12 @@ class Chain:
         return Pose(pw + R6 @ (np.array([self.wf, 0.0, 0.0]) + self.flange_to_eye), R6)
 
     # ---- inverse --------------------------------------------------------------------------
-    def ik_all(self, eye: Pose, rail_m: float) -> list[list[float]]:
+    def ik_all(self, eye: Pose, rail_m: float, stretch: bool = False) -> list[list[float]]:
         """Every exact solution (before joint limits), each a 7-list with the given rail.
 
+        With `stretch`, a wrist centre out of the arm's reach (or inside its inner limit) gets
+        the arm stretched (or folded) toward it: the solutions of the nearest reachable wrist
+        centre on the same bearing, which move continuously with the target.
         Plain floats, not numpy: on 3-vectors the interpreter is faster than array calls."""
         R = eye.R.tolist() if isinstance(eye.R, np.ndarray) else eye.R
         p = eye.p.tolist() if isinstance(eye.p, np.ndarray) else eye.p
@@ -143,7 +146,7 @@ class Chain:
             q1 = (q1 + math.pi) % TWO_PI - math.pi
             dx, dz = r - self.off, wz - self.h2
             c = (dx * dx + dz * dz - L2 * L2 - L3 * L3) / (2.0 * L2 * L3)
-            if c > 1.0 + 1e-12 or c < -1.0 - 1e-12:
+            if (c > 1.0 + 1e-12 or c < -1.0 - 1e-12) and not stretch:
                 continue
             c = min(1.0, max(-1.0, c))
             base = math.atan2(dz, dx)
@@ -166,12 +169,28 @@ class Chain:
                     sols.append([rail_m, q1, q2, q3, *wrist])
         return sols
 
-    def ik(self, eye: Pose, rail_m: float, q_prev: np.ndarray) -> np.ndarray | None:
-        """The solution within limits nearest the previous joints (A4, A6 wrapped), or None."""
+    def branch(self, q) -> tuple[int, int, int]:
+        """(shoulder, elbow, wrist) configuration of joints q, each ±1 (0 near its singularity):
+        wrist centre in front of or behind A1, the elbow's side, the sign of A5."""
+        b = q[2] + q[3]
+        a, c = self.wrist_in_3[0], self.wrist_in_3[2]
+        r = self.off + self.L2 * math.cos(q[2]) + a * math.cos(b) + c * math.sin(b)
+        phi = self.e_delta - q[3]
+        return _sgn(r), _sgn(math.sin(phi)), _sgn(q[5])
+
+    def ik(
+        self, eye: Pose, rail_m: float, q_prev: np.ndarray, keep_branch: bool = False
+    ) -> np.ndarray | None:
+        """The solution within limits nearest the previous joints (A4, A6 wrapped), or None.
+
+        With `keep_branch`, only solutions in the previous joints' configuration count (see
+        `branch`; either side of a singularity is allowed): frame to frame the arm stays on its
+        branch instead of flipping to one far away in joint space when its own hits a limit."""
         best, best_d = None, math.inf
         w = (1.0, 1.0, 1.0, 1.0, 0.5, 1.0, 0.5)
         lo, hi = self._lower, self._upper
         prev = q_prev.tolist() if isinstance(q_prev, np.ndarray) else list(q_prev)
+        prev_branch = self.branch(prev) if keep_branch else None
         for q in self.ik_all(eye, rail_m):
             for i in (1, 4, 6):  # angles that wrap: choose the 2π copy nearest the previous one
                 q[i] = prev[i] + ((q[i] - prev[i] + math.pi) % TWO_PI - math.pi)
@@ -181,10 +200,37 @@ class Chain:
                     q[i] += TWO_PI
             if any(q[i] < lo[i] - 1e-12 or q[i] > hi[i] + 1e-12 for i in range(7)):
                 continue
+            if keep_branch and not _same_branch(self.branch(q), prev_branch):
+                continue
             d = sum(w[i] * (q[i] - prev[i]) ** 2 for i in range(7))
             if d < best_d:
                 best, best_d = q, d
         return None if best is None else np.array(best)
+
+    def ik_clamped(self, eye: Pose, rail_m: float, q_prev: np.ndarray) -> np.ndarray:
+        """A reachable stand-in for an unreachable pose: the arm stretched toward it and each
+        joint clamped to its range, on the branch nearest the previous joints. It moves as
+        smoothly as the target does, so what the pilot feels stays smooth while saturated."""
+        lo, hi = self._lower, self._upper
+        prev = q_prev.tolist() if isinstance(q_prev, np.ndarray) else list(q_prev)
+        w = (1.0, 1.0, 1.0, 1.0, 0.5, 1.0, 0.5)
+        best, best_d = None, math.inf
+        for q in self.ik_all(eye, rail_m, stretch=True):
+            for i in (1, 4, 6):
+                q[i] = prev[i] + ((q[i] - prev[i] + math.pi) % TWO_PI - math.pi)
+            q = [min(max(q[i], lo[i]), hi[i]) for i in range(7)]
+            d = sum(w[i] * (q[i] - prev[i]) ** 2 for i in range(7))
+            if d < best_d:
+                best, best_d = q, d
+        return np.array(best) if best is not None else np.array(prev)
+
+
+def _sgn(x: float, eps: float = 0.05) -> int:
+    return 0 if abs(x) < eps else (1 if x > 0 else -1)
+
+
+def _same_branch(a: tuple[int, int, int], b: tuple[int, int, int]) -> bool:
+    return all(x == y or x == 0 or y == 0 for x, y in zip(a, b))
 
 
 def _wrist(M) -> list[tuple[float, float, float]]:

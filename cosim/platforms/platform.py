@@ -25,6 +25,20 @@ from cosim.platforms.limiter import JointLimiter
 from cosim.signals import MotionCommand
 
 JOINT_NAMES = ("rail", "a1", "a2", "a3", "a4", "a5", "a6")
+WORKSPACE_FILL = 0.9  # the workspace limiter uses this share of each axis's margin
+SOFT_KNEE = 0.8  # ... linear up to this share of it, then easing in
+
+
+def _soft_clip(x: float, hi: float, lo: float) -> float:
+    """x unchanged within ±SOFT_KNEE of the bound, then approaching the bound exponentially
+    with a continuous slope (hi for positive x, lo (a magnitude) for negative)."""
+    bound = (hi if x >= 0 else lo) * WORKSPACE_FILL
+    a = abs(x)
+    knee = SOFT_KNEE * bound
+    if a <= knee or bound <= 0:
+        return x if bound > 0 else 0.0
+    soft = bound - (bound - knee) * math.exp(-(a - knee) / (bound - knee))
+    return math.copysign(soft, x)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -44,7 +58,12 @@ class Platform:
     """Block: parameters (spec), state (limiter, felt motion, halt), step(cmd)."""
 
     def __init__(
-        self, spec: PlatformSpec, dt_s: float, gui: bool = False, on_collision: str | None = None
+        self,
+        spec: PlatformSpec,
+        dt_s: float,
+        gui: bool = False,
+        on_collision: str | None = None,
+        limit_workspace: bool = True,
     ) -> None:
         self.spec = spec
         self.dt_s = dt_s
@@ -54,6 +73,7 @@ class Platform:
         self.felt = FeltMotion(dt_s)
         self.bullet = BulletPlatform(spec, gui=gui)
         self.on_collision = on_collision or spec.safety.on_collision
+        self.limit_workspace = limit_workspace  # False: commands go to the IK unclipped
         self.neutral_eye = np.array(spec.neutral.eye_m, float)
         self._neutral = list(spec.neutral.eye_m)
         park = spec.park
@@ -61,6 +81,7 @@ class Platform:
         self.q_neutral = self.solve(MotionCommand(np.zeros(3), np.zeros(3), 0.0), self.q_park)
         if self.q_neutral is None:
             raise ValueError(f"{spec.name}: the neutral pose {spec.neutral.eye_m} is not reachable")
+        self.box = _margins_cached(spec, self)
         self.halted = False
         self.saturations = 0
         self.collisions = 0  # frames in collision
@@ -74,39 +95,57 @@ class Platform:
         self.bullet.close()
 
     # ---- kinematics of a command ------------------------------------------------------------
-    def target_pose(self, cmd: MotionCommand, scale: float = 1.0) -> tuple[Pose, float]:
-        if scale == 1.0:
-            pose = sim_command_to_urdf(self._neutral, cmd.pos_I_m, cmd.euler_rad)
-        else:
-            pose = sim_command_to_urdf(
-                self._neutral, [scale * v for v in cmd.pos_I_m], [scale * v for v in cmd.euler_rad]
-            )
+    def target_pose(
+        self, cmd: MotionCommand, pos_scale: float = 1.0, ang_scale: float = 1.0
+    ) -> tuple[Pose, float]:
+        pos = cmd.pos_I_m if pos_scale == 1.0 else [pos_scale * v for v in cmd.pos_I_m]
+        ang = cmd.euler_rad if ang_scale == 1.0 else [ang_scale * v for v in cmd.euler_rad]
+        pose = sim_command_to_urdf(self._neutral, pos, ang)
         travel = self.spec.rail.travel_m
-        rail = min(max(cmd.rail_m * scale, -travel), travel)
+        rail = min(max(cmd.rail_m * pos_scale, -travel), travel)
         return pose, rail
 
     def solve(
-        self, cmd: MotionCommand, q_prev: np.ndarray, scale: float = 1.0
+        self, cmd: MotionCommand, q_prev: np.ndarray, pos_scale: float = 1.0, ang_scale: float = 1.0
     ) -> np.ndarray | None:
-        pose, rail = self.target_pose(cmd, scale)
+        pose, rail = self.target_pose(cmd, pos_scale, ang_scale)
         return self.chain.ik(pose, rail, q_prev)
 
+    def limit_command(self, cmd: MotionCommand) -> tuple[MotionCommand, bool]:
+        """The workspace limiter: each axis of the command (displacement, attitude, rail)
+        through a soft clip at the platform's margin from neutral on that axis (`margins`,
+        scaled by WORKSPACE_FILL): linear up to SOFT_KNEE of it, then easing into it with a
+        continuous slope, so a saturated command still moves smoothly and the cockpit keeps
+        the attitude it can have. True when an axis was changed by more than 1 mm or 0.06°."""
+        m = self.box
+        travel = self.spec.rail.travel_m
+        rail = _soft_clip(cmd.rail_m, travel, travel)
+        # the margins are the arm's, the rail at rest: x is limited as the arm's share of it
+        arm = [cmd.pos_I_m[0] - cmd.rail_m, cmd.pos_I_m[1], cmd.pos_I_m[2]]
+        pos = [_soft_clip(v, m[f"+{a}"], m[f"-{a}"]) for v, a in zip(arm, "xyz")]
+        pos[0] += rail
+        axes = ("roll", "pitch", "yaw")
+        ang = [
+            _soft_clip(v, math.radians(m[f"+{a}"]), math.radians(m[f"-{a}"]))
+            for v, a in zip(cmd.euler_rad, axes)
+        ]
+        changed = (
+            max(abs(a - b) for a, b in zip(pos, cmd.pos_I_m)) > 1e-3
+            or max(abs(a - b) for a, b in zip(ang, cmd.euler_rad)) > 1e-3
+            or abs(rail - cmd.rail_m) > 1e-3
+        )
+        return MotionCommand(np.array(pos), np.array(ang), rail), changed
+
     def reachable(self, cmd: MotionCommand, q_prev: np.ndarray) -> tuple[np.ndarray, bool]:
-        """Joints for the command, or for the largest fraction of it that is reachable."""
-        q = self.solve(cmd, q_prev)
-        if q is not None:
-            return q, False
-        lo, hi, best = 0.0, 1.0, None
-        for _ in range(12):
-            mid = 0.5 * (lo + hi)
-            qm = self.solve(cmd, q_prev, mid)
-            if qm is None:
-                hi = mid
-            else:
-                lo, best = mid, qm
-        if best is None:
-            best = self.solve(cmd, q_prev, 0.0)
-        return (best if best is not None else q_prev.copy()), True
+        """Joints for the (workspace-limited) command; when even that combination of axes is
+        out of reach, the last reachable target is held (the limiter brings the platform to
+        rest there smoothly). The flag says whether the command was saturated."""
+        limited, changed = self.limit_command(cmd) if self.limit_workspace else (cmd, False)
+        pose, rail = self.target_pose(limited)
+        q = self.chain.ik(pose, rail, q_prev, keep_branch=True)
+        if q is None:
+            return np.array(q_prev, float).copy(), True
+        return q, changed
 
     # ---- run ------------------------------------------------------------------------------------
     def park_to(self, cmd0: MotionCommand) -> dict:
@@ -194,7 +233,7 @@ class Platform:
             f, w, q.copy(), contact.colliding, contact.clearance_m, saturated, self.halted
         )
 
-    def margins(self) -> dict[str, float]:
+    def margins(self, check_collisions: bool = True) -> dict[str, float]:
         """From neutral, with the rail at 0, how far the eye can move (m) or the cockpit tilt (deg)
         in each direction, reachable within joint limits and without collision."""
         out = {}
@@ -216,7 +255,7 @@ class Platform:
                     cmd = MotionCommand(v[:3], v[3:], 0.0)
                     q = self.solve(cmd, self.q_neutral)
                     ok = q is not None
-                    if ok:
+                    if ok and check_collisions:
                         self.bullet.set_joints(q)
                         ok = not self.bullet.contact().colliding
                     lo, hi = (mid, hi) if ok else (lo, mid)
@@ -224,3 +263,16 @@ class Platform:
         self.bullet.set_joints(self.q_neutral)
         out["clearance_m"] = round(self.bullet.contact().clearance_m, 3)
         return out
+
+
+_MARGINS: dict[str, dict[str, float]] = {}
+
+
+def _margins_cached(spec: PlatformSpec, platform: Platform) -> dict[str, float]:
+    """Margins of a platform spec, computed once per process (they depend on the spec only)."""
+    from cosim import config
+
+    key = config.config_hash(spec)
+    if key not in _MARGINS:
+        _MARGINS[key] = platform.margins()
+    return _MARGINS[key]

@@ -1,0 +1,231 @@
+"""Campaigns: short versions of both shipped specs, executors, resume, failures."""
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from cosim.config import ConfigError
+from cosim.jobs.campaign import load_spec, run_campaign
+from cosim.metrics import flight_metrics
+from cosim.recorder import read_csv
+from tests.conftest import ROOT
+
+CAMPAIGNS = ROOT / "scripts" / "campaigns"
+
+
+def short_spec(tmp_path: Path, name: str, duration_s: float, figures: bool = False) -> Path:
+    """The shipped spec, capped in duration: the CI-sized version of the same campaign."""
+    data = yaml.safe_load((CAMPAIGNS / f"{name}.yaml").read_text())
+    data["duration_s"] = duration_s
+    data["figures"] = figures
+    p = tmp_path / f"{name}-short.yaml"
+    p.write_text(yaml.safe_dump(data))
+    return p
+
+
+@pytest.fixture(scope="module")
+def fighter_short(tmp_path_factory):
+    d = tmp_path_factory.mktemp("fw")
+    spec = short_spec(d, "fighter-washout", 25.0, figures=True)
+    res = run_campaign(spec, d / "out", workers=2, show_progress=False)
+    return spec, res
+
+
+def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short):
+    _, res = fighter_short
+    out = res.out
+    assert not res.failed
+    lines = (out / "metrics.csv").read_text().splitlines()
+    assert lines[0] == "flight,mca,segment,channel,unit,rmse,rxy"
+    rows = [ln.split(",") for ln in lines[1:]]
+    assert {r[0] for r in rows} == {"f16-fighter-smooth", "f16-fighter-aggressive"}
+    assert {r[1] for r in rows} == {"baseline", "tuned"}
+    assert {r[3] for r in rows} == {
+        "otolith_x",
+        "otolith_y",
+        "otolith_z",
+        "scc_x",
+        "scc_y",
+        "scc_z",
+    }
+    assert {r[2] for r in rows} == {"whole", "turn180"}  # 25 s: level, then into the first turn
+    report = (out / "report.md").read_text()
+    assert (
+        "| Pilot vestibular output | Metric | whole baseline | whole tuned | turn180 baseline"
+        in report
+    )
+    assert "## Collision review" in report and "f16-fighter-aggressive__tuned" in report
+    for fig in (
+        "perceived_f16-fighter-smooth.png",
+        "error_f16-fighter-aggressive.png",
+        "bode/bode.png",
+        "spectrogram_f16-fighter-smooth.png",
+        "workspace_f16-fighter-smooth__tuned.png",
+    ):
+        assert (out / fig).read_bytes()[:4] == b"\x89PNG", fig
+
+
+def test_metrics_csv_equals_a_plain_recomputation_from_each_log(fighter_short):
+    _, res = fighter_short
+    lines = (res.out / "metrics.csv").read_text().splitlines()[1:]
+    for r in res.results:
+        cols = read_csv(res.out / "runs" / r["run"] / "log.csv")
+        want = flight_metrics(cols)
+        got = [ln.split(",") for ln in lines if ln.startswith(f"{r['flight']},{r['mca']},")]
+        assert len(got) == len(want)
+        for g, w in zip(got, want):
+            assert (g[2], g[3]) == (w["segment"], w["channel"])
+            assert float(g[5]) == w["rmse"] and float(g[6]) == w["rxy"]
+
+
+def test_log_has_every_design_column(fighter_short):
+    _, res = fighter_short
+    header = (
+        (res.out / "runs" / res.results[0]["run"] / "log.csv")
+        .read_text()
+        .splitlines()[0]
+        .split(",")
+    )
+    design = (
+        "t, segment, ac_fx, ac_fy, ac_fz, ac_p, ac_q, ac_r, "
+        "sim_fx, sim_fy, sim_fz, sim_p, sim_q, sim_r, "
+        "vest_ac_fx, vest_ac_fy, vest_ac_fz, vest_ac_p, vest_ac_q, vest_ac_r, "
+        "vest_sim_fx, vest_sim_fy, vest_sim_fz, vest_sim_p, vest_sim_q, vest_sim_r, "
+        "alt_m, heading_deg, pitch_deg, roll_deg, nz_g, rail_m, collision, clearance_m"
+    ).split(", ")
+    assert header[: len(design)] == design
+
+
+def test_summary_has_the_safety_and_provenance_fields(fighter_short):
+    _, res = fighter_short
+    s = json.loads((res.out / "runs" / res.results[0]["run"] / "summary.json").read_text())
+    for key in (
+        "aircraft",
+        "flight",
+        "mca",
+        "platform",
+        "seed",
+        "duration_s",
+        "frames",
+        "collisions",
+        "min_clearance_m",
+        "workspace_saturation",
+        "versions",
+        "config_hash",
+    ):
+        assert key in s, key
+    assert (
+        s["mca"] == "baseline" and s["platform"] == "sivor" and s["flight"]["profile"] == "smooth"
+    )
+    assert s["platform_detail"]["park_to_neutral"]["peak_speed_ratio"] <= 1.0
+
+
+def test_same_metrics_with_one_worker_and_resume_skips_every_run(fighter_short, tmp_path):
+    spec, res = fighter_short
+    one = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
+    assert (one.out / "metrics.csv").read_bytes() == (res.out / "metrics.csv").read_bytes()
+    again = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
+    assert again.skipped == 4
+    assert (again.out / "metrics.csv").read_bytes() == (res.out / "metrics.csv").read_bytes()
+
+
+def test_ray_executor_gives_the_same_metrics(fighter_short, tmp_path):
+    pytest.importorskip("ray")
+    spec, res = fighter_short
+    out = run_campaign(spec, tmp_path / "ray", executor="ray", show_progress=False)
+    assert not out.failed
+    assert (out.out / "metrics.csv").read_bytes() == (res.out / "metrics.csv").read_bytes()
+
+
+def test_a_failing_run_is_recorded_and_the_others_complete(tmp_path, monkeypatch):
+    from cosim.cueing import washout
+
+    spec = short_spec(tmp_path, "fighter-washout", 8.0)
+    real = washout.ClassicalWashout.step
+    calls = {"n": 0}
+
+    def flaky(self, cue):
+        if self.p.name == "tuned":
+            calls["n"] += 1
+            if calls["n"] > 300:
+                raise RuntimeError("MCA blew up")
+        return real(self, cue)
+
+    monkeypatch.setattr(washout.ClassicalWashout, "step", flaky)
+    res = run_campaign(spec, tmp_path / "out", workers=1, show_progress=False)
+    failed = {r["run"] for r in res.failed}
+    assert failed == {"f16-fighter-smooth__tuned", "f16-fighter-aggressive__tuned"}
+    assert all("MCA blew up" in r["error"] for r in res.failed)
+    # the failed run's partial log is kept; the good runs are complete
+    part = read_csv(res.out / "runs" / "f16-fighter-smooth__tuned" / "log.csv")
+    assert 250 < len(part["t"]) < 8 * 120
+    good = read_csv(res.out / "runs" / "f16-fighter-smooth__baseline" / "log.csv")
+    assert len(good["t"]) == 8 * 120
+    assert "## Failed runs" in (res.out / "report.md").read_text()
+    # fixed, the rerun resumes: only the failed runs fly again
+    monkeypatch.setattr(washout.ClassicalWashout, "step", real)
+    again = run_campaign(spec, tmp_path / "out", workers=1, show_progress=False)
+    assert not again.failed and again.skipped == 2
+
+
+def test_short_transport_threshold_campaign_reports_onsets(tmp_path):
+    spec = short_spec(tmp_path, "transport-threshold", 40.0)
+    res = run_campaign(spec, tmp_path / "out", workers=2, show_progress=False)
+    assert not res.failed
+    report = (res.out / "report.md").read_text()
+    assert "## Perception onsets per degree of freedom (seed 1)" in report
+    for r in res.results:
+        assert set(r["onsets"]) == {"longitudinal", "vertical", "lateral", "roll", "yaw"}
+    # the turn's roll-in is perceived in the aircraft in the first 40 s of either jet
+    assert any(r["onsets"]["roll"]["aircraft_onsets"] > 0 for r in res.results)
+
+
+@pytest.mark.parametrize(
+    "edit,needle",
+    [
+        ({"mcas": ["baseline", "wild"]}, r"mcas\[1\]: .*no MCA preset 'wild'"),
+        (
+            {"flights": [{"aircraft": "global5000", "plan": "fighter", "profile": "smooth"}]},
+            r"flights\[0\]: .*'loop' is not allowed",
+        ),
+        (
+            {
+                "flights": [
+                    {"aircraft": "f16", "plan": "fighter", "profile": "smooth", "name": "../evil"}
+                ]
+            },
+            "cannot be used as a folder name",
+        ),
+        ({"mcas": []}, "mcas: a campaign needs at least one MCA"),
+        ({"colour": "red"}, "colour: unknown key"),
+    ],
+)
+def test_bad_specs_are_one_line_errors_naming_file_and_key(tmp_path, edit, needle):
+    data = yaml.safe_load((CAMPAIGNS / "fighter-washout.yaml").read_text())
+    data.update(edit)
+    p = tmp_path / "bad.yaml"
+    p.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError, match=needle) as e:
+        load_spec(p)
+    assert "bad.yaml" in str(e.value) and "\n" not in str(e.value)
+
+
+def test_campaign_cli_prints_where_the_report_is(tmp_path, cosim_cli):
+    spec = short_spec(tmp_path, "fighter-washout", 3.0)
+    code, out, err = cosim_cli("campaign", str(spec), "--out", "o", "--workers", "1", "--quiet")
+    assert code == 0, err
+    assert "report" in out and str(Path("o") / "report.md") in out
+    shutil.rmtree(tmp_path / "o")
+
+
+@pytest.mark.slow
+def test_full_fighter_campaign_holds_the_whole_figure_13_table(tmp_path):
+    res = run_campaign(CAMPAIGNS / "fighter-washout.yaml", tmp_path / "out", show_progress=False)
+    rows = (res.out / "metrics.csv").read_text().splitlines()[1:]
+    # 2 flights × 2 MCAs × (whole + 4 maneuvers) × 6 channels
+    assert len(rows) == 2 * 2 * 5 * 6
+    assert np.all(np.isfinite([float(r.split(",")[5]) for r in rows]))
