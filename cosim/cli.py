@@ -6,6 +6,7 @@ Every user mistake ends in one line on stderr ('cosim: error: ...') and exit sta
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from cosim.aircraft import AircraftError
@@ -89,6 +90,42 @@ def _campaign(args: argparse.Namespace) -> int:
         f"report {res.out / 'report.md'}, metrics {res.out / 'metrics.csv'}"
     )
     return 1 if n_fail else 0
+
+
+def _delay_test(args: argparse.Namespace) -> int:
+    from cosim.jobs.delay_test import AXES, delay_test
+
+    if args.repeats < 1:
+        raise UsageError(f"cosim delay-test: --repeats must be >= 1, got {args.repeats}")
+    if args.extra_latency_ms < 0:
+        raise UsageError("cosim delay-test: --extra-latency-ms must be >= 0")
+    axes = list(AXES) if args.axis == "all" else [args.axis]
+    doc, ok = delay_test(
+        args.aircraft,
+        args.platform,
+        axes,
+        args.standard,
+        args.out,
+        extra_latency_ms=args.extra_latency_ms,
+        repeats=args.repeats,
+        mca=args.mca,
+        seed=args.seed,
+        forecast_check=not args.no_forecast,
+    )
+    for a in axes:
+        r = doc[a]
+        worst = max(r["repeats"]) if r["repeats"] else float("nan")
+        verdict = "pass" if r["pass"] else "FAIL"
+        print(
+            f"{a}: transport delay {r['transport_delay_ms']:.1f} ms (worst {worst:.1f}), latency "
+            f"{r['latency_ms']:.1f} ms, limit {r['limit_ms']:g} ms: {verdict}"
+        )
+    if not ok:
+        failed = [a for a in axes if not doc[a]["pass"]]
+        limit = f"{doc['limit_ms']:g} ms limit of {doc['standard_name']}"
+        print(f"FAIL: {', '.join(failed)} above the {limit}")
+    print(f"wrote delay.json, report.md, delay.png in {args.out}")
+    return 0 if ok else 1
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -191,6 +228,34 @@ def build_parser() -> argparse.ArgumentParser:
     )
     c.add_argument("--quiet", action="store_true", help="no progress bar")
     c.set_defaults(func=_campaign)
+
+    d = sub.add_parser(
+        "delay-test",
+        help="transport delay and latency per axis against a qualification standard",
+        description="Measure the transport delay (control step to the platform's first motion, "
+        "aircraft bypassed) and the latency (aircraft response onset to platform onset) per "
+        "axis, with a per-stage budget. Exit status 0 when every axis passes, 1 otherwise.",
+    )
+    d.add_argument("--aircraft", default="f16")
+    d.add_argument("--platform", default="sivor")
+    d.add_argument("--mca", default="baseline", help="MCA preset (default baseline)")
+    d.add_argument("--axis", choices=["pitch", "roll", "yaw", "all"], default="all")
+    d.add_argument(
+        "--standard",
+        choices=["faa-cd", "faa-ab", "icao-motion", "seed"],
+        default="faa-cd",
+        help="faa-cd 150 ms, faa-ab 300 ms, icao-motion 100 ms, seed 150 ms (default faa-cd)",
+    )
+    d.add_argument(
+        "--extra-latency-ms", type=float, default=0.0, help="added to the host-to-motion link"
+    )
+    d.add_argument(
+        "--repeats", type=int, default=10, help="control edges at random phase in a frame"
+    )
+    d.add_argument("--seed", type=int, default=0, help="seed of the random phases")
+    d.add_argument("--no-forecast", action="store_true", help="skip seed 1's forecast comparison")
+    d.add_argument("--out", required=True)
+    d.set_defaults(func=_delay_test)
     return p
 
 
@@ -211,6 +276,14 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("cosim: interrupted", file=sys.stderr)
         return 130
+    except Exception as e:  # noqa: BLE001 - a bug: one line, the traceback on request
+        if os.environ.get("COSIM_DEBUG"):
+            raise
+        print(
+            f"cosim: internal error: {type(e).__name__}: {e} (COSIM_DEBUG=1 shows the traceback)",
+            file=sys.stderr,
+        )
+        return EXIT_FAILED
 
 
 if __name__ == "__main__":

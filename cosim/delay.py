@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from typing import Generic, TypeVar
 
@@ -27,3 +28,10 @@ class DelayLine(Generic[T]):
             self.reset(value)
         self.buf.append(value)
         return self.buf.popleft()
+
+
+def frames_for(delay_ms: float, dt_s: float) -> tuple[int, bool]:
+    """Whole frames for a delay, rounded up; True when that rounding changed it."""
+    exact = delay_ms / (dt_s * 1e3)
+    n = math.ceil(exact - 1e-9)
+    return n, abs(n - exact) > 1e-6

@@ -50,7 +50,11 @@ class RunSpec:
     mca: str | None = None  # a preset of the platform (platforms/<platform>/<mca>.yaml)
     platform: str | None = None
     on_collision: Literal["halt", "continue"] | None = None  # None: the platform's own setting
-    motion_delay_frames: int = num(0, 0, 1000)  # frames between the MCA and the platform
+    extra_latency_ms: float = num(0.0, 0.0, 10000.0)  # added to the host → motion link
+    # the delay test's handshake: the cue is the control step itself on this axis (the
+    # aircraft's own response bypassed, as the standards allow), not JSBSim's response
+    bypass_axis: Literal["pitch", "roll", "yaw"] | None = None
+    servo: bool = True  # False: ideal joints (the delay test's servo share)
 
     def __post_init__(self) -> None:
         if (self.mca is None) != (self.platform is None):
@@ -181,9 +185,12 @@ class Run:
         self.pilot: Pilot = pilot or HandsOff(self.aircraft.trim_controls)
         self.frame = Frame(state=self.aircraft.state, cue=cue_at_eye(self.aircraft.state))
         self.frame.controls = self.aircraft.trim_controls
+        self.sampled_controls = self.aircraft.trim_controls
         self._lat0, self._lon0 = self.aircraft.state.lat_deg, self.aircraft.state.lon_deg
         self.mca = self.platform = self.mca_params = None
         self.park_info: dict | None = None
+        self.pipeline: list[dict] = []
+        self.ctl_delay = self.cue_delay = self.delay = None
         tasks = [
             Task("pilot", spec.pilot_hz, self._step_pilot),
             Task("aircraft", spec.base_hz, self._step_aircraft),
@@ -197,17 +204,69 @@ class Run:
 
     def _build_motion(self) -> None:
         from cosim.cueing import build_mca, load_preset
-        from cosim.delay import DelayLine
+        from cosim.delay import DelayLine, frames_for
         from cosim.platforms.config import load_platform
         from cosim.platforms.platform import Platform
 
         spec = self.spec
         dt = 1.0 / spec.base_hz
         self.platform_spec = load_platform(spec.platform)
+        if not spec.servo:
+            import dataclasses
+
+            pipe = dataclasses.replace(self.platform_spec.pipeline, servo_bandwidth_hz=0.0)
+            self.platform_spec = dataclasses.replace(self.platform_spec, pipeline=pipe)
         self.mca_params = load_preset(spec.platform, spec.mca)
         self.mca = build_mca(self.mca_params, dt)
         self.platform = Platform(self.platform_spec, dt, on_collision=spec.on_collision)
-        self.delay = DelayLine(spec.motion_delay_frames)
+        pipe = self.platform_spec.pipeline
+        stages = [
+            ("input_sampling", pipe.input_sampling_ms, "controls → aircraft"),
+            ("host_frame", pipe.host_frame_ms, "pilot station → MCA"),
+            ("host_to_motion_link", pipe.link_ms + spec.extra_latency_ms, "MCA → platform"),
+            ("motion_computer", pipe.motion_computer_ms, "MCA → platform"),
+        ]
+        n = {}
+        for name, ms, where in stages:
+            frames, rounded = frames_for(ms, dt)
+            n[name] = frames
+            self.pipeline.append(
+                {
+                    "stage": name,
+                    "where": where,
+                    "configured_ms": ms,
+                    "frames": frames,
+                    "effective_ms": frames * dt * 1e3,
+                    "rounded_up": rounded,
+                }
+            )
+        self.pipeline.append(  # inherent: the joints move during a frame, seen at its end
+            {
+                "stage": "platform_frame",
+                "where": "joints move over one frame",
+                "configured_ms": dt * 1e3,
+                "frames": 1,
+                "effective_ms": dt * 1e3,
+                "rounded_up": False,
+            }
+        )
+        self.pipeline.append(
+            {
+                "stage": "servo",
+                "where": "joints",
+                "configured_ms": None,
+                "frames": None,
+                "effective_ms": None,
+                "bandwidth_hz": pipe.servo_bandwidth_hz,
+                "damping": pipe.servo_damping,
+            }
+        )
+        self.ctl_delay = DelayLine(n["input_sampling"])
+        self.cue_delay = DelayLine(n["host_frame"])
+        self.delay = DelayLine(n["host_to_motion_link"] + n["motion_computer"])
+        self.ctl_delay.reset(self.aircraft.trim_controls)
+        self.cue_delay.reset(self.frame.cue)
+        self.cue0 = self.frame.cue
         cmd0 = self.mca.reset(self.frame.cue)
         self.delay.reset(cmd0)
         self.park_info = self.platform.park_to(cmd0)
@@ -218,7 +277,11 @@ class Run:
         self.frame.segment = self.pilot.segment
 
     def _step_aircraft(self, k: int) -> None:
-        s = self.aircraft.step(self.frame.controls)
+        c = self.frame.controls
+        if self.ctl_delay is not None:
+            c = self.ctl_delay.step(c)
+        self.sampled_controls = c
+        s = self.aircraft.step(c)
         f = self.frame
         f.state, f.cue, f.t_s = s, cue_at_eye(s), (k + 1) * self.scheduler.dt_s
         lat0 = np.radians(self._lat0)
@@ -227,8 +290,22 @@ class Run:
 
     def _step_motion(self, k: int) -> None:
         f = self.frame
-        f.cmd = self.mca.step(f.cue)
+        cue = f.cue if self.spec.bypass_axis is None else self._handshake_cue()
+        f.cmd = self.mca.step(self.cue_delay.step(cue))
         f.plat = self.platform.step(self.delay.step(f.cmd))
+
+    HANDSHAKE_RPS = 0.2  # rate cue per unit of control deflection in bypass mode
+
+    def _handshake_cue(self) -> Cue:
+        """The trimmed cue plus a body rate proportional to the sampled control's deflection on
+        the test axis: the control's leading edge carried straight to the MCA."""
+        axis = self.spec.bypass_axis
+        i, ctl = {"pitch": (1, "elevator"), "roll": (0, "aileron"), "yaw": (2, "rudder")}[axis]
+        sign = -1.0 if axis == "pitch" else 1.0  # elevator is negative to pull (nose up)
+        d = getattr(self.sampled_controls, ctl) - getattr(self.aircraft.trim_controls, ctl)
+        w = self.cue0.omega_B_rps.copy()
+        w[i] += sign * self.HANDSHAKE_RPS * d
+        return Cue(self.cue0.f_P_B_mps2, w, self.cue0.omega_dot_B_rps2, self.cue0.g_B_mps2)
 
     def _record(self, k: int) -> None:
         self.recorder.record(self.frame)
@@ -289,6 +366,7 @@ class Run:
             "halted": p.halted,
             "on_collision": p.on_collision,
             "park_to_neutral": info,
+            "pipeline": self.pipeline,
         }
 
     def platform_done(self) -> None:

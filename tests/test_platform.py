@@ -1,5 +1,6 @@
 """The KR 1000 titan-class arm on its rail: URDF, kinematics, limits, collisions, felt motion."""
 
+import dataclasses
 import importlib.util
 import math
 
@@ -17,7 +18,11 @@ from cosim.signals import MotionCommand
 from tests.conftest import ROOT
 
 DT = 1 / 120
-SPEC = load_platform("sivor")
+SPEC_SERVO = load_platform("sivor")
+# the kinematic tests drive ideal joints; the servo has its own test
+SPEC = dataclasses.replace(
+    SPEC_SERVO, pipeline=dataclasses.replace(SPEC_SERVO.pipeline, servo_bandwidth_hz=0.0)
+)
 CHAIN = Chain(SPEC)
 
 
@@ -282,3 +287,24 @@ def test_random_commands_never_drive_a_joint_past_its_limits(platform, seq):
         for _ in range(6):
             qs.append(platform.step(c).q)
     _check_limits(qs, CHAIN.lower, CHAIN.upper, CHAIN.vmax, CHAIN.amax)
+
+
+def test_servo_lags_the_commanded_joints_and_stays_within_limits():
+    p = Platform(SPEC_SERVO, DT, on_collision="continue")
+    try:
+        p.reset(p.q_neutral)
+        out = [p.step(cmd(euler=(0.0, math.radians(10.0), 0.0))) for _ in range(int(3 / DT))]
+        q = np.array([f.q for f in out])
+        cmd_q = p.limiter.q
+        # it lags early on, and arrives: a 6 Hz critically damped servo settles in well under 1 s
+        ideal = Platform(SPEC, DT, on_collision="continue")
+        ideal.reset(ideal.q_neutral)
+        q_ideal = np.array(
+            [ideal.step(cmd(euler=(0.0, math.radians(10.0), 0.0))).q for _ in range(int(3 / DT))]
+        )
+        ideal.close()
+        assert np.abs(q[20] - q_ideal[20]).max() > 1e-3
+        np.testing.assert_allclose(q[-1], cmd_q, atol=1e-6)
+        _check_limits(q, CHAIN.lower, CHAIN.upper, CHAIN.vmax, CHAIN.amax)
+    finally:
+        p.close()

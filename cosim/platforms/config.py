@@ -73,6 +73,24 @@ class Safety:
 
 
 @dataclass(frozen=True)
+class Pipeline:
+    """Every stage between the pilot's control and the motion the pilot feels (transport delay).
+
+    Each delay becomes a delay line of whole frames at the run's rate, rounded up (the run's
+    summary says when it rounded). The servo is the joints' response to their commands: a
+    second-order low-pass at `servo_bandwidth_hz` (0 = ideal joints)."""
+
+    input_sampling_ms: float = num(8.333, 0.0, 1000.0)  # stick read once a frame
+    host_frame_ms: float = num(8.333, 0.0, 1000.0)  # host computes, outputs next frame
+    link_ms: float = num(5.0, 0.0, 1000.0)  # host → motion computer
+    motion_computer_ms: float = num(4.0, 0.0, 1000.0)  # its frame and processing
+    servo_bandwidth_hz: float = num(6.0, 0.0, 100.0)  # seed 2: the arm's resonance near 6 Hz
+    # ≥ 1: the impulse response stays positive, so the joints never overshoot their (limited)
+    # commands and every position, speed and acceleration limit still holds for them
+    servo_damping: float = num(1.0, 1.0, 3.0)
+
+
+@dataclass(frozen=True)
 class PlatformSpec:
     name: str
     description: str = ""
@@ -84,6 +102,7 @@ class PlatformSpec:
     neutral: Neutral = field(default_factory=Neutral)
     park: Park = field(default_factory=Park)
     safety: Safety = field(default_factory=Safety)
+    pipeline: Pipeline = field(default_factory=Pipeline)
 
     def __post_init__(self) -> None:
         if len(self.joints) != 6:

@@ -47,7 +47,7 @@ class PlatformFrame:
 
     f_B_mps2: np.ndarray
     omega_B_rps: np.ndarray
-    q: np.ndarray
+    q: np.ndarray  # the joints as they are (after the servo)
     collision: bool
     clearance_m: float
     saturated: bool
@@ -70,6 +70,13 @@ class Platform:
         self.chain = Chain(spec)
         ch = self.chain
         self.limiter = JointLimiter(ch.lower, ch.upper, ch.vmax, ch.amax, dt_s)
+        pipe = spec.pipeline
+        self.servo = None
+        if pipe.servo_bandwidth_hz > 0:
+            from cosim.cueing.filters import AxisFilters, lp2
+
+            wn = 2 * math.pi * pipe.servo_bandwidth_hz
+            self.servo = AxisFilters([lp2(pipe.servo_damping, wn)] * 7, dt_s)
         self.felt = FeltMotion(dt_s)
         self.bullet = BulletPlatform(spec, gui=gui)
         self.on_collision = on_collision or spec.safety.on_collision
@@ -185,6 +192,8 @@ class Platform:
 
     def reset(self, q: np.ndarray) -> None:
         self.limiter.reset(q)
+        if self.servo is not None:
+            self.servo.reset(q)
         eye = self.chain.eye(q)
         p_sim, R_sim = urdf_to_sim_pose(self.neutral_eye, eye)
         self.felt.reset(p_sim, R_sim)
@@ -210,6 +219,8 @@ class Platform:
                 self.nan_commands += 1
                 target = self.q_last_target
             q = lim.step(target)
+        servo_state = None if self.servo is None else [f.x.copy() for f in self.servo.f]
+        q = self._servo(q)
         self.saturations += int(saturated)
         self.bullet.set_joints(q)
         contact = self.bullet.contact()
@@ -222,7 +233,10 @@ class Platform:
                 # the same frame: undo this frame's move and brake from where it was
                 self.halted = True
                 lim.q, lim.v = q_prev, v_prev
-                q = lim.brake()
+                if servo_state is not None:
+                    for f, x in zip(self.servo.f, servo_state):
+                        f.x = x
+                q = self._servo(lim.brake())
                 self.bullet.set_joints(q)
         if contact.clearance_m < self.min_clearance[0]:
             self.min_clearance = (contact.clearance_m, q.copy(), contact.colliding, contact.nearest)
@@ -232,6 +246,12 @@ class Platform:
         return PlatformFrame(
             f, w, q.copy(), contact.colliding, contact.clearance_m, saturated, self.halted
         )
+
+    def _servo(self, q_cmd: np.ndarray) -> np.ndarray:
+        """The joints' response to their commands (critically damped: within every limit)."""
+        if self.servo is None:
+            return q_cmd
+        return np.clip(self.servo.step(q_cmd), self.chain.lower, self.chain.upper)
 
     def margins(self, check_collisions: bool = True) -> dict[str, float]:
         """From neutral, with the rail at 0, how far the eye can move (m) or the cockpit tilt (deg)

@@ -39,3 +39,10 @@ safety:
   on_collision: halt          # halt (freeze, as SIVOR's protection) | continue (record only)
   clearance_query_m: 1.0      # distances beyond this are reported as this
   park_to_neutral_s: 8.0
+pipeline:                     # transport-delay stages, pilot's control -> felt motion
+  input_sampling_ms: 8.333    # the host reads the controls once a frame (120 Hz)
+  host_frame_ms: 8.333        # and outputs the frame's result one frame later
+  link_ms: 5.0                # host -> motion computer (rounded up to whole frames)
+  motion_computer_ms: 4.0     # the motion computer's frame and processing
+  servo_bandwidth_hz: 6.0     # joint servo response (seed 2: the arm's resonance near 6 Hz)
+  servo_damping: 1.0          # critically damped: a servo that never overshoots its command

@@ -1,0 +1,106 @@
+"""Transport-delay and latency verification through the whole chain."""
+
+import json
+
+import numpy as np
+import pytest
+
+from cosim.delay import DelayLine, frames_for
+from cosim.jobs.delay_test import delay_test, onset
+
+DT = 1000.0 / 120.0  # ms
+
+
+def test_delay_line_delays_by_exactly_n_frames():
+    d = DelayLine(3)
+    d.reset(0)
+    assert [d.step(v) for v in range(1, 8)] == [0, 0, 0, 1, 2, 3, 4]
+    assert DelayLine(0).step(5) == 5
+    with pytest.raises(ValueError):
+        DelayLine(-1)
+
+
+def test_delays_round_up_to_whole_frames_and_say_so():
+    assert frames_for(5.0, 1 / 120) == (1, True)
+    assert frames_for(1000 / 120, 1 / 120) == (1, False)
+    assert frames_for(40.0, 1 / 120) == (5, True)
+    assert frames_for(0.0, 1 / 120) == (0, False)
+
+
+def test_onset_is_the_first_frame_past_five_percent_of_the_peak():
+    t = np.arange(0, 3, 0.01)
+    x = np.where(t >= 1.0, 1 - np.exp(-(t - 1.0) / 0.1), 0.0)
+    assert onset(t, x, 0.9) == pytest.approx(1.01, abs=1e-9)  # 1 − e^{−0.1} > 5 % at the first step
+
+
+@pytest.fixture(scope="module")
+def default(tmp_path_factory):
+    out = tmp_path_factory.mktemp("dt")
+    doc, ok = delay_test("f16", "sivor", ["pitch", "roll", "yaw"], "faa-cd", out, repeats=8)
+    return doc, ok, out
+
+
+@pytest.mark.parametrize("axis", ["pitch", "roll", "yaw"])
+def test_measured_delay_is_the_sum_of_the_stages_within_one_frame_and_passes(default, axis):
+    doc, ok, _ = default
+    r = doc[axis]
+    stages = [s for s in r["pipeline"] if s["stage"] != "servo"]
+    configured = sum(s["effective_ms"] for s in stages)
+    assert r["servo_share_ms"] > 0  # the servo's share shows in the budget
+    for rep in r["repeats"]:
+        assert (
+            configured + r["servo_share_ms"]
+            <= rep + 1e-9
+            <= configured + r["servo_share_ms"] + DT + 1e-9
+        )
+    assert np.ptp(r["repeats"]) <= DT  # one frame of scatter
+    assert r["pass"] and r["limit_ms"] == 150.0
+    assert r["latency_ms"] is not None and r["latency_ms"] > 0
+    assert ok
+
+
+def test_outputs_are_written(default):
+    doc, _, out = default
+    data = json.loads((out / "delay.json").read_text())
+    for axis in ("pitch", "roll", "yaw"):
+        assert {"transport_delay_ms", "latency_ms", "limit_ms", "pass", "repeats"} <= set(
+            data[axis]
+        )
+    report = (out / "report.md").read_text()
+    assert "## Budget (per stage)" in report and "servo" in report and "with forecast" in report
+    assert (out / "delay.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_extra_latency_raises_the_delay_by_itself_within_one_frame(default, tmp_path):
+    doc0 = default[0]
+    doc, ok = delay_test(
+        "f16",
+        "sivor",
+        ["pitch"],
+        "faa-cd",
+        tmp_path,
+        extra_latency_ms=40.0,
+        repeats=8,
+        forecast_check=False,
+    )
+    rise = doc["pitch"]["transport_delay_ms"] - doc0["pitch"]["transport_delay_ms"]
+    assert abs(rise - 40.0) <= DT
+
+
+def test_enough_latency_fails_with_exit_1_naming_the_limit_and_axis(cosim_cli):
+    code, out, err = cosim_cli(
+        "delay-test",
+        "--axis",
+        "roll",
+        "--standard",
+        "icao-motion",
+        "--extra-latency-ms",
+        "100",
+        "--no-forecast",
+        "--repeats",
+        "3",
+        "--out",
+        "o",
+    )
+    assert code == 1, err
+    assert "FAIL: roll above the 100 ms limit of ICAO 9625" in out
