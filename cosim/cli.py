@@ -128,6 +128,24 @@ def _delay_test(args: argparse.Namespace) -> int:
     return 0 if ok else 1
 
 
+def _session(args: argparse.Namespace) -> int:
+    from cosim.jobs.session import session
+
+    if not args.gui and not sys.stdin.isatty():
+        raise UsageError("cosim session: the terminal front end needs a terminal (or use --gui)")
+    if args.duration is not None and args.duration <= 0:
+        raise UsageError("cosim session: --duration must be > 0")
+    session(
+        aircraft=args.aircraft,
+        platform=args.platform,
+        mca=args.mca,
+        gui=args.gui,
+        record=args.record,
+        duration_s=args.duration or 3600.0,
+    )
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     from cosim import __version__
 
@@ -256,6 +274,21 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--no-forecast", action="store_true", help="skip seed 1's forecast comparison")
     d.add_argument("--out", required=True)
     d.set_defaults(func=_delay_test)
+
+    k = sub.add_parser(
+        "session",
+        help="fly from the keyboard in real time while the platform moves",
+        description="Pilot-in-the-loop session paced to wall-clock time. Keys: arrows pitch and "
+        "roll (down pulls), z/x rudder, w/s throttle, p pause, r reset, q quit. In a terminal "
+        "(works over SSH) or, with --gui, in the PyBullet window showing the arm and cockpit.",
+    )
+    k.add_argument("--aircraft", default="f16")
+    k.add_argument("--platform", default="sivor")
+    k.add_argument("--mca", default="tuned")
+    k.add_argument("--gui", action="store_true", help="the PyBullet GUI window (needs a display)")
+    k.add_argument("--record", default=None, help="write log.csv, summary.json, keys.csv here")
+    k.add_argument("--duration", type=float, default=None, help="seconds (default: until q)")
+    k.set_defaults(func=_session)
     return p
 
 

@@ -333,6 +333,10 @@ class Run:
                     break
         except Exception as e:  # noqa: BLE001 - any block failure ends this run, not the campaign
             error = f"{type(e).__name__}: {e}"
+        return self.execute_result(stats, error)
+
+    def execute_result(self, stats: FrameStats, error: str | None = None) -> RunResult:
+        """The result of the run as it stands (what `execute` returns at its end)."""
         result = RunResult(
             spec=self.spec,
             aircraft=self.ac_cfg,
@@ -345,7 +349,6 @@ class Run:
         )
         if self.platform is not None:
             result.platform = self._platform_summary()
-            self.platform_done()
         return result
 
     def _platform_summary(self) -> dict:
@@ -368,9 +371,6 @@ class Run:
             "park_to_neutral": info,
             "pipeline": self.pipeline,
         }
-
-    def platform_done(self) -> None:
-        """Snapshot data is taken; the PyBullet client can go (unless a snapshot is wanted)."""
 
 
 def versions() -> dict[str, str]:

@@ -71,8 +71,17 @@ class Clock:
     """When ticks start. `wait_until(t_s)` blocks until t_s after `start()`, or not at all."""
 
     realtime = False
+    tick0: int | None = None
 
-    def start(self) -> None:
+    def start(self, tick: int = 0) -> None:
+        """Start the time base at `tick`; a clock already started keeps its time base, so one
+        clock can pace several consecutive `Scheduler.run` calls without drifting."""
+        if self.tick0 is None:
+            self.rebase(tick)
+
+    def rebase(self, tick: int) -> None:
+        """Restart the time base at `tick` (after a pause: do not rush to catch up)."""
+        self.tick0 = tick
         self._t0 = time.perf_counter()
 
     def now(self) -> float:
@@ -149,11 +158,11 @@ class Scheduler:
         """Run up to `n_ticks` ticks (fewer if `stop()` turns true after a tick)."""
         clock = clock or FastClock()
         stats = FrameStats(self.dt_s)
-        clock.start()
+        clock.start(self.tick)
         pairs = list(zip(self.every, (t.step for t in self.tasks)))
-        for i in range(n_ticks):
+        for _ in range(n_ticks):
             k = self.tick
-            scheduled = i * self.dt_s
+            scheduled = (k - clock.tick0) * self.dt_s
             clock.wait_until(scheduled)
             t_start = clock.now()
             for every, step in pairs:

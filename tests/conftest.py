@@ -16,6 +16,7 @@ def cosim_cli(tmp_path):
         p = subprocess.run(
             [sys.executable, "-m", "cosim", *args],
             capture_output=True,
+            stdin=subprocess.DEVNULL,
             text=True,
             cwd=cwd or tmp_path,
             env={**os.environ, "PYTHONPATH": str(ROOT)},

@@ -41,8 +41,9 @@ class BulletPlatform:
         if self.cid < 0:
             raise PlatformError("PyBullet could not connect (GUI needs a display)")
         c = self.cid
-        if gui:
+        if gui:  # the session's keys are ours: the window's own shortcuts and side panels off
             pb.configureDebugVisualizer(pb.COV_ENABLE_KEYBOARD_SHORTCUTS, 0, physicsClientId=c)
+            pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=c)
         path = spec.folder / spec.urdf
         flags = pb.URDF_USE_SELF_COLLISION | pb.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT
         try:

@@ -160,19 +160,11 @@ class Platform:
         for every limit; returns its duration, peak speed ratio and collisions on the way."""
         q1, _ = self.reachable(cmd0, self.q_neutral)
         q0 = self.q_park
-        d = np.abs(q1 - q0)
+        traj = self.quintic(q0, q1)
         ch = self.chain
-        T = max(
-            self.spec.safety.park_to_neutral_s,
-            float(np.max(1.875 * d / ch.vmax)) * 1.05,
-            float(np.max(np.sqrt(5.7735 * d / ch.amax))) * 1.05,
-        )
-        n = max(2, int(math.ceil(T / self.dt_s)))
-        s = np.linspace(0.0, 1.0, n + 1)
-        blend = 10 * s**3 - 15 * s**4 + 6 * s**5
-        traj = q0[None, :] + blend[:, None] * (q1 - q0)[None, :]
         v = np.diff(traj, axis=0) / self.dt_s
         a = np.diff(v, axis=0) / self.dt_s
+        n = len(traj) - 1
         hits = 0
         least = math.inf
         for q in traj[:: max(1, n // 60)]:
@@ -189,6 +181,30 @@ class Platform:
             "min_clearance_m": float(least),
             "trajectory": traj,
         }
+
+    def quintic(self, q0: np.ndarray, q1: np.ndarray) -> np.ndarray:
+        """Joint trajectory from rest at q0 to rest at q1, slow enough for every limit (and at
+        least the configured park time): 10s³ − 15s⁴ + 6s⁵ peaks at 1.875 Δ/T in speed and
+        5.77 Δ/T² in acceleration."""
+        d = np.abs(q1 - q0)
+        ch = self.chain
+        T = max(
+            self.spec.safety.park_to_neutral_s,
+            float(np.max(1.875 * d / ch.vmax)) * 1.05,
+            float(np.max(np.sqrt(5.7735 * d / ch.amax))) * 1.05,
+        )
+        n = max(2, int(math.ceil(T / self.dt_s)))
+        s = np.linspace(0.0, 1.0, n + 1)
+        blend = 10 * s**3 - 15 * s**4 + 6 * s**5
+        return q0[None, :] + blend[:, None] * (q1 - q0)[None, :]
+
+    def park_from(self, q: np.ndarray) -> np.ndarray:
+        """From rest at q to the park pose; the limiter ends there at rest."""
+        traj = self.quintic(np.asarray(q, float), self.q_park)
+        self.limiter.reset(self.q_park)
+        if self.servo is not None:
+            self.servo.reset(self.q_park)
+        return traj
 
     def reset(self, q: np.ndarray) -> None:
         self.limiter.reset(q)

@@ -1,0 +1,319 @@
+"""`cosim session`: a person flies from the keyboard in real time while the platform moves.
+
+The chain is the campaign's (pilot → aircraft → MCA → pipeline → platform), the pilot is the
+keyboard pilot (`cosim.pilots.keyboard`), and the scheduler runs on its real-time clock. Two front
+ends read the same key map: the terminal (raw keys, works over SSH, restored on every exit path,
+Ctrl-C included) and the PyBullet GUI window (its keyboard events, its own shortcuts off), which
+also shows the arm and cockpit moving. Quit, reset and the end of the duration bring the
+platform to neutral and then park it, within its limits. `--record DIR` writes the same log.csv
+and summary.json as a scripted run, plus keys.csv.
+"""
+
+from __future__ import annotations
+
+import atexit
+import json
+import os
+import select
+import signal
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+from cosim.pilots.keyboard import COMMANDS, HELP, KEYMAP, KeyboardPilot, KeyState
+from cosim.recorder import write_atomic
+from cosim.scheduler import FrameStats, RealTimeClock
+from cosim.signals import MotionCommand
+
+ESCAPES = {b"\x1b[A": "up", b"\x1b[B": "down", b"\x1b[C": "right", b"\x1b[D": "left"}
+ESCAPES.update({b"\x1bOA": "up", b"\x1bOB": "down", b"\x1bOC": "right", b"\x1bOD": "left"})
+
+
+class TerminalKeys:
+    """Raw (cbreak) keys from a terminal; the terminal's settings come back on every exit."""
+
+    releases = False  # a terminal reports presses (auto-repeated), never releases
+
+    def __init__(self, fd: int | None = None) -> None:
+        import termios
+        import tty
+
+        self.fd = sys.stdin.fileno() if fd is None else fd
+        self.saved = termios.tcgetattr(self.fd)
+        tty.setcbreak(self.fd)  # no line buffering, no echo; Ctrl-C still raises SIGINT
+        self.closed = False
+        atexit.register(self.close)
+        self._old_term = signal.signal(signal.SIGTERM, self._on_term)
+
+    def _on_term(self, signum, frame):
+        self.close()
+        raise SystemExit(143)
+
+    def close(self) -> None:
+        if self.closed:
+            return
+        import termios
+
+        termios.tcsetattr(self.fd, termios.TCSADRAIN, self.saved)
+        self.closed = True
+        signal.signal(signal.SIGTERM, self._old_term or signal.SIG_DFL)
+
+    def poll(self) -> list[str]:
+        """Key names read since the last poll (never blocks)."""
+        data = b""
+        while select.select([self.fd], [], [], 0)[0]:
+            chunk = os.read(self.fd, 1024)
+            if not chunk:
+                break
+            data += chunk
+        keys, i = [], 0
+        while i < len(data):
+            for seq, name in ESCAPES.items():
+                if data.startswith(seq, i):
+                    keys.append(name)
+                    i += len(seq)
+                    break
+            else:
+                ch = data[i : i + 1]
+                keys.append("esc" if ch == b"\x1b" else ch.decode("latin-1").lower())
+                i += 1
+        return keys
+
+
+class GuiKeys:
+    """Keys of the PyBullet GUI window (which reports presses and releases)."""
+
+    releases = True
+
+    def __init__(self, cid: int) -> None:
+        import pybullet as pb
+
+        self.pb, self.cid = pb, cid
+        self.codes = {
+            pb.B3G_UP_ARROW: "up",
+            pb.B3G_DOWN_ARROW: "down",
+            pb.B3G_LEFT_ARROW: "left",
+            pb.B3G_RIGHT_ARROW: "right",
+        }
+        self.held: set[str] = set()
+
+    def poll(self) -> list[str]:
+        pb = self.pb
+        pressed = []
+        for code, state in pb.getKeyboardEvents(physicsClientId=self.cid).items():
+            name = self.codes.get(code) or (chr(code).lower() if 0 < code < 256 else None)
+            if code == 27:
+                name = "esc"
+            if name is None:
+                continue
+            if state & pb.KEY_WAS_TRIGGERED:
+                pressed.append(name)
+            if state & pb.KEY_IS_DOWN:
+                self.held.add(name)
+            if state & pb.KEY_WAS_RELEASED:
+                self.held.discard(name)
+        return pressed
+
+    def close(self) -> None:
+        pass
+
+
+def _status(run, stats_overruns: int, paused: bool) -> str:
+    s = run.frame.state
+    plat = run.frame.plat
+    rail = plat.q[0] if plat is not None else 0.0
+    clr = plat.clearance_m if plat is not None else float("nan")
+    coll = run.platform.collision_events if run.platform is not None else 0
+    tag = " PAUSED" if paused else ""
+    return (
+        f"t {run.scheduler.time_s():6.1f}s alt {s.alt_m:7.0f} m  V {s.vt_mps:5.1f} m/s  "
+        f"hdg {s.heading_deg:5.1f}  nz {s.nz_g:4.2f} g  bank {np.degrees(s.roll_rad):6.1f}  "
+        f"rail {rail:+5.2f} m  clear {clr:5.2f} m  coll {coll}  overruns {stats_overruns}{tag}"
+    )
+
+
+def session(
+    aircraft: str = "f16",
+    platform: str = "sivor",
+    mca: str = "tuned",
+    gui: bool = False,
+    record: str | Path | None = None,
+    duration_s: float = 3600.0,
+    rate_hz: float = 120.0,
+    out=sys.stdout,
+) -> dict:
+    from cosim.run import Run, RunSpec, summary, write_outputs
+
+    spec = RunSpec(
+        aircraft=aircraft,
+        duration_s=duration_s,
+        mca=mca,
+        platform=platform,
+        base_hz=rate_hz,
+        pilot_hz=rate_hz,
+        record_hz=rate_hz,
+    )
+    run = Run(spec)
+    if gui:
+        _open_gui(run)
+    keys_state = KeyState()
+    pilot = KeyboardPilot(run.aircraft.trim_controls, 1.0 / rate_hz, keys_state)
+    run.pilot = pilot
+    front = GuiKeys(run.platform.bullet.cid) if gui else TerminalKeys()
+    dt = 1.0 / rate_hz
+    pipe_frames = sum(s["frames"] or 0 for s in run.pipeline if s["stage"] != "platform_frame")
+    key_log: list[tuple[float, float, str]] = []
+    pending: dict[int, list[float]] = {}
+    latencies: list[float] = []
+    flags = {"quit": False, "pause": False, "reason": "duration"}
+
+    def poll_keys(k: int) -> None:
+        now = time.perf_counter()
+        t_sim = k * dt
+        for key in front.poll():
+            key_log.append((t_sim, now, key))
+            cmd = COMMANDS.get(key)
+            if cmd == "quit":
+                flags["quit"], flags["reason"] = True, "quit"
+            elif cmd == "pause":
+                flags["pause"] = True
+            elif cmd == "reset":
+                _reset(run, pilot)
+            elif key in KEYMAP:
+                keys_state.press(key, t_sim)
+                pending.setdefault(k + pipe_frames, []).append(now)
+        if front.releases:
+            keys_state.held = {k_ for k_ in front.held if k_ in KEYMAP}
+        else:
+            keys_state.expire(t_sim)
+
+    step_motion = run._step_motion
+
+    def motion(k: int) -> None:
+        step_motion(k)
+        for t_read in pending.pop(k, ()):
+            latencies.append(time.perf_counter() - t_read)
+
+    from cosim.scheduler import Task
+
+    sched = run.scheduler
+    sched.tasks = [Task("keys", rate_hz, poll_keys)] + [
+        Task(t.name, t.rate_hz, motion if t.name == "motion" else t.step) for t in sched.tasks
+    ]
+    sched.every = [1] + sched.every
+    print(HELP, file=out, flush=True)
+    stats = FrameStats(dt)
+    n_total = int(round(duration_s * rate_hz))
+    last_status = 0.0
+    t_wall0 = time.perf_counter()
+    clock = RealTimeClock()
+    try:
+        while sched.tick < n_total and not flags["quit"]:
+            chunk = min(int(rate_hz / 5), n_total - sched.tick)  # status 5 times a second
+            part = sched.run(chunk, clock, stop=lambda: flags["quit"] or flags["pause"])
+            stats.compute_s += part.compute_s
+            stats.lateness_s += part.lateness_s
+            now = time.perf_counter()
+            if now - last_status > 0.2:
+                print(
+                    "\r" + _status(run, stats.overruns, flags["pause"]),
+                    end="",
+                    file=out,
+                    flush=True,
+                )
+                last_status = now
+            while flags["pause"] and not flags["quit"]:
+                time.sleep(0.05)
+                for key in front.poll():
+                    key_log.append((sched.time_s(), time.perf_counter(), key))
+                    if COMMANDS.get(key) == "pause":
+                        flags["pause"] = False
+                        clock.rebase(sched.tick)
+                    elif COMMANDS.get(key) == "quit":
+                        flags["quit"], flags["reason"] = True, "quit"
+    except KeyboardInterrupt:
+        flags["reason"] = "interrupted (Ctrl-C)"
+    finally:
+        front.close()
+        wall = time.perf_counter() - t_wall0
+        park = _neutral_then_park(run)
+        print("", file=out, flush=True)
+    result = run.execute_result(stats)
+    rt = stats.summary()
+    rt["wall_s"] = wall
+    rt["sim_s"] = sched.time_s()
+    rt["realtime_ratio"] = sched.time_s() / wall if wall > 0 else None
+    if latencies:
+        lat = np.array(latencies) * 1e3
+        rt["key_to_command_ms_median"] = float(np.median(lat))
+        rt["key_to_command_ms_p99"] = float(np.percentile(lat, 99))
+        rt["key_to_command_frames_of_pipeline"] = pipe_frames
+    info = {"ended": flags["reason"], "realtime": rt, "park": park, "keys": len(key_log)}
+    if record is not None:
+        d = write_outputs(result, record, run)
+        s = json.loads((d / "summary.json").read_text())
+        s.update({"session": info, "realtime": rt})
+        write_atomic(d / "summary.json", json.dumps(s, indent=2) + "\n")
+        lines = ["t_s,wall_s,key"] + [f"{t!r},{w - t_wall0!r},{k}" for t, w, k in key_log]
+        write_atomic(d / "keys.csv", "\n".join(lines) + "\n")
+    else:
+        summary(result)
+        run.platform.close()
+    print(
+        f"session ended: {flags['reason']}; platform parked: {park['parked']}", file=out, flush=True
+    )
+    return info
+
+
+def _reset(run, pilot) -> None:
+    """Back to the initial condition: re-trim, the MCA in steady state again; the platform moves
+    to the new command within its limits."""
+    s = run.aircraft.reset()
+    pilot.reset(run.aircraft.trim_controls)
+    from cosim.pilot_station import cue_at_eye
+
+    run.frame.state, run.frame.cue = s, cue_at_eye(s)
+    run.cue0 = run.frame.cue
+    run.mca.reset(run.frame.cue)
+
+
+def _neutral_then_park(run, max_s: float = 20.0) -> dict:
+    """Bring the platform to rest at neutral, then along a quintic to park, within its limits."""
+    p = run.platform
+    zero = MotionCommand(np.zeros(3), np.zeros(3), 0.0)
+    qs = [run.frame.plat.q.copy() if run.frame.plat is not None else p.limiter.q.copy()]
+    p.halted = False
+    for _ in range(int(max_s / p.dt_s)):
+        fr = p.step(zero)
+        qs.append(fr.q)
+        if np.abs(p.limiter.v).max() < 1e-6 and np.abs(fr.q - p.q_neutral).max() < 1e-6:
+            break
+    traj = p.park_from(p.limiter.q.copy())
+    qs += list(traj)
+    qs = np.array(qs)
+    v = np.diff(qs, axis=0) / p.dt_s
+    a = np.diff(v, axis=0) / p.dt_s
+    ch = p.chain
+    p.bullet.set_joints(qs[-1])
+    return {
+        "parked": bool(np.abs(qs[-1] - p.q_park).max() < 1e-9),
+        "duration_s": len(qs) * p.dt_s,
+        "peak_speed_ratio": float(np.max(np.abs(v) / ch.vmax)) if len(v) else 0.0,
+        "peak_accel_ratio": float(np.max(np.abs(a) / ch.amax)) if len(a) else 0.0,
+    }
+
+
+def _open_gui(run) -> None:
+    """Swap the platform's PyBullet client for a GUI one showing the arm and cockpit."""
+    import pybullet as pb
+
+    from cosim.platforms.bullet import BulletPlatform
+
+    p = run.platform
+    q = p.limiter.q.copy()
+    p.bullet.close()
+    p.bullet = BulletPlatform(p.spec, gui=True)
+    p.bullet.set_joints(q)
+    pb.resetDebugVisualizerCamera(8.0, 50, -20, [1.5, 0, 1.6], physicsClientId=p.bullet.cid)

@@ -1,0 +1,243 @@
+"""The keyboard session in a pseudo-terminal: timed key presses, recording, terminal restored."""
+
+import json
+import os
+import pty
+import select
+import subprocess
+import sys
+import termios
+import time
+
+import numpy as np
+import pytest
+
+from cosim.pilots.keyboard import KeyboardPilot, KeyState
+from cosim.recorder import read_csv
+from cosim.signals import Controls
+from tests.conftest import ROOT
+
+
+def test_keyboard_pilot_builds_up_and_recentres_rate_limited():
+    keys = KeyState()
+    p = KeyboardPilot(Controls(elevator=0.0, throttle=0.4), 1 / 120, keys)
+    keys.held = {"down"}
+    el = [p.step(None).elevator for _ in range(120)]
+    assert el[0] == pytest.approx(-1.5 / 120) and el[-1] == pytest.approx(-1.0)  # 1.5 /s, capped
+    keys.held = set()
+    el = [p.step(None).elevator for _ in range(60)]
+    assert el[-1] == pytest.approx(0.0)  # re-centred at 3 /s
+    keys.held = {"w"}
+    thr = [p.step(None).throttle for _ in range(120)]
+    assert thr[-1] == pytest.approx(0.4 + 0.25, abs=1e-9)  # throttle stays where it is put
+    keys.held = set()
+    assert p.step(None).throttle == pytest.approx(0.65, abs=1e-9)
+
+
+def test_terminal_keys_expire_after_the_hold_time():
+    keys = KeyState()
+    keys.press("left", 1.0)
+    keys.expire(1.2)
+    assert keys.held == {"left"}
+    keys.expire(1.31)
+    assert keys.held == set()
+
+
+def _read_all(fd, until):
+    out = b""
+    while time.time() < until:
+        r, _, _ = select.select([fd], [], [], 0.1)
+        if r:
+            try:
+                out += os.read(fd, 65536)
+            except OSError:
+                break
+    return out
+
+
+@pytest.fixture(scope="module")
+def pty_session(tmp_path_factory):
+    rec = tmp_path_factory.mktemp("session")
+    master, slave = pty.openpty()
+    before = termios.tcgetattr(slave)
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    proc = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "cosim",
+            "session",
+            "--duration",
+            "30",
+            "--record",
+            str(rec),
+            "--mca",
+            "tuned",
+        ],
+        stdin=slave,
+        stdout=slave,
+        stderr=slave,
+        env=env,
+        close_fds=True,
+    )
+    out = b""
+    # wait for the key help line: the session is running
+    deadline = time.time() + 120
+    while b"keys:" not in out and time.time() < deadline:
+        out += _read_all(master, time.time() + 0.2)
+    t0 = time.time()
+
+    def hold(seq, seconds):
+        end = time.time() + seconds
+        while time.time() < end:
+            os.write(master, seq)
+            time.sleep(0.05)
+
+    time.sleep(1.0)
+    hold(b"\x1b[B", 1.0)  # pull
+    time.sleep(1.5)
+    hold(b"\x1b[C", 0.6)  # roll right
+    time.sleep(0.5)
+    hold(b"\x1b[D", 0.6)  # roll back left
+    time.sleep(1.0)
+    hold(b"x", 1.0)  # yaw right
+    time.sleep(1.0)
+    os.write(master, b"q")
+    wall = time.time() - t0
+    out += _read_all(master, time.time() + 5)
+    proc.wait(timeout=60)
+    after = termios.tcgetattr(slave)
+    os.close(master)
+    os.close(slave)
+    return rec, proc.returncode, before, after, out, wall
+
+
+def test_quitting_restores_the_terminal_and_parks_the_platform(pty_session):
+    rec, code, before, after, out, _ = pty_session
+    assert code == 0, out.decode(errors="replace")[-2000:]
+    assert before == after
+    s = json.loads((rec / "summary.json").read_text())
+    assert s["session"]["ended"] == "quit"
+    park = s["session"]["park"]
+    assert (
+        park["parked"]
+        and park["peak_speed_ratio"] <= 1 + 1e-9
+        and park["peak_accel_ratio"] <= 1 + 1e-9
+    )
+    assert b"session ended: quit; platform parked: True" in out
+
+
+def test_the_aircraft_responds_in_the_right_sense_on_each_axis(pty_session):
+    rec = pty_session[0]
+    c = read_csv(rec / "log.csv")
+    keys = np.genfromtxt(rec / "keys.csv", delimiter=",", names=True, dtype=None, encoding=None)
+    t = c["t"]
+
+    def window(key):
+        ts = keys["t_s"][keys["key"] == key]
+        return (t >= ts.min()) & (t <= ts.max() + 0.3)
+
+    assert c["ac_q"][window("down")].max() > np.radians(2.0)  # pull: nose up
+    assert c["ac_p"][window("right")].max() > np.radians(10.0)  # roll right
+    assert c["ac_p"][window("left")].min() < -np.radians(10.0)  # roll left
+    assert c["ctl_rudder"][window("x")].max() > 0.3
+    assert c["ac_r"][window("x")].max() > 0.0  # yaw right
+    for col in ("sim_fx", "sim_q", "vest_sim_fz", "rail_m", "clearance_m"):
+        assert np.all(np.isfinite(c[col])), col
+
+
+def test_the_session_kept_to_wall_clock_time(pty_session):
+    rec, _, _, _, _, wall = pty_session
+    rt = json.loads((rec / "summary.json").read_text())["realtime"]
+    # paced to the wall clock: sim time and wall time agree (loaded machines: 10 %), overruns rare
+    assert rt["realtime_ratio"] == pytest.approx(1.0, rel=0.1)
+    assert rt["overruns"] <= 0.05 * rt["frames"]
+    assert rt["sim_s"] == pytest.approx(wall, rel=0.25)
+    assert (
+        rt["key_to_command_ms_median"] > 0
+        and rt["key_to_command_ms_p99"] >= rt["key_to_command_ms_median"]
+    )
+
+
+def test_session_without_a_terminal_is_a_one_line_error(cosim_cli):
+    code, _, err = cosim_cli("session", "--duration", "1")
+    assert code == 2 and "needs a terminal" in err and len(err.strip().splitlines()) == 1
+
+
+def _have(prog):
+    import shutil
+
+    return shutil.which(prog) is not None
+
+
+@pytest.mark.skipif(
+    not (_have("Xvfb") and _have("xdotool")) and not os.environ.get("CI"),
+    reason="needs Xvfb and xdotool (.ci/run installs them)",
+)
+def test_gui_session_opens_responds_to_a_key_and_shows_the_arm(tmp_path):
+    display = ":97"
+    xvfb = subprocess.Popen(
+        ["Xvfb", display, "-screen", "0", "1024x768x24"], stderr=subprocess.DEVNULL
+    )
+    try:
+        time.sleep(1.5)
+        env = {**os.environ, "DISPLAY": display, "PYTHONPATH": str(ROOT)}
+        rec = tmp_path / "rec"
+        proc = subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "cosim",
+                "session",
+                "--gui",
+                "--duration",
+                "20",
+                "--record",
+                str(rec),
+            ],
+            env=env,
+            stdin=subprocess.DEVNULL,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.STDOUT,
+        )
+        wid = b""
+        deadline = time.time() + 60
+        while not wid and time.time() < deadline:
+            time.sleep(0.5)
+            wid = subprocess.run(
+                ["xdotool", "search", "--name", "Bullet"], env=env, capture_output=True
+            ).stdout.split()
+        assert wid, "the PyBullet window did not open"
+        time.sleep(2.0)
+        w = wid[0].decode()
+        subprocess.run(["xdotool", "windowactivate", "--sync", w], env=env, capture_output=True)
+        subprocess.run(["xdotool", "keydown", "Down"], env=env)
+        time.sleep(1.0)
+        subprocess.run(["xdotool", "keyup", "Down"], env=env)
+        time.sleep(0.5)
+        from PIL import ImageGrab
+
+        shot = ImageGrab.grab(xdisplay=display)
+        shot.save(tmp_path / "gui.png")
+        subprocess.run(["xdotool", "windowactivate", "--sync", w], env=env, capture_output=True)
+        for _ in range(3):  # a held q, re-sent: one quick tap can fall between two frames' polls
+            subprocess.run(["xdotool", "keydown", "q"], env=env)
+            time.sleep(0.3)
+            subprocess.run(["xdotool", "keyup", "q"], env=env)
+            if proc.poll() is not None:
+                break
+            time.sleep(0.5)
+        out, _ = proc.communicate(timeout=90)
+        assert proc.returncode == 0, out.decode(errors="replace")[-2000:]
+        keys = (rec / "keys.csv").read_text()
+        assert ",down" in keys and ",q" in keys
+        c = read_csv(rec / "log.csv")
+        assert c["ctl_elevator"].min() < -0.3 and c["ac_q"].max() > np.radians(2.0)
+        # the picture has the arm (orange/grey) and the cockpit (blue) in it, not a blank window
+        img = np.asarray(shot.convert("RGB")).astype(int)
+        r, g, b = img[:, :, 0], img[:, :, 1], img[:, :, 2]
+        blue = (b > 70) & (b - np.maximum(r, g) > 40)
+        orange = (r > 180) & (r > b + 100) & (g < 170)
+        assert blue.sum() > 2000 and orange.sum() > 15
+    finally:
+        xvfb.terminate()
