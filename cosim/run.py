@@ -366,6 +366,7 @@ class Run:
             "workspace_saturation_frames": p.saturations,
             "mca_saturation_frames": int(getattr(self.mca, "saturated", 0)),
             "nan_commands": p.nan_commands,
+            "limit_violations": p.limit_violations,
             "halted": p.halted,
             "on_collision": p.on_collision,
             "park_to_neutral": info,

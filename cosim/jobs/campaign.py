@@ -154,8 +154,16 @@ def execute_job(
     try:
         spec = config.build(RunSpec, job.run_spec, job.name)
         run = Run(spec)
-        res = run.execute(progress=(lambda t: progress(job.name, t)) if progress else None)
+        partial = _PartialLog(out / "log.partial.csv", run.recorder)
+
+        def on_progress(t: float) -> None:
+            partial.flush()  # a killed worker still leaves the frames flown so far
+            if progress:
+                progress(job.name, t)
+
+        res = run.execute(progress=on_progress)
         write_outputs(res, out, run)
+        partial.remove()
         cols = read_csv(out / "log.csv")
         result["metrics"] = flight_metrics(cols) if len(cols["t"]) > 2 else []
         summary = json.loads((out / "summary.json").read_text())
@@ -185,6 +193,29 @@ def execute_job(
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "result.json", json.dumps(result, indent=1) + "\n")
     return result
+
+
+class _PartialLog:
+    """Appends a run's recorded rows to a CSV as it flies (no vest_* yet): what survives a
+    worker killed mid-run. Removed once the run's complete log.csv is written."""
+
+    def __init__(self, path: Path, recorder) -> None:
+        self.path, self.rec, self.done = path, recorder, 0
+
+    def flush(self) -> None:
+        import csv as _csv
+
+        rows = self.rec.rows[self.done :]
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        with open(self.path, "a", newline="") as fh:
+            w = _csv.writer(fh, lineterminator="\n")
+            if self.done == 0:
+                w.writerow(self.rec.names)
+            w.writerows([repr(v) if isinstance(v, float) else v for v in r] for r in rows)
+        self.done += len(rows)
+
+    def remove(self) -> None:
+        self.path.unlink(missing_ok=True)
 
 
 def _cached(job: RunJob) -> dict | None:
@@ -262,41 +293,59 @@ def _progress_bar(total: int, initial: int, show: bool):
 
 
 def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar) -> dict[str, dict]:
+    """Runs on a spawn process pool. A worker that dies (killed, out of memory) fails the runs
+    that were on the pool with the error; Ctrl-C cancels what has not started, stops the
+    workers and propagates, keeping every run already finished."""
     import multiprocessing as mp
+    from concurrent.futures.process import BrokenProcessPool
 
     ctx = mp.get_context("spawn")
     out: dict[str, dict] = {}
     with ctx.Manager() as manager:
         queue = manager.Queue()
-        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+        try:
             futures = {pool.submit(_worker, j, queue, onsets): j for j in todo}
             latest: dict[str, float] = {}
             pending = set(futures)
             while pending:
                 finished, pending = wait(pending, timeout=0.5, return_when=FIRST_COMPLETED)
-                while not queue.empty():
-                    name, t = queue.get_nowait()
-                    latest[name] = t
+                try:  # progress is cosmetic: a dead manager must not end the campaign
+                    while not queue.empty():
+                        name, t = queue.get_nowait()
+                        latest[name] = t
+                except Exception:  # noqa: BLE001
+                    pass
                 for fut in finished:
                     j = futures[fut]
                     try:
                         out[j.name] = fut.result()
-                    except Exception as e:  # noqa: BLE001 - a dead worker: record it, go on
-                        out[j.name] = {
-                            "run": j.name,
-                            "flight": j.flight,
-                            "mca": j.mca,
-                            "hash": j.hash,
-                            "status": "failed",
-                            "error": f"worker died: {type(e).__name__}: {e}",
-                        }
+                    except (BrokenProcessPool, Exception) as e:  # noqa: BLE001
+                        out[j.name] = _failed(j, f"worker died: {type(e).__name__}: {e}")
                     latest.pop(j.name, None)
                     bar.update(1)
                 if latest:
                     bar.set_postfix_str(
                         ", ".join(f"{n} t={t:.0f}s" for n, t in sorted(latest.items()))
                     )
+        except KeyboardInterrupt:
+            pool.shutdown(wait=False, cancel_futures=True)
+            for proc in list(getattr(pool, "_processes", {}).values()):
+                proc.terminate()
+            raise
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
     return out
+
+
+def _failed(j: RunJob, error: str) -> dict:
+    """A run that never returned (its worker died): recorded in its folder like any failure."""
+    r = {"run": j.name, "flight": j.flight, "mca": j.mca, "hash": j.hash, "status": "failed"}
+    r["error"] = error
+    d = Path(j.out_dir)
+    d.mkdir(parents=True, exist_ok=True)
+    write_atomic(d / "result.json", json.dumps(r, indent=1) + "\n")
+    return r
 
 
 def _run_ray(todo: list[RunJob], address: str | None, onsets: bool, bar) -> dict[str, dict]:
@@ -321,14 +370,7 @@ def _run_ray(todo: list[RunJob], address: str | None, onsets: bool, bar) -> dict
                 try:
                     out[j.name] = ray.get(r)
                 except Exception as e:  # noqa: BLE001
-                    out[j.name] = {
-                        "run": j.name,
-                        "flight": j.flight,
-                        "mca": j.mca,
-                        "hash": j.hash,
-                        "status": "failed",
-                        "error": f"ray task failed: {e}",
-                    }
+                    out[j.name] = _failed(j, f"ray task failed: {e}")
                 bar.update(1)
         return out
     finally:

@@ -93,6 +93,8 @@ class Platform:
         self.saturations = 0
         self.collisions = 0  # frames in collision
         self.collision_events = 0  # collisions that began (rising edges)
+        self.limit_violations = 0  # frames where a joint broke a limit (must stay 0)
+        self._q_hist = None
         self._was_colliding = False
         self.nan_commands = 0
         self.min_clearance = (math.inf, None, False, "")  # (clearance, q, colliding, nearest)
@@ -207,6 +209,7 @@ class Platform:
         return traj
 
     def reset(self, q: np.ndarray) -> None:
+        self._q_hist = (np.array(q, float), np.zeros_like(q))
         self.limiter.reset(q)
         if self.servo is not None:
             self.servo.reset(q)
@@ -256,12 +259,31 @@ class Platform:
                 self.bullet.set_joints(q)
         if contact.clearance_m < self.min_clearance[0]:
             self.min_clearance = (contact.clearance_m, q.copy(), contact.colliding, contact.nearest)
+        self._check_invariants(q)
         eye = self.chain.eye(q)
         p_sim, R_sim = urdf_to_sim_pose(self.neutral_eye, eye)
         f, w = self.felt.step(p_sim, R_sim)
         return PlatformFrame(
             f, w, q.copy(), contact.colliding, contact.clearance_m, saturated, self.halted
         )
+
+    def _check_invariants(self, q: np.ndarray) -> None:
+        """Every frame: the joints as they are within position, speed and acceleration limits
+        (a small tolerance for rounding). A violation is counted, never silent."""
+        ch, dt = self.chain, self.dt_s
+        tol = 1e-9
+        bad = not np.all(np.isfinite(q))
+        bad = bad or np.any(q < ch.lower - tol) or np.any(q > ch.upper + tol)
+        if self._q_hist is not None:
+            q1, v1 = self._q_hist
+            v = (q - q1) / dt
+            bad = bad or np.any(np.abs(v) > ch.vmax * (1 + 1e-6) + tol)
+            if v1 is not None:
+                bad = bad or np.any(np.abs(v - v1) / dt > ch.amax * (1 + 1e-6) + 1e-6)
+            self._q_hist = (q.copy(), v)
+        else:
+            self._q_hist = (q.copy(), None)
+        self.limit_violations += int(bool(bad))
 
     def _servo(self, q_cmd: np.ndarray) -> np.ndarray:
         """The joints' response to their commands (critically damped: within every limit)."""

@@ -1,0 +1,367 @@
+"""Reliability: bad input, faults mid-run, platform safety under adversarial commands."""
+
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from cosim import config
+from cosim.aircraft import load_config
+from cosim.config import ConfigError
+from cosim.cueing import load_preset
+from cosim.jobs.campaign import load_spec, run_campaign
+from cosim.pilots.plan import load_plan
+from cosim.platforms.config import PlatformSpec
+from cosim.signals import MotionCommand
+from tests.conftest import ROOT
+
+FILES = {
+    "aircraft": (ROOT / "aircraft" / "f16.yaml", lambda p: load_config(p)),
+    "platform": (
+        ROOT / "platforms" / "sivor" / "platform.yaml",
+        lambda p: config.load(PlatformSpec, p),
+    ),
+    "preset": (ROOT / "platforms" / "sivor" / "tuned.yaml", lambda p: load_preset("sivor", str(p))),
+    "plan": (ROOT / "scripts" / "plans" / "fighter.yaml", lambda p: load_plan(str(p))),
+    "campaign": (ROOT / "scripts" / "campaigns" / "fighter-washout.yaml", lambda p: load_spec(p)),
+}
+BAD_VALUES = st.sampled_from(
+    ["text", -1e12, 1e12, float("nan"), float("inf"), -5, True, [], {"a": 1}, None, "5 m"]
+)
+
+
+def _paths(d, prefix=()):
+    """Every key path in a YAML tree."""
+    if isinstance(d, dict):
+        for k, v in d.items():
+            yield (*prefix, k)
+            yield from _paths(v, (*prefix, k))
+    elif isinstance(d, list):
+        for i, v in enumerate(d):
+            yield from _paths(v, (*prefix, i))
+
+
+def _set(d, path, value, op):
+    for k in path[:-1]:
+        d = d[k]
+    if op == "drop" and isinstance(d, dict):
+        d.pop(path[-1], None)
+    elif op == "unknown" and isinstance(d, dict):
+        d[f"{path[-1]}_typo"] = 1
+    else:
+        d[path[-1]] = value
+
+
+@pytest.mark.parametrize("kind", list(FILES))
+@settings(
+    max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(data=st.data())
+def test_mutated_files_load_or_fail_with_one_line_naming_file_and_key(kind, data, tmp_path):
+    src, loader = FILES[kind]
+    tree = yaml.safe_load(src.read_text())
+    paths = list(_paths(tree))
+    path = data.draw(st.sampled_from(paths))
+    op = data.draw(st.sampled_from(["value", "drop", "unknown"]))
+    value = data.draw(BAD_VALUES)
+    _set(tree, path, value, op)
+    p = tmp_path / src.name
+    p.write_text(yaml.safe_dump(tree))
+    try:
+        loader(p)
+    except ConfigError as e:
+        msg = str(e)
+        assert "\n" not in msg
+        assert str(p) in msg or src.name in msg or "aircraft/" in msg or "scripts/" in msg, msg
+    # anything else (TypeError, KeyError, ...) fails the test: it would be a traceback
+
+
+@pytest.mark.parametrize("kind", list(FILES))
+def test_truncated_files_are_one_line_errors(kind, tmp_path):
+    src, loader = FILES[kind]
+    text = src.read_text()
+    p = tmp_path / src.name
+    p.write_text(text[: len(text) // 2] + "\n  - [unclosed")
+    with pytest.raises(ConfigError) as e:
+        loader(p)
+    assert str(p) in str(e.value) and "\n" not in str(e.value)
+
+
+@pytest.mark.parametrize(
+    "content,needle",
+    [
+        ("t,alt_m\n0,1\n0.1,2\n0.2,3\n", "missing columns"),
+        ("", "cannot read"),
+        (
+            "t,ac_fx,ac_fy,ac_fz,ac_p,ac_q,ac_r,pitch_deg,roll_deg\n0,0,0,-9.8,0,0,0,0,0\n0.1,nan,0,-9.8,0,0,0,0,0\n0.2,0,0,-9.8,0,0,0,0,0\n",
+            "ac_fx: must hold finite numbers",
+        ),
+        (
+            "t,ac_fx,ac_fy,ac_fz,ac_p,ac_q,ac_r,pitch_deg,roll_deg\n0,0,0,-9.8,0,0,0,0,0\n0,0,0,-9.8,0,0,0,0,0\n0,0,0,-9.8,0,0,0,0,0\n",
+            "strictly increasing",
+        ),
+    ],
+)
+def test_bad_logs_for_replay_exit_2_in_one_line_and_write_nothing(
+    tmp_path, cosim_cli, content, needle
+):
+    log = tmp_path / "log.csv"
+    log.write_text(content)
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "log.csv").write_text("precious")
+    code, _, err = cosim_cli("replay", str(log), "--mca", "tuned", "--out", str(out))
+    assert code == 2 and needle in err and "Traceback" not in err
+    assert len(err.strip().splitlines()) == 1
+    assert (out / "log.csv").read_text() == "precious"
+
+
+def test_bad_campaign_spec_writes_nothing_over_existing_results(tmp_path, cosim_cli):
+    spec = yaml.safe_load((ROOT / "scripts" / "campaigns" / "fighter-washout.yaml").read_text())
+    spec["mcas"] = ["baseline", 3.5]
+    p = tmp_path / "bad.yaml"
+    p.write_text(yaml.safe_dump(spec))
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "metrics.csv").write_text("precious")
+    code, _, err = cosim_cli("campaign", str(p), "--out", str(out), "--quiet")
+    assert code == 2 and "bad.yaml: mcas[1]: expected a string" in err
+    assert (out / "metrics.csv").read_text() == "precious"
+
+
+# ---- faults mid-run ------------------------------------------------------------------------
+
+
+def _short_spec(tmp_path: Path, duration=12.0, extra=None) -> Path:
+    data = yaml.safe_load((ROOT / "scripts" / "campaigns" / "fighter-washout.yaml").read_text())
+    data.update({"duration_s": duration, "figures": False, **(extra or {})})
+    p = tmp_path / "spec.yaml"
+    p.write_text(yaml.safe_dump(data))
+    return p
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """The uninterrupted short campaign: what every interrupted one must end up equal to."""
+    d = tmp_path_factory.mktemp("ref")
+    spec = _short_spec(d)
+    res = run_campaign(spec, d / "out", workers=1, show_progress=False)
+    assert not res.failed
+    return (d / "out" / "metrics.csv").read_bytes()
+
+
+def _children(pid: int) -> list[int]:
+    kids = []
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                stat = (d / "stat").read_text()
+            except OSError:
+                continue
+            if int(stat.rsplit(")", 1)[1].split()[1]) == pid:
+                kids.append(int(d.name))
+    return kids
+
+
+def _cpu_ticks(pid: int) -> int:
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return -1
+    return int(fields[11]) + int(fields[12])  # utime + stime
+
+
+def _start(spec, out, workers=2):
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    return subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "cosim",
+            "campaign",
+            str(spec),
+            "--out",
+            str(out),
+            "--workers",
+            str(workers),
+            "--quiet",
+        ],
+        env=env,
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
+
+
+def _wait_for_partial_logs(out: Path, timeout=120):
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if list(out.glob("runs/*/log.partial.csv")):
+            return True
+        time.sleep(0.1)
+    return False
+
+
+def test_killed_workers_fail_their_runs_keep_partial_logs_and_rerun_resumes(tmp_path, reference):
+    spec = _short_spec(tmp_path)
+    out = tmp_path / "out"
+    proc = _start(spec, out)
+    assert _wait_for_partial_logs(out), "no run started"
+    time.sleep(0.5)
+    # the busiest child is a worker flying a run (the others: an idle worker or the progress
+    # manager, and Python's resource tracker): SIGKILL it
+    busy = max(_children(proc.pid), key=_cpu_ticks)
+    os.kill(busy, signal.SIGKILL)
+    _, err = proc.communicate(timeout=300)
+    assert proc.returncode == 1, err.decode()
+    assert b"Traceback" not in err
+    results = [json.loads(p.read_text()) for p in out.glob("runs/*/result.json")]
+    died = [r for r in results if r["status"] == "failed"]
+    assert died and all("worker died" in r["error"] for r in died)
+    assert list(out.glob("runs/*/log.partial.csv"))  # the frames flown before the kill
+    res = run_campaign(spec, out, workers=2, show_progress=False)
+    assert not res.failed and res.skipped == 4 - len(died)
+    assert (out / "metrics.csv").read_bytes() == reference
+
+
+def test_ctrl_c_keeps_finished_runs_and_rerun_gives_the_same_metrics(tmp_path, reference):
+    spec = _short_spec(tmp_path)
+    out = tmp_path / "out"
+    proc = _start(spec, out, workers=1)
+    deadline = time.time() + 180
+    while time.time() < deadline and not list(out.glob("runs/*/result.json")):
+        time.sleep(0.1)
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=300)
+    assert proc.returncode == 130 and b"interrupted" in err and b"Traceback" not in err
+    done = [json.loads(p.read_text()) for p in out.glob("runs/*/result.json")]
+    assert 1 <= len(done) < 4 and all(r["status"] == "ok" for r in done)
+    res = run_campaign(spec, out, workers=1, show_progress=False)
+    assert not res.failed and res.skipped == len(done)
+    assert (out / "metrics.csv").read_bytes() == reference
+
+
+def test_a_trim_failure_is_recorded_and_the_other_runs_complete(tmp_path):
+    bad = yaml.safe_load((ROOT / "aircraft" / "f16.yaml").read_text())
+    bad["initial"].update({"alt_m": 18000.0, "vt_mps": 40.0})
+    ac = tmp_path / "f16-stalled.yaml"
+    ac.write_text(yaml.safe_dump(bad))
+    flights = [
+        {"aircraft": "f16", "plan": "fighter", "profile": "smooth"},
+        {"aircraft": str(ac), "plan": "fighter", "profile": "smooth", "name": "stalled"},
+    ]
+    spec = _short_spec(tmp_path, duration=4.0, extra={"flights": flights, "mcas": ["baseline"]})
+    res = run_campaign(spec, tmp_path / "out", workers=1, show_progress=False)
+    assert [r["status"] for r in res.results] == ["ok", "failed"]
+    assert "trim failed at 18000 m, 40 m/s" in res.results[1]["error"]
+    assert "stalled__baseline" in (tmp_path / "out" / "report.md").read_text()
+
+
+class _GivesUp:
+    def __init__(self, fdm):
+        self._fdm = fdm
+
+    def run(self):
+        return False
+
+    def __getattr__(self, name):
+        return getattr(self._fdm, name)
+
+
+def test_a_jsbsim_run_returning_false_mid_flight_keeps_the_frames_flown(tmp_path, monkeypatch):
+    from cosim import aircraft
+
+    real = aircraft.Aircraft.step
+    count = {"n": 0}
+
+    def diverging(self, c=None):
+        count["n"] += 1
+        if count["n"] == 240:
+            self.fdm = _GivesUp(self.fdm)  # JSBSim's run() returns False from here on
+        return real(self, c)
+
+    monkeypatch.setattr(aircraft.Aircraft, "step", diverging)
+    spec = _short_spec(
+        tmp_path,
+        duration=4.0,
+        extra={
+            "mcas": ["baseline"],
+            "flights": [{"aircraft": "f16", "plan": "fighter", "profile": "smooth"}],
+        },
+    )
+    res = run_campaign(spec, tmp_path / "out", workers=1, show_progress=False)
+    r = res.results[0]
+    assert r["status"] == "failed" and "run() returned False" in r["error"]
+    log = (tmp_path / "out" / "runs" / r["run"] / "log.csv").read_text().splitlines()
+    assert 200 < len(log) < 4 * 120
+
+
+# ---- platform safety under adversarial commands ----------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def platform():
+    from cosim.platforms.config import load_platform
+    from cosim.platforms.platform import Platform
+
+    p = Platform(load_platform("sivor"), 1 / 120, on_collision="halt")
+    yield p
+    p.close()
+
+
+ADVERSARIAL = st.one_of(
+    st.floats(-5, 5),
+    st.just(float("nan")),
+    st.just(float("inf")),
+    st.just(-float("inf")),
+    st.just(1e9),
+    st.just(-1e9),
+)
+
+
+@settings(
+    max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(
+    st.lists(
+        st.tuples(st.lists(ADVERSARIAL, min_size=7, max_size=7), st.integers(1, 30)),
+        min_size=1,
+        max_size=6,
+    )
+)
+def test_adversarial_commands_keep_every_joint_within_limits_and_never_nan(platform, seq):
+    platform.reset(platform.q_neutral)
+    platform.halted = False
+    before = platform.limit_violations
+    qs = [platform.q_neutral.copy()]
+    for vals, frames in seq:
+        cmd = MotionCommand(np.array(vals[:3]), np.array(vals[3:6]), vals[6])
+        for _ in range(frames):
+            fr = platform.step(cmd)
+            assert np.all(np.isfinite(fr.q)) and np.all(np.isfinite(fr.f_B_mps2))
+            qs.append(fr.q)
+    assert platform.limit_violations == before
+    q = np.array(qs)
+    ch = platform.chain
+    v = np.diff(q, axis=0) * 120
+    assert np.all(q >= ch.lower - 1e-9) and np.all(q <= ch.upper + 1e-9)
+    assert np.all(np.abs(v) <= ch.vmax * (1 + 1e-6))
+    assert np.all(np.abs(np.diff(v, axis=0)) * 120 <= ch.amax * (1 + 1e-6) + 1e-6)
+
+
+def test_campaign_runs_report_zero_limit_violations(tmp_path):
+    spec = _short_spec(tmp_path, duration=6.0)
+    res = run_campaign(spec, tmp_path / "out", workers=2, show_progress=False)
+    for r in res.results:
+        assert r["platform"]["limit_violations"] == 0
+        assert math.isfinite(r["platform"]["min_clearance_m"])
