@@ -252,33 +252,43 @@ class Aircraft:
             raise AircraftError(f"{self.cfg.name}: JSBSim state is not finite (NaN/inf) {when}")
 
     def _read_state(self) -> AircraftState:
-        g = self._get
-        mass_kg = g("inertia/mass-slugs") * SLUG_TO_KG
-        force_N = np.array([g(f"forces/fb{a}-total-lbs") for a in "xyz"]) * LBF_TO_N
-        eye_in = np.array([g(f"metrics/eyepoint-{a}-in") for a in "xyz"])
-        cg_in = np.array([g(f"inertia/cg-{a}-in") for a in "xyz"])
-        throttle_pos = (
-            g("fcs/throttle-pos-norm") if self._pm.hasNode("fcs/throttle-pos-norm") else 0.0
-        )
+        if not hasattr(self, "_state_nodes"):  # every property of the state, cached once
+            props = (
+                ["simulation/sim-time-sec", "position/lat-geod-deg", "position/long-gc-deg"]
+                + ["position/h-sl-ft", "velocities/vt-fps", "attitude/phi-rad"]
+                + ["attitude/theta-rad", "attitude/psi-rad", "aero/alpha-rad", "aero/beta-rad"]
+                + ["velocities/mach", "accelerations/gravity-ft_sec2", "inertia/mass-slugs"]
+                + [f"forces/fb{a}-total-lbs" for a in "xyz"]
+                + [f"metrics/eyepoint-{a}-in" for a in "xyz"]
+                + [f"inertia/cg-{a}-in" for a in "xyz"]
+                + list(self._RATES)
+                + list(self._RATE_DOTS)
+                + [f"velocities/v-{d}-fps" for d in ("north", "east", "down")]
+            )
+            self._state_nodes = [self._node(n) for n in props]
+            self._thr_pos = self._pm.get_node("fcs/throttle-pos-norm", False)
+        v = [n.get_double_value() for n in self._state_nodes]
+        t, lat, lon, h_ft, vt_fps, phi, theta, psi, alpha, beta, mach, g_fps2, m_slug = v[:13]
+        k = LBF_TO_N / (m_slug * SLUG_TO_KG)
+        eye_minus_cg = np.array([v[16] - v[19], v[17] - v[20], v[18] - v[21]])
         return AircraftState(
-            t_s=g("simulation/sim-time-sec"),
-            lat_deg=g("position/lat-geod-deg"),
-            lon_deg=g("position/long-gc-deg"),
-            alt_m=g("position/h-sl-ft") * FT_TO_M,
-            vt_mps=g("velocities/vt-fps") * FT_TO_M,
-            roll_rad=g("attitude/phi-rad"),
-            pitch_rad=g("attitude/theta-rad"),
-            yaw_rad=g("attitude/psi-rad"),
-            alpha_rad=g("aero/alpha-rad"),
-            beta_rad=g("aero/beta-rad"),
-            mach=g("velocities/mach"),
-            g_mps2=g("accelerations/gravity-ft_sec2") * FT_TO_M,
-            f_cg_B_mps2=force_N / mass_kg,
-            omega_B_rps=np.array([g(n) for n in self._RATES]),
-            omega_dot_B_rps2=np.array([g(n) for n in self._RATE_DOTS]),
-            r_eye_B_m=structural_to_body_m(eye_in - cg_in),
-            v_N_mps=np.array([g(f"velocities/v-{d}-fps") for d in ("north", "east", "down")])
-            * FT_TO_M,
-            throttle_pos=throttle_pos,
+            t_s=t,
+            lat_deg=lat,
+            lon_deg=lon,
+            alt_m=h_ft * FT_TO_M,
+            vt_mps=vt_fps * FT_TO_M,
+            roll_rad=phi,
+            pitch_rad=theta,
+            yaw_rad=psi,
+            alpha_rad=alpha,
+            beta_rad=beta,
+            mach=mach,
+            g_mps2=g_fps2 * FT_TO_M,
+            f_cg_B_mps2=np.array([v[13] * k, v[14] * k, v[15] * k]),
+            omega_B_rps=np.array(v[22:25]),
+            omega_dot_B_rps2=np.array(v[25:28]),
+            r_eye_B_m=structural_to_body_m(eye_minus_cg),
+            v_N_mps=np.array(v[28:31]) * FT_TO_M,
+            throttle_pos=self._thr_pos.get_double_value() if self._thr_pos is not None else 0.0,
             yaw_damper=self._yaw_damper_node.get_double_value() if self._yaw_damper_node else 0.0,
         )

@@ -146,6 +146,16 @@ def _session(args: argparse.Namespace) -> int:
     return 0
 
 
+def _bench(args: argparse.Namespace) -> int:
+    from cosim.jobs.bench import bench, format_bench
+
+    b = bench(json_path=args.json, duration_s=args.duration, campaign_s=args.campaign_s)
+    print(format_bench(b))
+    if args.json:
+        print(f"wrote {args.json}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     from cosim import __version__
 
@@ -289,6 +299,20 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--record", default=None, help="write log.csv, summary.json, keys.csv here")
     k.add_argument("--duration", type=float, default=None, help="seconds (default: until q)")
     k.set_defaults(func=_session)
+
+    be = sub.add_parser(
+        "bench",
+        help="cost of the loop against JSBSim alone, per stage, memory, campaign throughput",
+        description="Benchmark in one process: the full co-simulation with a timer on every "
+        "stage, JSBSim alone on the same inputs, their ratio, peak memory, and campaign runs per "
+        "minute on 1 worker and on all cores.",
+    )
+    be.add_argument("--json", default=None, help="also write the figures to this JSON file")
+    be.add_argument("--duration", type=float, default=None, help="cap the bench flight (s)")
+    be.add_argument(
+        "--campaign-s", type=float, default=60.0, help="length of the throughput runs (s)"
+    )
+    be.set_defaults(func=_bench)
     return p
 
 

@@ -15,7 +15,7 @@ from cosim.signals import AircraftState, Cue
 def cue_at_eye(s: AircraftState) -> Cue:
     """The cue an accelerometer and a gyro at the eye point would read, body axes."""
     w, wd, r = s.omega_B_rps, s.omega_dot_B_rps2, s.r_eye_B_m
-    f = s.f_cg_B_mps2 + np.cross(wd, r) + np.cross(w, np.cross(w, r))
+    f = s.f_cg_B_mps2 + _cross(wd, r) + _cross(w, _cross(w, r))
     return Cue(f, w.copy(), wd.copy(), gravity_B(s.roll_rad, s.pitch_rad, s.g_mps2))
 
 
@@ -23,3 +23,10 @@ def gravity_B(roll_rad: float, pitch_rad: float, g_mps2: float) -> np.ndarray:
     """Gravity (0, 0, g) in NED expressed in body axes."""
     cth = np.cos(pitch_rad)
     return g_mps2 * np.array([-np.sin(pitch_rad), cth * np.sin(roll_rad), cth * np.cos(roll_rad)])
+
+
+def _cross(a, b) -> np.ndarray:
+    """a × b for 3-vectors (np.cross costs ~10 µs a call; this ~1 µs)."""
+    a0, a1, a2 = float(a[0]), float(a[1]), float(a[2])
+    b0, b1, b2 = float(b[0]), float(b[1]), float(b[2])
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])

@@ -104,17 +104,34 @@ class DiscreteSS:
 
 
 class AxisFilters:
-    """Three SISO filters, one per axis (x, y, z), stepped together on a 3-vector."""
+    """SISO filters, one per axis, stepped together on a vector: their discrete state spaces
+    stacked block-diagonally, so a frame is one matrix product instead of one per axis."""
 
     def __init__(self, tfs: Sequence[ct.TransferFunction], dt_s: float) -> None:
         self.f = [DiscreteSS(tf, dt_s) for tf in tfs]
+        m = len(self.f)
+        n = sum(f.n for f in self.f)
+        self.A, self.B = np.zeros((n, n)), np.zeros((n, m))
+        self.C, self.D = np.zeros((m, n)), np.array([f.D for f in self.f])
+        i = 0
+        for j, f in enumerate(self.f):
+            self.A[i : i + f.n, i : i + f.n] = f.A
+            self.B[i : i + f.n, j] = f.B
+            self.C[j, i : i + f.n] = f.C
+            i += f.n
+        self.x = np.zeros(n)
 
-    def reset(self, u0: Sequence[float] = (0.0, 0.0, 0.0)) -> None:
-        for f, u in zip(self.f, u0):
-            f.reset(u)
+    def reset(self, u0: Sequence[float] | None = None) -> None:
+        u = np.zeros(len(self.f)) if u0 is None else np.asarray(u0, float)
+        for f, v in zip(self.f, u):
+            f.reset(float(v))
+        self.x = np.concatenate([f.x for f in self.f]) if self.f else np.zeros(0)
 
     def step(self, u: Sequence[float]) -> np.ndarray:
-        return np.array([f.step(float(v)) for f, v in zip(self.f, u)])
+        u = np.asarray(u, float)
+        y = self.C @ self.x + self.D * u
+        self.x = self.A @ self.x + self.B @ u
+        return y
 
     def run(self, u: np.ndarray, u0: Sequence[float] | None = None) -> np.ndarray:
         u = np.asarray(u, float)

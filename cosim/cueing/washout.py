@@ -150,7 +150,7 @@ class ClassicalWashout:
         f, a, w = self._inputs(cue)
         self.pos.reset(a)
         self.ang.reset(w)
-        self.tilt_lp.reset((f[0], f[1], 0.0))
+        self.tilt_lp.reset((f[0], f[1]))
         self.tilt = self._tilt_target(f[:2])
         x0 = self.pos.f[0]
         self.rail_lp.reset(float(x0.C @ x0.x) + x0.D * a[0])
@@ -161,7 +161,7 @@ class ClassicalWashout:
         f, a, w = self._inputs(cue)
         pos = self.pos.step(a)
         ang = self.ang.step(w)
-        lp = self.tilt_lp.step((f[0], f[1], 0.0))
+        lp = self.tilt_lp.step((f[0], f[1]))
         target = self._tilt_target(lp[:2])
         if self.tilt_step > 0:
             target = self.tilt + np.clip(target - self.tilt, -self.tilt_step, self.tilt_step)

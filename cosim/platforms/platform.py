@@ -209,7 +209,7 @@ class Platform:
         return traj
 
     def reset(self, q: np.ndarray) -> None:
-        self._q_hist = (np.array(q, float), np.zeros_like(q))
+        self._q_hist = (np.asarray(q, float).tolist(), [0.0] * 7)
         self.limiter.reset(q)
         if self.servo is not None:
             self.servo.reset(q)
@@ -238,7 +238,7 @@ class Platform:
                 self.nan_commands += 1
                 target = self.q_last_target
             q = lim.step(target)
-        servo_state = None if self.servo is None else [f.x.copy() for f in self.servo.f]
+        servo_state = None if self.servo is None else self.servo.x.copy()
         q = self._servo(q)
         self.saturations += int(saturated)
         self.bullet.set_joints(q)
@@ -253,8 +253,7 @@ class Platform:
                 self.halted = True
                 lim.q, lim.v = q_prev, v_prev
                 if servo_state is not None:
-                    for f, x in zip(self.servo.f, servo_state):
-                        f.x = x
+                    self.servo.x = servo_state
                 q = self._servo(lim.brake())
                 self.bullet.set_joints(q)
         if contact.clearance_m < self.min_clearance[0]:
@@ -271,19 +270,25 @@ class Platform:
         """Every frame: the joints as they are within position, speed and acceleration limits
         (a small tolerance for rounding). A violation is counted, never silent."""
         ch, dt = self.chain, self.dt_s
-        tol = 1e-9
-        bad = not np.all(np.isfinite(q))
-        bad = bad or np.any(q < ch.lower - tol) or np.any(q > ch.upper + tol)
-        if self._q_hist is not None:
-            q1, v1 = self._q_hist
-            v = (q - q1) / dt
-            bad = bad or np.any(np.abs(v) > ch.vmax * (1 + 1e-6) + tol)
-            if v1 is not None:
-                bad = bad or np.any(np.abs(v - v1) / dt > ch.amax * (1 + 1e-6) + 1e-6)
-            self._q_hist = (q.copy(), v)
-        else:
-            self._q_hist = (q.copy(), None)
-        self.limit_violations += int(bool(bad))
+        ql = q.tolist()
+        bad = False
+        lo, hi, vmax, amax = ch._lower, ch._upper, self.limiter._vmax, self.limiter._amax
+        prev = self._q_hist
+        v = [0.0] * 7
+        for i, x in enumerate(ql):
+            if not (lo[i] - 1e-9 <= x <= hi[i] + 1e-9):  # NaN fails this too
+                bad = True
+            if prev is not None:
+                v[i] = (x - prev[0][i]) / dt
+                if abs(v[i]) > vmax[i] * (1 + 1e-6) + 1e-9:
+                    bad = True
+                if (
+                    prev[1] is not None
+                    and abs(v[i] - prev[1][i]) / dt > amax[i] * (1 + 1e-6) + 1e-6
+                ):
+                    bad = True
+        self._q_hist = (ql, v if prev is not None else None)
+        self.limit_violations += int(bad)
 
     def _servo(self, q_cmd: np.ndarray) -> np.ndarray:
         """The joints' response to their commands (critically damped: within every limit)."""

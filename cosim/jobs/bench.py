@@ -1,0 +1,173 @@
+"""`cosim bench`: what the co-simulation costs on top of JSBSim, measured in one process.
+
+On one flight (the fighter plan, aggressive, MCA tuned, platform sivor): the full chain with a
+timer around every stage; then JSBSim alone, replaying the same pilot inputs; their ratio; peak
+memory; and campaign throughput (runs per minute) on 1 worker and on all cores, on a short
+version of the default campaign. Figures are ratios measured in the same run: machines are noisy.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import resource
+import tempfile
+import time
+from pathlib import Path
+
+import yaml
+
+from cosim.recorder import write_atomic
+
+ROOT = Path(__file__).resolve().parent.parent.parent
+
+
+class _Timer:
+    """Wraps a callable and adds up its wall time."""
+
+    def __init__(self, fn) -> None:
+        self.fn, self.s, self.n = fn, 0.0, 0
+
+    def __call__(self, *a, **k):
+        t = time.perf_counter()
+        try:
+            return self.fn(*a, **k)
+        finally:
+            self.s += time.perf_counter() - t
+            self.n += 1
+
+
+def _instrumented_run(duration_s: float | None):
+    from cosim.run import Run, RunSpec
+
+    run = Run(
+        RunSpec(
+            "f16",
+            plan="fighter",
+            profile="aggressive",
+            mca="tuned",
+            platform="sivor",
+            duration_s=duration_s,
+        )
+    )
+    p = run.platform
+    timers = {
+        "pilot": ("_step_pilot", run),
+        "aircraft (JSBSim + state + cue)": ("_step_aircraft", run),
+        "recorder": ("_record", run),
+    }
+    wrapped = {}
+    for label, (attr, obj) in timers.items():
+        wrapped[label] = _Timer(getattr(obj, attr))
+        setattr(obj, attr, wrapped[label])
+    inner = {
+        "MCA": (run.mca, "step"),
+        "workspace limiter + IK": (p, "reachable"),
+        "joint limiter": (p.limiter, "step"),
+        "kinematic update (PyBullet)": (p.bullet, "set_joints"),
+        "collision query (PyBullet)": (p.bullet, "contact"),
+        "felt motion": (p.felt, "step"),
+    }
+    for label, (obj, attr) in inner.items():
+        wrapped[label] = _Timer(getattr(obj, attr))
+        setattr(obj, attr, wrapped[label])
+    # the scheduler holds bound methods: rebuild its tasks on the wrapped ones
+    from cosim.scheduler import Task
+
+    names = {
+        "pilot": run._step_pilot,
+        "aircraft": run._step_aircraft,
+        "motion": run._step_motion,
+        "recorder": run._record,
+    }
+    run.scheduler.tasks = [Task(t.name, t.rate_hz, names[t.name]) for t in run.scheduler.tasks]
+    t0 = time.perf_counter()
+    res = run.execute()
+    wall = time.perf_counter() - t0
+    run.platform.close()
+    return run, res, wall, wrapped
+
+
+def _jsbsim_alone(cols) -> float:
+    from cosim.aircraft import Aircraft, load_config
+    from cosim.signals import Controls
+
+    ac = Aircraft(load_config("f16"))
+    ctl = [
+        Controls(e, a, r, t)
+        for e, a, r, t in zip(
+            cols["ctl_elevator"], cols["ctl_aileron"], cols["ctl_rudder"], cols["ctl_throttle"]
+        )
+    ]
+    fdm = ac.fdm
+    t0 = time.perf_counter()
+    for c in ctl:
+        ac.set_controls(c)
+        fdm.run()
+    return (time.perf_counter() - t0) / len(ctl)
+
+
+def _throughput(workers: int, duration_s: float) -> float:
+    from cosim.jobs.campaign import run_campaign
+
+    spec = yaml.safe_load((ROOT / "scripts" / "campaigns" / "fighter-washout.yaml").read_text())
+    spec.update({"duration_s": duration_s, "figures": False})
+    with tempfile.TemporaryDirectory() as d:
+        p = Path(d) / "spec.yaml"
+        p.write_text(yaml.safe_dump(spec))
+        t0 = time.perf_counter()
+        res = run_campaign(p, Path(d) / "out", workers=workers, show_progress=False)
+        wall = time.perf_counter() - t0
+    return 60.0 * len(res.results) / wall
+
+
+def bench(
+    json_path: str | Path | None = None, duration_s: float | None = None, campaign_s: float = 60.0
+) -> dict:
+    run, res, wall, timers = _instrumented_run(duration_s)
+    frames = res.frames
+    dt = 1.0 / run.spec.base_hz
+    cols = res.recorder.columns()
+    jsb = _jsbsim_alone(cols)
+    full = wall / frames
+    stages = {k: 1e6 * t.s / frames for k, t in timers.items()}
+    cores = os.cpu_count() or 1
+    thr = {1: _throughput(1, campaign_s)}
+    if cores > 1:
+        thr[cores] = _throughput(cores, campaign_s)
+    out = {
+        "flight": "f16 fighter aggressive, MCA tuned, platform sivor",
+        "frames": frames,
+        "jsbsim_us_per_frame": 1e6 * jsb,
+        "full_us_per_frame": 1e6 * full,
+        "ratio_full_to_jsbsim": full / jsb,
+        "realtime_factor_full": dt / full,
+        "realtime_factor_jsbsim": dt / jsb,
+        "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+        "stages": stages,
+        "campaign_runs_per_min": {str(k): v for k, v in thr.items()},
+        "campaign_speedup": thr.get(cores, thr[1]) / thr[1],
+        "campaign_run_s": campaign_s,
+        "machine": {"cores": cores, "platform": os.uname().machine},
+    }
+    if json_path is not None:
+        write_atomic(Path(json_path), json.dumps(out, indent=2) + "\n")
+    return out
+
+
+def format_bench(b: dict) -> str:
+    lines = [
+        f"flight: {b['flight']}, {b['frames']} frames at 120 Hz",
+        f"JSBSim alone (same inputs): {b['jsbsim_us_per_frame']:8.1f} us/frame  "
+        f"{b['realtime_factor_jsbsim']:7.0f} x real time",
+        f"full co-simulation:         {b['full_us_per_frame']:8.1f} us/frame  "
+        f"{b['realtime_factor_full']:7.1f} x real time",
+        f"ratio full / JSBSim:        {b['ratio_full_to_jsbsim']:8.1f}",
+        f"peak memory:                {b['peak_rss_mb']:8.0f} MB",
+        "stages (us/frame; the platform ones are inside 'motion'):",
+    ]
+    lines += [f"  {k:34s} {v:8.1f}" for k, v in b["stages"].items()]
+    lines += [f"campaign throughput ({b['campaign_run_s']:g} s runs):"]
+    lines += [f"  {k} worker(s): {v:6.1f} runs/min" for k, v in b["campaign_runs_per_min"].items()]
+    lines.append(f"  speed-up on all cores: {b['campaign_speedup']:.2f}")
+    return "\n".join(lines)

@@ -1,0 +1,26 @@
+"""`cosim bench` runs and reports every figure it promises (no timing is asserted: speed lives in
+the benchmark's output, machines here are noisy)."""
+
+import json
+
+
+def test_bench_writes_the_promised_keys(tmp_path, cosim_cli):
+    out = tmp_path / "bench.json"
+    code, text, err = cosim_cli("bench", "--duration", "4", "--campaign-s", "2", "--json", str(out))
+    assert code == 0, err
+    b = json.loads(out.read_text())
+    for key in (
+        "jsbsim_us_per_frame",
+        "full_us_per_frame",
+        "ratio_full_to_jsbsim",
+        "realtime_factor_full",
+        "peak_rss_mb",
+        "stages",
+        "campaign_runs_per_min",
+    ):
+        assert key in b, key
+    assert b["full_us_per_frame"] > b["jsbsim_us_per_frame"] > 0
+    assert b["ratio_full_to_jsbsim"] == b["full_us_per_frame"] / b["jsbsim_us_per_frame"]
+    assert {"MCA", "collision query (PyBullet)", "workspace limiter + IK"} <= set(b["stages"])
+    assert "1" in b["campaign_runs_per_min"]
+    assert "ratio full / JSBSim" in text
