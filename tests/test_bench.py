@@ -20,7 +20,10 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_cli):
     ):
         assert key in b, key
     assert b["full_us_per_frame"] > b["jsbsim_us_per_frame"] > 0
-    assert b["ratio_full_to_jsbsim"] == b["full_us_per_frame"] / b["jsbsim_us_per_frame"]
+    assert (
+        abs(b["ratio_full_to_jsbsim"] - b["full_us_per_frame"] / b["jsbsim_us_per_frame"])
+        < 1e-9 * b["ratio_full_to_jsbsim"]
+    )
     assert {"MCA", "collision query (PyBullet)", "workspace limiter + IK"} <= set(b["stages"])
     assert "1" in b["campaign_runs_per_min"]
     assert "ratio full / JSBSim" in text
