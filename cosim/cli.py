@@ -156,6 +156,14 @@ def _bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _omct(args: argparse.Namespace) -> int:
+    from cosim.jobs.omct import omct
+
+    out = omct(args.platform, args.mca, args.out)
+    print(f"wrote omct.csv, omct.png in {out}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     from cosim import __version__
 
@@ -313,6 +321,19 @@ def build_parser() -> argparse.ArgumentParser:
         "--campaign-s", type=float, default=60.0, help="length of the throughput runs (s)"
     )
     be.set_defaults(func=_bench)
+
+    o = sub.add_parser(
+        "omct",
+        help="Objective Motion Cueing Test: gain and phase of the whole cueing system",
+        description="Sinusoids at the twelve OMCT frequencies (0.1-15.85 rad/s) through the MCA, "
+        "pipeline, limiters, IK, servo and platform; gain and phase of the first harmonic at the "
+        "eye for pitch, roll, yaw, surge, sway, heave and four cross-couplings: OUT/omct.csv "
+        "(test, omega_rps, gain, phase_deg) and OUT/omct.png.",
+    )
+    o.add_argument("--platform", default="sivor")
+    o.add_argument("--mca", default="baseline")
+    o.add_argument("--out", required=True)
+    o.set_defaults(func=_omct)
     return p
 
 
