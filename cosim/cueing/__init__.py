@@ -48,24 +48,28 @@ def list_presets(platform: str) -> list[str]:
 
 def load_preset(platform: str, name: str):
     """The preset's parameters: a WashoutParams or ThresholdParams (by its `kind`)."""
+    from cosim.cueing.mpc import MPCParams
     from cosim.cueing.threshold import ThresholdParams
     from cosim.cueing.washout import WashoutParams
 
     path = preset_path(platform, name)
     data = config.load_yaml(path)
-    kinds = {"washout": WashoutParams, "threshold": ThresholdParams}
+    kinds = {"washout": WashoutParams, "threshold": ThresholdParams, "mpc": MPCParams}
     kind = data.get("kind") if isinstance(data, dict) else None
     if kind not in kinds:
         raise ConfigError(
-            f"{path}: kind: {kind!r} is not allowed, expected one of washout, threshold"
+            f"{path}: kind: {kind!r} is not allowed, expected one of washout, threshold, mpc"
         )
     return config.build(kinds[kind], data, str(path))
 
 
 def build_mca(params, dt_s: float) -> MCA:
+    from cosim.cueing.mpc import MPCCueing, MPCParams
     from cosim.cueing.threshold import ThresholdCueing, ThresholdParams
     from cosim.cueing.washout import ClassicalWashout
 
+    if isinstance(params, MPCParams):
+        return MPCCueing(params, dt_s)
     if isinstance(params, ThresholdParams):
         return ThresholdCueing(params, dt_s)
     return ClassicalWashout(params, dt_s)
