@@ -21,8 +21,8 @@ def params():
 
 
 def test_mpc_preset_loads_with_its_limits(params):
-    assert params.kind == "mpc" and params.x.p_m == 3.0 and params.y.tilt_rate_dps == 6.0
-    assert params.washout.name == "tuned"
+    assert params.kind == "mpc" and params.x.p_m == 0.75 and params.y.tilt_rate_dps == 6.0
+    assert params.washout.name == "baseline"
 
 
 def test_sustained_surge_is_tilted_into_and_the_cockpit_pulled_back(params):

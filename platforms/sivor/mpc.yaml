@@ -1,13 +1,13 @@
-# Model-predictive cueing (cosim/cueing/mpc.py) for the longitudinal and lateral channels, the
-# tuned washout's heave and rotational channels. Limits from this platform's workspace around
-# neutral (README: margins) and the rail; the aircraft's future is not known (held constant).
+# Model-predictive cueing (cosim/cueing/mpc.py) on the longitudinal and lateral channels, the
+# baseline washout's heave and rotational channels. x is limited to the arm's share of the
+# travel (README: margins); the aircraft's future is not known (held constant).
 name: mpc
 kind: mpc
 description: MPC on x/pitch-tilt and y/roll-tilt with the vestibular model inside, OSQP
 horizon_s: 2.0
 solve_every_s: 0.1
 x:                      # the rail carries the longitudinal travel's low frequencies
-  p_m: 3.0
+  p_m: 0.75
   v_mps: 2.0
   a_mps2: 5.0
   tilt_deg: 25.0
@@ -27,8 +27,8 @@ weights:
   a: 0.0001
   tilt_rate: 0.05
 washout:
-  name: tuned
-  translational: {zeta: [1.0, 1.0, 1.0], wn_rps: [0.782, 1.723, 1.723]}
-  rotational: {wn_rps: [1.42, 0.75, 0.8]}
+  name: baseline
+  translational: {zeta: [1.0, 1.0, 1.0], wn_rps: [2.5, 4.0, 4.0]}
+  rotational: {wn_rps: [1.0, 1.0, 1.0]}
   tilt: {zeta: [1.0, 1.0], wn_rps: [1.564, 3.446], rate_limit_dps: 0.0, max_tilt_deg: 30.0}
-  rail: {zeta: 0.7, wn_rps: 0.11, travel_m: 3.5}
+  rail: {zeta: 0.7, wn_rps: 0.6283, travel_m: 3.5}
