@@ -55,6 +55,7 @@ def test_measured_delay_is_the_sum_of_the_stages_within_one_frame_and_passes(def
         )
     assert np.ptp(r["repeats"]) <= DT  # one frame of scatter
     assert r["pass"] and r["limit_ms"] == 150.0
+    assert doc["platform_limit_violations"] == 0
     assert r["latency_ms"] is not None and r["latency_ms"] > 0
     assert ok
 

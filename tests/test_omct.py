@@ -57,3 +57,27 @@ def test_sustained_pitch_rate_leaks_into_surge_through_gravity():
 def test_low_frequency_surge_is_carried_by_tilt():
     (name, gain, phase), _ = measure("sivor", "baseline", "surge", 0.1)
     assert name == "surge" and gain == pytest.approx(1.0, abs=0.02) and abs(phase) < 5.0
+
+
+def test_omct_writes_its_outputs_and_the_platform_stays_within_limits(tmp_path):
+    import json
+
+    from cosim.jobs.omct import omct
+
+    out = omct("sivor", "baseline", tmp_path, omegas=(3.9812,))
+    lines = (out / "omct.csv").read_text().splitlines()
+    assert lines[0] == "test,omega_rps,gain,phase_deg"
+    assert {ln.split(",")[0] for ln in lines[1:]} == {
+        "pitch",
+        "roll",
+        "yaw",
+        "surge",
+        "sway",
+        "heave",
+        "pitch->surge",
+        "roll->sway",
+        "surge->pitch",
+        "sway->roll",
+    }
+    assert json.loads((out / "omct.json").read_text())["platform_limit_violations"] == 0
+    assert (out / "omct.png").read_bytes()[:4] == b"\x89PNG"

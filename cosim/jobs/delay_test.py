@@ -43,6 +43,7 @@ ONSET_FRACTION = 0.05
 ONSET_FLOOR_DPS = 0.05
 WINDOW_S = 1.0
 STEP_AT_S = 1.0
+_VIOLATIONS: list[int] = []  # the platform's per-frame limit check, over every run of a test
 
 
 def _plan(axis: str, tmp: Path) -> str:
@@ -89,6 +90,7 @@ def _fly(aircraft, platform, mca, axis, plan, extra_ms, bypass, servo=True):
     run = Run(spec)
     res = run.execute()
     run.platform.close()
+    _VIOLATIONS.append(run.platform.limit_violations)
     return res.recorder.columns(), run.pipeline, 1.0 / spec.base_hz
 
 
@@ -168,6 +170,7 @@ def delay_test(
 ) -> tuple[dict, bool]:
     limit, std_name = STANDARDS[standard]
     rng = np.random.default_rng(seed)
+    _VIOLATIONS.clear()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     results, traces = {}, {}
@@ -202,6 +205,7 @@ def delay_test(
         f"{ONSET_FRACTION:.0%} of its peak over the next {WINDOW_S:g} s (at least "
         f"{ONSET_FLOOR_DPS} deg/s)",
         "pass": all_pass,
+        "platform_limit_violations": int(sum(_VIOLATIONS)),
         **results,
     }
     write_atomic(out / "delay.json", json.dumps(doc, indent=2) + "\n")

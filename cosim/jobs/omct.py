@@ -36,6 +36,7 @@ INPUTS = {
     "sway": ("f", 1, [("sway", "f", 1), ("sway->roll", "rate", 0)]),
     "heave": ("f", 2, [("heave", "f", 2)]),
 }
+_VIOLATIONS: list[int] = []  # the platform's per-frame limit check, over every run
 TESTS = [
     "pitch",
     "roll",
@@ -107,6 +108,7 @@ def measure(
         fr = p.step(cmd_delay.step(m.step(cue_delay.step(cue(u)))))
         out[k] = np.r_[fr.f_B_mps2, fr.omega_B_rps]
     p.close()
+    _VIOLATIONS.append(p.limit_violations)
     sel = t >= settle
     res = []
     for name, okind, oidx in outputs:
@@ -117,6 +119,7 @@ def measure(
 
 
 def omct(platform: str, mca: str, out_dir: str | Path, omegas=OMEGAS_RPS) -> Path:
+    _VIOLATIONS.clear()
     rows = []
     for axis in INPUTS:
         for w in omegas:
@@ -131,6 +134,10 @@ def omct(platform: str, mca: str, out_dir: str | Path, omegas=OMEGAS_RPS) -> Pat
     wr.writerows([(r[0], repr(r[1]), repr(r[2]), repr(r[3])) for r in rows])
     write_atomic(out / "omct.csv", buf.getvalue())
     _plot(rows, out / "omct.png", f"OMCT: {mca} on {platform}")
+    import json
+
+    meta = {"platform": platform, "mca": mca, "platform_limit_violations": int(sum(_VIOLATIONS))}
+    write_atomic(out / "omct.json", json.dumps(meta, indent=2) + "\n")
     return out
 
 
