@@ -367,6 +367,7 @@ class Run:
             "mca_saturation_frames": int(getattr(self.mca, "saturated", 0)),
             "nan_commands": p.nan_commands,
             "limit_violations": p.limit_violations,
+            "translation_held_frames": p.attitude_kept,
             "halted": p.halted,
             "on_collision": p.on_collision,
             "park_to_neutral": info,

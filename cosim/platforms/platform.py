@@ -94,6 +94,8 @@ class Platform:
         self.collisions = 0  # frames in collision
         self.collision_events = 0  # collisions that began (rising edges)
         self.limit_violations = 0  # frames where a joint broke a limit (must stay 0)
+        self.attitude_kept = 0  # saturated frames that kept the attitude, translation held
+        self._last_reach: tuple[np.ndarray, float] | None = None
         self._q_hist = None
         self._was_colliding = False
         self.nan_commands = 0
@@ -146,15 +148,26 @@ class Platform:
         return MotionCommand(np.array(pos), np.array(ang), rail), changed
 
     def reachable(self, cmd: MotionCommand, q_prev: np.ndarray) -> tuple[np.ndarray, bool]:
-        """Joints for the (workspace-limited) command; when even that combination of axes is
-        out of reach, the last reachable target is held (the limiter brings the platform to
-        rest there smoothly). The flag says whether the command was saturated."""
+        """Joints for the (workspace-limited) command. When that combination of axes is out of
+        reach, the attitude is kept and the translation held where it last was reachable (the
+        attitude carries the sustained cues, and a held position adds no jitter); only if even
+        that fails is the last reachable target held (the limiter brings the platform to rest
+        there smoothly). The flag says whether the command was saturated."""
         limited, changed = self.limit_command(cmd) if self.limit_workspace else (cmd, False)
         pose, rail = self.target_pose(limited)
         q = self.chain.ik(pose, rail, q_prev, keep_branch=True)
-        if q is None:
-            return np.array(q_prev, float).copy(), True
-        return q, changed
+        if q is not None:
+            self._last_reach = (np.asarray(limited.pos_I_m, float).copy(), rail)
+            return q, changed
+        if self._last_reach is not None:
+            pos, rail0 = self._last_reach
+            held = MotionCommand(pos, limited.euler_rad, rail0)
+            pose, rail = self.target_pose(held)
+            q = self.chain.ik(pose, rail, q_prev, keep_branch=True)
+            if q is not None:
+                self.attitude_kept += 1
+                return q, True
+        return np.array(q_prev, float).copy(), True
 
     # ---- run ------------------------------------------------------------------------------------
     def park_to(self, cmd0: MotionCommand) -> dict:
@@ -209,6 +222,7 @@ class Platform:
         return traj
 
     def reset(self, q: np.ndarray) -> None:
+        self._last_reach = None
         self._q_hist = (np.asarray(q, float).tolist(), [0.0] * 7)
         self.limiter.reset(q)
         if self.servo is not None:
