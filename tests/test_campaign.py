@@ -229,3 +229,15 @@ def test_full_fighter_campaign_holds_the_whole_figure_13_table(tmp_path):
     # 2 flights × 2 MCAs × (whole + 4 maneuvers) × 6 channels
     assert len(rows) == 2 * 2 * 5 * 6
     assert np.all(np.isfinite([float(r.split(",")[5]) for r in rows]))
+
+
+def test_a_campaign_with_the_mpc_writes_its_report_and_figures(tmp_path):
+    data = yaml.safe_load((CAMPAIGNS / "fighter-mpc.yaml").read_text())
+    data.update({"duration_s": 4.0, "flights": data["flights"][:1]})
+    p = tmp_path / "mpc.yaml"
+    p.write_text(yaml.safe_dump(data))
+    res = run_campaign(p, tmp_path / "out", workers=1, show_progress=False)
+    assert not res.failed
+    report = (res.out / "report.md").read_text()
+    assert "whole baseline | whole tuned | whole mpc" in report
+    assert (res.out / "bode" / "bode.png").exists()

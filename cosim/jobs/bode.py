@@ -11,6 +11,7 @@ import numpy as np
 
 from cosim.cueing import load_preset
 from cosim.cueing.filters import DiscreteSS, continuous_response
+from cosim.cueing.mpc import MPCParams
 from cosim.cueing.threshold import ThresholdParams
 from cosim.recorder import write_atomic
 
@@ -21,8 +22,8 @@ def bode_rows(platform: str, mcas: list[str], omega_rps: np.ndarray, dt_s: float
     rows = []
     for name in mcas:
         p = load_preset(platform, name)
-        if isinstance(p, ThresholdParams):
-            p = p.washout
+        if isinstance(p, (ThresholdParams, MPCParams)):
+            p = p.washout  # the filters they run (the MPC's heave and rotation; its x/y are a QP)
         for channel, tfs in p.channel_tfs().items():
             for axis, tf in zip(AXES[channel], tfs):
                 h = (
