@@ -56,7 +56,7 @@ def load_preset(platform: str, name: str):
     data = config.load_yaml(path)
     kinds = {"washout": WashoutParams, "threshold": ThresholdParams, "mpc": MPCParams}
     kind = data.get("kind") if isinstance(data, dict) else None
-    if kind not in kinds:
+    if not isinstance(kind, str) or kind not in kinds:
         raise ConfigError(
             f"{path}: kind: {kind!r} is not allowed, expected one of washout, threshold, mpc"
         )
