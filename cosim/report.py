@@ -25,6 +25,15 @@ SEGMENT_COLOURS = {
 _OTHER = ["#9467bd", "#8c564b", "#17becf", "#bcbd22", "#d62728", "#7f7f7f"]
 
 
+def save_figure(fig, path: str | Path, dpi: int = 100) -> Path:
+    """Lay out, write as PNG and close a figure."""
+    fig.tight_layout()
+    path = Path(path)
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return path
+
+
 def _cols(log: Recorder | Mapping[str, np.ndarray]) -> Mapping[str, np.ndarray]:
     return log.columns() if isinstance(log, Recorder) else log
 
@@ -69,11 +78,7 @@ def plot_flight_path(
     ax.set_ylim(n.mean() - span, n.mean() + span)
     ax.legend(loc="upper left", fontsize=8)
     ax.set_title(title or "flight path")
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path, dpi=110)
 
 
 def plot_bode(rows: list[tuple], path: str | Path, title: str = "") -> Path:
@@ -101,11 +106,7 @@ def plot_bode(rows: list[tuple], path: str | Path, title: str = "") -> Path:
     axes[0, 0].set_ylabel("magnitude [dB]")
     axes[1, 0].set_ylabel("phase [deg]")
     fig.suptitle(title or "MCA channels")
-    fig.tight_layout()
-    path = Path(path)
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path, dpi=100)
 
 
 # ---- campaign report ----------------------------------------------------------------------
@@ -314,10 +315,8 @@ def _campaign_figures(spec, out: Path, results, logs, flight_logs) -> list[tuple
         axes[-1, 0].set_xlabel("t [s]")
         axes[-1, 1].set_xlabel("t [s]")
         fig.suptitle(f"Perceived motion in the aircraft, {fl} (vestibular model, Figs 7/8)")
-        fig.tight_layout()
         name = f"perceived_{fl}.png"
-        fig.savefig(out / name, dpi=90)
-        plt.close(fig)
+        save_figure(fig, out / name, dpi=90)
         figs.append((f"Perceived motion, {fl}", name))
         # perception error per MCA (Figs 10, 11)
         fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
@@ -336,10 +335,8 @@ def _campaign_figures(spec, out: Path, results, logs, flight_logs) -> list[tuple
                 ax.grid(alpha=0.3)
         axes[0, 0].legend(fontsize=8)
         fig.suptitle(f"Perception error (masked by the thresholds), {fl} (Figs 10/11)")
-        fig.tight_layout()
         name = f"error_{fl}.png"
-        fig.savefig(out / name, dpi=90)
-        plt.close(fig)
+        save_figure(fig, out / name, dpi=90)
         figs.append((f"Perception error, {fl}", name))
         # spectrograms of the MCA inputs (Figs 4, 5)
         from scipy import signal as sps
@@ -359,10 +356,8 @@ def _campaign_figures(spec, out: Path, results, logs, flight_logs) -> list[tuple
                     ax.axvline(t[a], color="w", ls=":", lw=0.8)
             ax.set_ylabel(f"{key} f [Hz]", fontsize=8)
         fig.suptitle(f"Spectrograms of the MCA inputs, {fl} (dB; dashed: 6 Hz; Figs 4/5)")
-        fig.tight_layout()
         name = f"spectrogram_{fl}.png"
-        fig.savefig(out / name, dpi=90)
-        plt.close(fig)
+        save_figure(fig, out / name, dpi=90)
         figs.append((f"Spectrograms, {fl}", name))
     bode(spec.platform, list(spec.mcas), out / "bode")
     figs.append(("Bode plots of the MCA channels (Fig. 9)", "bode/bode.png"))
@@ -403,9 +398,7 @@ def _campaign_figures(spec, out: Path, results, logs, flight_logs) -> list[tuple
                 a.plot(c["t"][col], np.full(len(col), a.get_ylim()[0]), "|", color="r", ms=6)
         axes[-1].set_xlabel("t [s]")
         fig.suptitle(f"Workspace use, {r['run']} (red: limits; ticks: collision frames)")
-        fig.tight_layout()
         name = f"workspace_{r['run']}.png"
-        fig.savefig(out / name, dpi=80)
-        plt.close(fig)
+        save_figure(fig, out / name, dpi=80)
         figs.append((f"Workspace use, {r['run']}", name))
     return figs

@@ -292,6 +292,8 @@ def _plot(traces, path: Path, doc: dict) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from cosim.report import save_figure
+
     fig, axes = plt.subplots(len(traces), 1, figsize=(10, 3.2 * len(traces)), squeeze=False)
     for ax, (axis, (by, nor, t_tick, t_sim, t_ac, t_sim_n)) in zip(axes[:, 0], traces.items()):
         ctl, _, ac_col, sim_col = AXES[axis]
@@ -339,6 +341,4 @@ def _plot(traces, path: Path, doc: dict) -> None:
         ax.legend(fontsize=7, loc="upper left")
         ax.grid(alpha=0.3)
     axes[-1, 0].set_xlabel("t [s]")
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+    save_figure(fig, path, dpi=90)

@@ -147,6 +147,8 @@ def _plot(rows, path: Path, title: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    from cosim.report import save_figure
+
     fig, axes = plt.subplots(2, 2, figsize=(13, 8), sharex=True)
     groups = [TESTS[:6], TESTS[6:]]
     for col, names in enumerate(groups):
@@ -165,6 +167,4 @@ def _plot(rows, path: Path, title: str) -> None:
     axes[0, 0].set_ylabel("gain")
     axes[1, 0].set_ylabel("phase [deg]")
     fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+    save_figure(fig, path, dpi=90)
