@@ -18,14 +18,6 @@ G0_MPS2 = 9.80665  # standard gravity, used only where a "g" unit is asked for
 DEG = np.pi / 180.0
 
 
-def deg(rad: float | np.ndarray) -> float | np.ndarray:
-    return np.asarray(rad) / DEG if isinstance(rad, np.ndarray) else rad / DEG
-
-
-def rad(deg_: float | np.ndarray) -> float | np.ndarray:
-    return np.asarray(deg_) * DEG if isinstance(deg_, np.ndarray) else deg_ * DEG
-
-
 def structural_to_body_m(xyz_in: np.ndarray) -> np.ndarray:
     """A vector in JSBSim structural axes (in, x aft, z up) to body axes (m, x fwd, z down)."""
     x, y, z = xyz_in
@@ -44,21 +36,3 @@ def R_nb(roll_rad: float, pitch_rad: float, yaw_rad: float) -> np.ndarray:
             [-st, sf * ct, cf * ct],
         ]
     )
-
-
-def euler_from_R_nb(R: np.ndarray) -> tuple[float, float, float]:
-    """Inverse of `R_nb`: (roll, pitch, yaw) in rad; pitch in [-pi/2, pi/2]."""
-    pitch = -np.arcsin(np.clip(R[2, 0], -1.0, 1.0))
-    roll = np.arctan2(R[2, 1], R[2, 2])
-    yaw = np.arctan2(R[1, 0], R[0, 0])
-    return float(roll), float(pitch), float(yaw)
-
-
-def wrap_deg_360(angle_deg: float) -> float:
-    """Angle in [0, 360)."""
-    return float(angle_deg % 360.0)
-
-
-def wrap_deg_180(angle_deg: float) -> float:
-    """Angle in [-180, 180)."""
-    return float((angle_deg + 180.0) % 360.0 - 180.0)

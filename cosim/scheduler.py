@@ -22,7 +22,7 @@ class SchedulerError(ValueError):
 
 @dataclass(frozen=True)
 class Task:
-    """One block's slot: `step(k)` is called on every tick k with k % every == offset."""
+    """One block's slot: `step(k)` is called on every tick k that is a multiple of its period."""
 
     name: str
     rate_hz: float
