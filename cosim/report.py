@@ -345,8 +345,9 @@ def _campaign_figures(spec, out: Path, results, logs, flight_logs) -> list[tuple
         fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
         for k, key in enumerate(("ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r")):
             ax = axes[k % 3, k // 3]
+            seg = min(512, len(t))  # short (CI-sized) flights: one window of the whole flight
             f, tt, S = sps.spectrogram(
-                c[key] - np.mean(c[key]), fs=1 / dt, nperseg=512, noverlap=384
+                c[key] - np.mean(c[key]), fs=1 / dt, nperseg=seg, noverlap=seg * 3 // 4
             )
             ax.pcolormesh(tt + t[0], f, 10 * np.log10(S + 1e-12), shading="auto", cmap="jet")
             ax.set_ylim(0, 15)
