@@ -10,6 +10,7 @@ runs over the recorded ac_* and sim_* signals (the vest_* columns).
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import platform as _platform
 import sys
@@ -188,6 +189,7 @@ class Run:
         self.sampled_controls = self.aircraft.trim_controls
         self._lat0, self._lon0 = self.aircraft.state.lat_deg, self.aircraft.state.lon_deg
         self.mca = self.platform = self.mca_params = None
+        self.cue_sink: list[Cue] | None = None  # collects each frame's cue (a known future)
         self.park_info: dict | None = None
         self.pipeline: list[dict] = []
         self.ctl_delay = self.cue_delay = self.delay = None
@@ -212,8 +214,6 @@ class Run:
         dt = 1.0 / spec.base_hz
         self.platform_spec = load_platform(spec.platform)
         if not spec.servo:
-            import dataclasses
-
             pipe = dataclasses.replace(self.platform_spec.pipeline, servo_bandwidth_hz=0.0)
             self.platform_spec = dataclasses.replace(self.platform_spec, pipeline=pipe)
         self.mca_params = load_preset(spec.platform, spec.mca)
@@ -267,10 +267,31 @@ class Run:
         self.ctl_delay.reset(self.aircraft.trim_controls)
         self.cue_delay.reset(self.frame.cue)
         self.cue0 = self.frame.cue
+        if getattr(self.mca_params, "future", "hold") == "known":
+            # what the MCA will be given: the reset's cue, the delay line's fill, each frame's
+            lead = [self.cue0] * (1 + n["host_frame"])
+            self.mca.set_future(lead + self.known_cues(n["input_sampling"]))
         cmd0 = self.mca.reset(self.frame.cue)
         self.delay.reset(cmd0)
         self.park_info = self.platform.park_to(cmd0)
         self.frame.cmd = cmd0
+
+    def known_cues(self, input_frames: int) -> list[Cue]:
+        """The flight's cues frame by frame, from a flight of the same spec without motion
+        (the controls delayed as here): the aircraft and its pilot do not depend on the
+        platform, so they are the same."""
+        from cosim.delay import DelayLine
+
+        if self.plan is None:
+            raise ValueError("future: known needs a scripted flight (a plan)")
+        pre = Run(dataclasses.replace(self.spec, mca=None, platform=None))
+        pre.ctl_delay = DelayLine(input_frames)
+        pre.ctl_delay.reset(pre.aircraft.trim_controls)
+        pre.cue_sink = []
+        result = pre.execute()
+        if result.error:
+            raise RuntimeError(f"the flight ahead of the run failed: {result.error}")
+        return pre.cue_sink
 
     def _step_pilot(self, k: int) -> None:
         self.frame.controls = self.pilot.step(self.frame.state)
@@ -284,6 +305,8 @@ class Run:
         s = self.aircraft.step(c)
         f = self.frame
         f.state, f.cue, f.t_s = s, cue_at_eye(s), (k + 1) * self.scheduler.dt_s
+        if self.cue_sink is not None:
+            self.cue_sink.append(f.cue)
         lat0 = np.radians(self._lat0)
         f.north_m = np.radians(s.lat_deg - self._lat0) * EARTH_RADIUS_M
         f.east_m = np.radians(s.lon_deg - self._lon0) * EARTH_RADIUS_M * np.cos(lat0)

@@ -27,3 +27,7 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_cli):
     assert {"MCA", "collision query (PyBullet)", "workspace limiter + IK"} <= set(b["stages"])
     assert "1" in b["campaign_runs_per_min"]
     assert "ratio full / JSBSim" in text
+    m = b["mpc"]  # 4 s at 120 Hz, a solve every m["solve_every_frames"] frames
+    assert m["solves"] == -(-480 // m["solve_every_frames"])
+    assert 0 < m["solve_ms_median"] <= m["solve_ms_p99"] <= m["solve_ms_max"]
+    assert "QP solve" in text

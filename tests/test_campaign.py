@@ -1,5 +1,6 @@
 """Campaigns: short versions of both shipped specs, executors, resume, failures."""
 
+import csv
 import json
 import shutil
 from pathlib import Path
@@ -43,7 +44,7 @@ def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short)
     assert lines[0] == "flight,mca,segment,channel,unit,rmse,rxy"
     rows = [ln.split(",") for ln in lines[1:]]
     assert {r[0] for r in rows} == {"f16-fighter-smooth", "f16-fighter-aggressive"}
-    assert {r[1] for r in rows} == {"baseline", "tuned"}
+    assert {r[1] for r in rows} == {"baseline", "tuned", "mpc"}
     assert {r[3] for r in rows} == {
         "otolith_x",
         "otolith_y",
@@ -55,8 +56,8 @@ def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short)
     assert {r[2] for r in rows} == {"whole", "turn180"}  # 25 s: level, then into the first turn
     report = (out / "report.md").read_text()
     assert (
-        "| Pilot vestibular output | Metric | whole baseline | whole tuned | turn180 baseline"
-        in report
+        "| Pilot vestibular output | Metric | whole baseline | whole tuned | whole mpc | "
+        "turn180 baseline" in report
     )
     assert "## Collision review" in report and "f16-fighter-aggressive__tuned" in report
     for fig in (
@@ -129,7 +130,7 @@ def test_same_metrics_with_one_worker_and_resume_skips_every_run(fighter_short, 
     one = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
     assert (one.out / "metrics.csv").read_bytes() == (res.out / "metrics.csv").read_bytes()
     again = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
-    assert again.skipped == 4
+    assert again.skipped == 6  # 2 flights × 3 MCAs
     assert (again.out / "metrics.csv").read_bytes() == (res.out / "metrics.csv").read_bytes()
 
 
@@ -169,7 +170,7 @@ def test_a_failing_run_is_recorded_and_the_others_complete(tmp_path, monkeypatch
     # fixed, the rerun resumes: only the failed runs fly again
     monkeypatch.setattr(washout.ClassicalWashout, "step", real)
     again = run_campaign(spec, tmp_path / "out", workers=1, show_progress=False)
-    assert not again.failed and again.skipped == 2
+    assert not again.failed and again.skipped == 4
 
 
 def test_short_transport_threshold_campaign_reports_onsets(tmp_path):
@@ -223,12 +224,29 @@ def test_campaign_cli_prints_where_the_report_is(tmp_path, cosim_cli):
 
 
 @pytest.mark.slow
-def test_full_fighter_campaign_holds_the_whole_figure_13_table(tmp_path):
+def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(tmp_path):
+    """The default campaign, whole: every row of the table, and issue #9's bar: the MPC's
+    whole-flight masked RMSE below both washouts' on at least five of the six vestibular
+    channels, on each flight, with no collision and no joint beyond its limits."""
     res = run_campaign(CAMPAIGNS / "fighter-washout.yaml", tmp_path / "out", show_progress=False)
-    rows = (res.out / "metrics.csv").read_text().splitlines()[1:]
-    # 2 flights × 2 MCAs × (whole + 4 maneuvers) × 6 channels
-    assert len(rows) == 2 * 2 * 5 * 6
-    assert np.all(np.isfinite([float(r.split(",")[5]) for r in rows]))
+    rows = list(csv.DictReader((res.out / "metrics.csv").open()))
+    # 2 flights × 3 MCAs × (whole + 4 maneuvers) × 6 channels
+    assert len(rows) == 2 * 3 * 5 * 6
+    assert np.all(np.isfinite([float(r["rmse"]) for r in rows]))
+    whole = {(r["flight"], r["mca"], r["channel"]): float(r["rmse"]) for r in rows}
+    for flight in ("f16-fighter-smooth", "f16-fighter-aggressive"):
+        chans = {c for f, _, c in whole if f == flight}
+        wins = [
+            c
+            for c in chans
+            if whole[(flight, "mpc", c)]
+            < min(whole[(flight, "baseline", c)], whole[(flight, "tuned", c)])
+        ]
+        assert len(wins) >= 5, (flight, sorted(chans - set(wins)))
+        summ = json.loads((res.out / "runs" / f"{flight}__mpc" / "summary.json").read_text())
+        detail = summ["platform_detail"]
+        assert summ["collisions"] == 0 and detail["collision_frames"] == 0, detail
+        assert detail["limit_violations"] == 0, detail
 
 
 def test_a_campaign_with_the_mpc_writes_its_report_and_figures(tmp_path):

@@ -1,11 +1,19 @@
-"""Model-predictive cueing: constraints hold, the perceived force is tracked, presets load."""
+"""Model-predictive cueing: its box is reachable, its constraints hold, it cues what it should,
+and its known future is the flight's."""
+
+import itertools
+import math
 
 import numpy as np
 import pytest
 
+from cosim.config import ConfigError
 from cosim.cueing import build_mca, load_preset
+from cosim.cueing.mpc import channel_inputs
 from cosim.frames import G0_MPS2
-from cosim.signals import Cue
+from cosim.platforms.platform import SOFT_KNEE, WORKSPACE_FILL
+from cosim.run import Run, RunSpec
+from cosim.signals import Cue, MotionCommand
 
 DT = 1 / 120
 G = np.array([0.0, 0.0, G0_MPS2])
@@ -16,26 +24,78 @@ def cue(f=(0.0, 0.0, -G0_MPS2), w=(0.0, 0.0, 0.0)):
 
 
 @pytest.fixture(scope="module")
+def sivor():
+    from cosim.platforms.config import load_platform
+    from cosim.platforms.platform import Platform
+
+    p = Platform(load_platform("sivor"), DT, on_collision="continue")
+    yield p
+    p.close()
+
+
+@pytest.fixture(scope="module")
 def params():
     return load_preset("sivor", "mpc")
 
 
-def test_mpc_preset_loads_with_its_limits(params):
-    assert params.kind == "mpc" and params.x.p_m == 0.75 and params.y.tilt_rate_dps == 6.0
-    assert params.washout.name == "baseline"
+def test_presets_load_and_a_bad_future_is_named(params, tmp_path):
+    assert params.kind == "mpc" and params.future == "hold" and params.x.p_m == 0.3
+    assert load_preset("sivor", "mpc-known").future == "known"
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: bad\nkind: mpc\nfuture: psychic\n")
+    with pytest.raises(ConfigError, match=r"bad.yaml: future: 'psychic' is not allowed"):
+        load_preset("sivor", str(bad))
+
+
+def test_every_corner_of_the_box_is_reachable_and_clear(params, sivor):
+    """The box the MPC keeps the cockpit in: each of its 128 corners (rail at either end, the
+    arm's six axes at either bound) within joint limits and at least 5 cm clear."""
+    p = params
+    half = [p.rail.p_m, p.x.p_m, p.y.p_m, p.z.p_m]
+    ang = [math.radians(d.p_deg) for d in (p.roll, p.pitch, p.yaw)]
+    least = math.inf
+    for s in itertools.product((-1.0, 1.0), repeat=7):
+        rail = s[0] * half[0]
+        pos = np.array([rail + s[1] * half[1], s[2] * half[2], s[3] * half[3]])
+        cmd = MotionCommand(pos, np.array(s[4:]) * ang, rail)
+        q = sivor.solve(cmd, sivor.q_neutral)
+        assert q is not None, f"corner {s} out of reach"
+        sivor.bullet.set_joints(q)
+        least = min(least, sivor.bullet.contact().clearance_m)
+    sivor.bullet.set_joints(sivor.q_neutral)
+    assert least >= 0.05
+    # and inside the workspace limiter's linear range: it never changes an MPC command
+    lin = SOFT_KNEE * WORKSPACE_FILL
+    m = sivor.box
+    assert p.rail.p_m <= lin * sivor.spec.rail.travel_m
+    for d, a in ((p.x, "x"), (p.y, "y"), (p.z, "z")):
+        assert d.p_m <= lin * min(m[f"+{a}"], m[f"-{a}"])
+    for d, a in ((p.roll, "roll"), (p.pitch, "pitch"), (p.yaw, "yaw")):
+        assert d.p_deg <= lin * min(m[f"+{a}"], m[f"-{a}"])
 
 
 def test_sustained_surge_is_tilted_into_and_the_cockpit_pulled_back(params):
     m = build_mca(params, DT)
     m.reset(cue())
-    a = 1.0
+    a = 1.5
     out = [m.step(cue(f=(a, 0.0, -G0_MPS2))) for _ in range(int(40 / DT))]
     pitch = np.array([o.euler_rad[1] for o in out])
     x = np.array([o.pos_I_m[0] for o in out])
     # the otoliths cannot tell tilt from acceleration: steady state is the tilt that gives a
     assert G0_MPS2 * pitch[-1] == pytest.approx(a, rel=0.05)
-    assert abs(x[-1]) < 0.2 and abs(x).max() <= params.x.p_m + 1e-6
-    assert np.degrees(np.abs(np.diff(pitch))).max() / DT <= params.x.tilt_rate_dps * (1 + 1e-3)
+    assert abs(x[-1]) < 0.1
+    rate = np.degrees(np.abs(np.diff(pitch))) / DT
+    assert rate.max() <= params.pitch.v_dps * 1.01
+
+
+def test_a_roll_onset_is_cued_in_the_right_sense_and_washed_out(params):
+    m = build_mca(params, DT)
+    m.reset(cue())
+    w = math.radians(30.0)  # a 30 °/s roll for 1 s, then none
+    out = [m.step(cue(w=(w if k < 120 else 0.0, 0.0, 0.0))) for k in range(int(20 / DT))]
+    roll = np.array([o.euler_rad[0] for o in out])
+    assert np.diff(roll[:30]).min() >= 0.0 and roll[60] > math.radians(3.0)
+    assert abs(roll[-1]) < math.radians(1.0)
 
 
 def test_constraints_hold_on_an_aggressive_random_cue_stream(params):
@@ -43,15 +103,70 @@ def test_constraints_hold_on_an_aggressive_random_cue_stream(params):
     rng = np.random.default_rng(4)
     m.reset(cue())
     f = np.array([0.0, 0.0, -G0_MPS2])
+    w = np.zeros(3)
     outs = []
     for k in range(int(60 / DT)):
-        if k % 240 == 0:  # a new sustained level every 2 s, up to ±8 m/s²
-            f = np.array([rng.uniform(-8, 8), rng.uniform(-8, 8), -G0_MPS2])
-        outs.append(m.step(cue(f=f, w=rng.normal(size=3) * 0.05)))
+        if k % 120 == 0:  # a new sustained level every second: up to ±10 m/s², ±90 °/s
+            f = np.array([rng.uniform(-10, 10), rng.uniform(-10, 10), -G0_MPS2 * rng.uniform(0, 5)])
+            w = np.radians(rng.uniform(-90, 90, size=3))
+        outs.append(m.step(cue(f=f, w=w)))
     pos = np.array([o.pos_I_m for o in outs])
-    assert np.abs(pos[:, 0]).max() <= params.x.p_m * 1.01
-    assert np.abs(pos[:, 1]).max() <= params.y.p_m * 1.01
-    vel = np.diff(pos, axis=0) / DT
-    assert np.abs(vel[:, 0]).max() <= params.x.v_mps * 1.05
-    assert np.all(np.isfinite(pos))
-    assert m.cx.failures == 0 and m.cy.failures == 0
+    rail = np.array([o.rail_m for o in outs])
+    ang = np.degrees(np.array([o.euler_rad for o in outs]))
+    p = params
+    tol = 1.02  # OSQP's tolerance
+    arm = np.c_[pos[:, 0] - rail, pos[:, 1:]]
+    for i, d in enumerate((p.x, p.y, p.z)):
+        assert np.abs(arm[:, i]).max() <= d.p_m * tol
+        assert np.abs(np.diff(arm[:, i])).max() / DT <= d.v_mps * tol
+    assert np.abs(rail).max() <= p.rail.p_m * tol
+    assert np.abs(np.diff(rail)).max() / DT <= p.rail.v_mps * tol
+    for i, d in enumerate((p.roll, p.pitch, p.yaw)):
+        assert np.abs(ang[:, i]).max() <= d.p_deg * tol
+        assert np.abs(np.diff(ang[:, i])).max() / DT <= d.v_dps * tol
+        acc = np.abs(np.diff(ang[:, i], 2)).max() / DT**2
+        assert acc <= d.a_dps2 * tol
+    assert m.saturated == 0  # every QP solved
+    assert len(m.solve_s) == len(outs) // m.every + (len(outs) % m.every > 0)
+
+
+def test_a_known_future_step_is_anticipated_a_held_one_is_not(params):
+    """A surge step at 5 s: told beforehand the MPC moves before it; holding the present it
+    cannot."""
+    import dataclasses
+
+    n, k_step = int(8 / DT), int(5 / DT)
+    cues = [cue(f=(4.0 if k >= k_step else 0.0, 0.0, -G0_MPS2)) for k in range(n)]
+    moved = {}
+    for future in ("hold", "known"):
+        m = build_mca(dataclasses.replace(params, future=future), DT)
+        m.set_future([cues[0]] + cues)
+        m.reset(cues[0])
+        out = [m.step(c) for c in cues]
+        x = np.array([o.pos_I_m[0] for o in out])
+        moved[future] = abs(x[k_step - 12])  # 0.1 s before the step
+    assert moved["hold"] < 1e-9 and moved["known"] > 1e-3
+
+
+def test_the_known_future_is_exactly_the_cues_the_mca_is_given():
+    spec = RunSpec(
+        aircraft="f16",
+        plan="fighter",
+        profile="aggressive",
+        duration_s=4.0,
+        mca="mpc-known",
+        platform="sivor",
+    )
+    run = Run(spec)
+    given = []
+    step = run.mca.step
+
+    def spy(c):
+        given.append(channel_inputs(c))
+        return step(c)
+
+    run.mca.step = spy
+    res = run.execute()
+    assert res.error is None and len(given) == 480
+    for i, fut in enumerate(run.mca.future_inputs):
+        assert np.array_equal(fut[1 : 1 + len(given)], np.array([g[i] for g in given]))

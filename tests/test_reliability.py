@@ -142,6 +142,10 @@ def test_bad_campaign_spec_writes_nothing_over_existing_results(tmp_path, cosim_
 # ---- faults mid-run ------------------------------------------------------------------------
 
 
+_DEFAULT = yaml.safe_load((ROOT / "scripts" / "campaigns" / "fighter-washout.yaml").read_text())
+RUNS = len(_DEFAULT["flights"]) * len(_DEFAULT["mcas"])
+
+
 def _short_spec(tmp_path: Path, duration=12.0, extra=None) -> Path:
     data = yaml.safe_load((ROOT / "scripts" / "campaigns" / "fighter-washout.yaml").read_text())
     data.update({"duration_s": duration, "figures": False, **(extra or {})})
@@ -230,7 +234,7 @@ def test_killed_workers_fail_their_runs_keep_partial_logs_and_rerun_resumes(tmp_
     assert died and all("worker died" in r["error"] for r in died)
     assert list(out.glob("runs/*/log.partial.csv"))  # the frames flown before the kill
     res = run_campaign(spec, out, workers=2, show_progress=False)
-    assert not res.failed and res.skipped == 4 - len(died)
+    assert not res.failed and res.skipped == RUNS - len(died)
     assert (out / "metrics.csv").read_bytes() == reference
 
 
@@ -245,7 +249,7 @@ def test_ctrl_c_keeps_finished_runs_and_rerun_gives_the_same_metrics(tmp_path, r
     _, err = proc.communicate(timeout=300)
     assert proc.returncode == 130 and b"interrupted" in err and b"Traceback" not in err
     done = [json.loads(p.read_text()) for p in out.glob("runs/*/result.json")]
-    assert 1 <= len(done) < 4 and all(r["status"] == "ok" for r in done)
+    assert 1 <= len(done) < RUNS and all(r["status"] == "ok" for r in done)
     res = run_campaign(spec, out, workers=1, show_progress=False)
     assert not res.failed and res.skipped == len(done)
     assert (out / "metrics.csv").read_bytes() == reference

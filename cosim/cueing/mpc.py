@@ -1,52 +1,66 @@
-"""Model-predictive cueing for the longitudinal and lateral channels, a block.
+"""Model-predictive cueing on every degree of freedom, a block.
 
-Per channel (x with pitch tilt, y with roll tilt), every `solve_every_s` the controller solves a
-QP over a horizon of `horizon_s`: states z = (p, v, θ) of the cockpit (displacement, velocity,
-tilt) and the states of the vestibular model of `cosim.perception` on what the cockpit makes the
-pilot feel (otoliths on f = a + g·θ, canals on θ̇); inputs (a, θ̇). It minimizes the perceived
-error against the aircraft's perceived motion, plus a pull back to neutral and input effort,
-within the platform's limits: displacement, velocity and acceleration of the travel, tilt and
-tilt rate. The aircraft's future is unknown: its perceived motion is held at the current value
-over the horizon. The QP is built once (python-control discretization, OSQP, warm started); each
-solve changes only its vectors. Between solves the first input is held and integrated at the
-frame rate. Heave and the rotational channel are the classical washout of the `washout` preset;
-the longitudinal travel is split between rail and arm as in the washout.
+Four independent channels, each a linear MPC solved every `solve_every_s` over `horizon_s`:
+
+  surge/pitch  rail and arm travel along x, pitch angle θ:  f_x = a_rail + a_x + g·θ,  canal on q
+  sway/roll    arm travel along y, roll angle φ:             f_y = a_y − g·φ,           canal on p
+  heave        arm travel along z:                           f_z + g = a_z
+  yaw          yaw angle ψ:                                  canal on r
+
+Each degree of freedom is a double integrator driven by its acceleration (the QP's inputs, held
+between solves), so the command is smooth to its second derivative. The model's outputs are what
+the pilot perceives through the vestibular model of `cosim.perception` (otoliths on the felt
+specific force, canals on the angular rate; small angles) and each degree of freedom's position
+and velocity. The QP minimizes the perceived error against the aircraft's perceived motion, plus
+a pull back to neutral and input effort, within a box of position, velocity and acceleration per
+degree of freedom: the box around neutral every corner of which the arm reaches without collision
+(tested). The aircraft's future is held constant by default (its input held from now on); with
+`future: known` the MCA is given the whole flight's cues beforehand (`set_future`): a scripted
+campaign knows them, since the flight does not depend on the platform.
+
+The QPs are built once (condensed, OSQP, warm started); each solve changes only their vectors.
 """
 
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
+from typing import Literal
 
+import control as ct
 import numpy as np
 import scipy.sparse as sps
+from scipy.linalg import expm
 
 from cosim.config import num
-from cosim.cueing.filters import DiscreteSS
-from cosim.cueing.washout import ClassicalWashout, WashoutParams
 from cosim.frames import G0_MPS2
 from cosim.perception import otolith_tf, scc_tf
 from cosim.signals import Cue, MotionCommand
 
 
 @dataclass(frozen=True)
-class ChannelLimits:
-    p_m: float = num(1.0, 0.01, 20.0)
-    v_mps: float = num(1.5, 0.01, 20.0)
+class TransDof:
+    """A translational degree of freedom: its box and its pull back to neutral."""
+
+    p_m: float = num(0.3, 0.0, 20.0)
+    v_mps: float = num(0.8, 0.01, 20.0)
     a_mps2: float = num(4.0, 0.01, 50.0)
-    tilt_deg: float = num(25.0, 0.0, 60.0)
-    tilt_rate_dps: float = num(6.0, 0.1, 90.0)
+    w_p: float = num(0.05, 0.0, 1e6)  # per m²
+    w_v: float = num(0.05, 0.0, 1e6)  # per (m/s)²
+    w_a: float = num(1e-3, 1e-9, 1e6)  # per (m/s²)²
 
 
 @dataclass(frozen=True)
-class Weights:
-    otolith: float = num(1.0, 0.0, 1e6)
-    canal: float = num(0.05, 0.0, 1e6)  # per (rad/s)² of perceived rate error
-    p: float = num(0.02, 0.0, 1e6)
-    v: float = num(0.02, 0.0, 1e6)
-    tilt: float = num(0.0, 0.0, 1e6)
-    a: float = num(1e-4, 1e-9, 1e6)
-    tilt_rate: float = num(0.05, 1e-9, 1e6)
+class RotDof:
+    """A rotational degree of freedom: its box (degrees) and its pull back (per rad²)."""
+
+    p_deg: float = num(20.0, 0.0, 90.0)
+    v_dps: float = num(30.0, 0.1, 180.0)
+    a_dps2: float = num(100.0, 0.1, 2000.0)
+    w_p: float = num(0.05, 0.0, 1e6)
+    w_v: float = num(0.0, 0.0, 1e6)
+    w_a: float = num(1e-3, 1e-9, 1e6)
 
 
 @dataclass(frozen=True)
@@ -56,126 +70,273 @@ class MPCParams:
     description: str = ""
     horizon_s: float = num(2.0, 0.1, 20.0)
     solve_every_s: float = num(0.1, 0.01, 1.0)
-    x: ChannelLimits = field(default_factory=ChannelLimits)
-    y: ChannelLimits = field(default_factory=ChannelLimits)
-    weights: Weights = field(default_factory=Weights)
-    washout: WashoutParams = field(default_factory=lambda: WashoutParams(name="washout"))
+    future: Literal["hold", "known"] = "hold"
+    w_otolith: float = num(1.0, 0.0, 1e6)  # per (m/s²)² of perceived specific force error
+    w_canal: float = num(2.0, 0.0, 1e6)  # per (rad/s)² of perceived rate error
+    # perceived errors k steps ahead weigh exp(−t_k / error_decay_s) (0: all the same): a held
+    # future is a guess, and trusting its far end makes the MPC wind up the wrong way first
+    error_decay_s: float = num(0.0, 0.0, 100.0)
+    rail: TransDof = field(default_factory=lambda: TransDof(p_m=3.3, v_mps=2.0, a_mps2=5.0))
+    x: TransDof = field(default_factory=TransDof)
+    y: TransDof = field(default_factory=lambda: TransDof(p_m=0.6))
+    z: TransDof = field(default_factory=lambda: TransDof(p_m=0.4))
+    roll: RotDof = field(default_factory=RotDof)
+    pitch: RotDof = field(default_factory=RotDof)
+    yaw: RotDof = field(default_factory=lambda: RotDof(p_deg=10.0, v_dps=20.0, a_dps2=60.0))
 
 
-def _ss(tf, dt):
-    f = DiscreteSS(tf, dt)
-    return f.A, f.B, f.C, f.D
+def _ss(tf: ct.TransferFunction) -> tuple[np.ndarray, ...]:
+    s = ct.tf2ss(tf)
+    return np.asarray(s.A), np.asarray(s.B), np.asarray(s.C), np.asarray(s.D)
 
 
-class _Channel:
-    """One channel's condensed QP: U (N×2) ↦ outputs over the horizon, built once."""
+def _zoh(A: np.ndarray, B: np.ndarray, T: float) -> tuple[np.ndarray, np.ndarray]:
+    n, m = B.shape
+    M = np.zeros((n + m, n + m))
+    M[:n, :n], M[:n, n:] = A, B
+    E = expm(M * T)
+    return E[:n, :n], E[:n, n:]
 
-    def __init__(self, lim: ChannelLimits, w: Weights, Ts: float, N: int, sign: float) -> None:
+
+OSQP_SETTINGS = dict(
+    verbose=False,
+    warm_starting=True,
+    polishing=False,
+    eps_abs=1e-3,  # in the scaled units: 0.1 % of a bound
+    eps_rel=1e-3,
+    max_iter=2000,
+)
+
+
+class _Box:
+    """Position, velocity and acceleration bounds of one degree of freedom, SI."""
+
+    def __init__(self, d: TransDof | RotDof) -> None:
+        if isinstance(d, RotDof):
+            k = math.pi / 180.0
+            self.p, self.v, self.a = d.p_deg * k, d.v_dps * k, d.a_dps2 * k
+        else:
+            self.p, self.v, self.a = d.p_m, d.v_mps, d.a_mps2
+        self.w_p, self.w_v, self.w_a = d.w_p, d.w_v, d.w_a
+
+
+class Channel:
+    """One channel: degrees of freedom (double integrators), an otolith on
+    f = Σ a + gain·θ and/or a canal on ω; a condensed QP over the horizon, built once."""
+
+    def __init__(
+        self,
+        name: str,
+        trans: list[_Box],
+        rot: _Box | None,
+        g_gain: float,
+        w_oto: float,
+        w_can: float,
+        decay_s: float,
+        dt_s: float,
+        Ts: float,
+        N: int,
+    ) -> None:
         import osqp
 
-        self.sign, self.Ts, self.N = sign, Ts, N
-        g = G0_MPS2
-        Ao, Bo, Co, Do = _ss(otolith_tf(), Ts)
-        Ac, Bc, Cc, Dc = _ss(scc_tf(), Ts)
-        no, nc = Ao.shape[0], Ac.shape[0]
-        n = 3 + no + nc
+        self.name, self.N = name, N
+        dofs = trans + ([rot] if rot is not None else [])
+        nd = len(dofs)
+        Ao, Bo, Co, _ = _ss(otolith_tf())
+        Ac, Bc, Cc, Dc = _ss(scc_tf())
+        no = Ao.shape[0] if trans else 0
+        nc = Ac.shape[0] if rot is not None else 0
+        n = 2 * nd + no + nc
         A = np.zeros((n, n))
-        B = np.zeros((n, 2))
-        A[0, 0] = A[1, 1] = A[2, 2] = 1.0
-        A[0, 1] = Ts
-        B[0, 0], B[1, 0], B[2, 1] = 0.5 * Ts * Ts, Ts, Ts
-        # felt specific force f = a + g θ (small angles) drives the otoliths; θ̇ the canals
-        A[3 : 3 + no, 3 : 3 + no] = Ao
-        A[3 : 3 + no, 2] = Bo * g
-        B[3 : 3 + no, 0] = Bo
-        A[3 + no :, 3 + no :] = Ac
-        B[3 + no :, 1] = Bc
-        # outputs: perceived f, perceived rate, p, v, θ
-        C = np.zeros((5, n))
-        D = np.zeros((5, 2))
-        C[0, 3 : 3 + no], C[0, 2], D[0, 0] = Co, Do * g, Do
-        C[1, 3 + no :], D[1, 1] = Cc, Dc
-        C[2, 0] = C[3, 1] = C[4, 2] = 1.0
-        self.A, self.B, self.C, self.D, self.n = A, B, C, D, n
-        # condensed prediction: Y = Φ x0 + Γ U (outputs at steps 1..N)
-        Phi = np.zeros((5 * N, n))
-        Gam = np.zeros((5 * N, 2 * N))
-        powers = [np.eye(n)]
+        B = np.zeros((n, nd))
+        for i in range(nd):  # (p, v) of each dof, driven by its acceleration
+            A[2 * i, 2 * i + 1] = 1.0
+            B[2 * i + 1, i] = 1.0
+        io, ic = 2 * nd, 2 * nd + no
+        outs: list[np.ndarray] = []  # perceived outputs first, then (p, v) of each dof
+        self.has_oto, self.has_can = bool(trans), rot is not None
+        if trans:
+            A[io:ic, io:ic] = Ao
+            for i in range(len(trans)):
+                B[io:ic, i] += Bo[:, 0]
+            if rot is not None:  # the gravity the tilt brings into f
+                A[io:ic, 2 * (nd - 1)] += Bo[:, 0] * g_gain
+            c = np.zeros(n)
+            c[io:ic] = Co[0]
+            outs.append(c)
+        if rot is not None:
+            A[ic:, ic:] = Ac
+            A[ic:, 2 * (nd - 1) + 1] = Bc[:, 0]
+            c = np.zeros(n)
+            c[ic:] = Cc[0]
+            c[2 * (nd - 1) + 1] = Dc[0, 0]
+            outs.append(c)
+        npv = len(outs)
+        for i in range(nd):
+            for j in (0, 1):
+                c = np.zeros(n)
+                c[2 * i + j] = 1.0
+                outs.append(c)
+        C = np.array(outs)
+        ny = C.shape[0]
+        self.n, self.nd, self.ny, self.npv, self.io, self.ic = n, nd, ny, npv, io, ic
+        self.Ac, self.Bc = A, B
+        self.Ad_frame, self.Bd_frame = _zoh(A, B, dt_s)
+        Ad, Bd = _zoh(A, B, Ts)
+        # condensed prediction Y = Φ x0 + Γ U, outputs at steps 1..N
+        Phi = np.zeros((ny * N, n))
+        Gam = np.zeros((ny * N, nd * N))
+        P = [np.eye(n)]
         for _ in range(N):
-            powers.append(powers[-1] @ A)
+            P.append(P[-1] @ Ad)
+        CB = [C @ P[k] @ Bd for k in range(N)]
         for k in range(N):
-            Phi[5 * k : 5 * k + 5] = C @ powers[k + 1]
+            Phi[ny * k : ny * (k + 1)] = C @ P[k + 1]
             for j in range(k + 1):
-                Gam[5 * k : 5 * k + 5, 2 * j : 2 * j + 2] = C @ powers[k - j] @ B
-            if k + 1 < N:  # the feed-through: the output at step k+1 sees that step's input
-                Gam[5 * k : 5 * k + 5, 2 * (k + 1) : 2 * (k + 1) + 2] += D
+                Gam[ny * k : ny * (k + 1), nd * j : nd * (j + 1)] = CB[k - j]
         self.Phi, self.Gam = Phi, Gam
-        Wd = np.tile([w.otolith, w.canal, w.p, w.v, w.tilt], N)
-        self.W = Wd
-        R = np.tile([w.a, w.tilt_rate], N)
-        H = Gam.T @ (Wd[:, None] * Gam) + np.diag(R)
+        w_perc = ([w_oto] if trans else []) + ([w_can] if rot is not None else [])
+        w_y = w_perc + [w for d in dofs for w in (d.w_p, d.w_v)]
+        W = np.tile(w_y, (N, 1))
+        if decay_s > 0:
+            W[:, :npv] *= np.exp(-Ts * np.arange(1, N + 1) / decay_s)[:, None]
+        self.W = W.ravel()
+        R = np.tile([d.w_a for d in dofs], N)
+        H = Gam.T @ (self.W[:, None] * Gam) + np.diag(R)
         H = 0.5 * (H + H.T)
-        # constraints: p, v, θ over the horizon (rows of Γ) and the inputs themselves
-        rows = np.concatenate([np.arange(5 * k + 2, 5 * k + 5) for k in range(N)])
-        self.rows = rows
-        M = np.vstack([Gam[rows], np.eye(2 * N)])
-        bound_state = np.tile([lim.p_m, lim.v_mps, math.radians(lim.tilt_deg)], N)
-        bound_in = np.tile([lim.a_mps2, math.radians(lim.tilt_rate_dps)], N)
-        self.bs, self.bi = bound_state, bound_in
+        # constrained rows: every dof's p and v at every step; then the inputs
+        self.rows = np.array([ny * k + npv + r for k in range(N) for r in range(2 * nd)])
+        bs = np.tile([b for d in dofs for b in (d.p, d.v)], N)
+        # the QP in scaled units (each input and constraint row by its bound), which OSQP
+        # converges on several times faster: U = S·Ũ, |Ũ| ≤ 1, rows of p and v over their bound
+        self.S = np.tile([d.a for d in dofs], N)
+        self.rs = 1.0 / bs
+        self.bs = np.ones_like(bs)
+        # at rest at the horizon's end: the shifted plan stays feasible, so every solve is
+        self.bs[-2 * nd + 1 :: 2] = 0.0
+        self.bi = np.ones(nd * N)
+        Hs = self.S[:, None] * H * self.S[None, :]
+        M = np.vstack([self.rs[:, None] * Gam[self.rows] * self.S[None, :], np.eye(nd * N)])
         self.prob = osqp.OSQP()
         self.prob.setup(
-            sps.csc_matrix(np.triu(H)),
-            np.zeros(2 * N),
+            sps.csc_matrix(np.triu(Hs)),
+            np.zeros(nd * N),
             sps.csc_matrix(M),
-            np.r_[-bound_state, -bound_in],
-            np.r_[bound_state, bound_in],
-            verbose=False,
-            warm_starting=True,
-            polishing=False,
-            eps_abs=1e-5,
-            eps_rel=1e-5,
-            max_iter=4000,
+            np.r_[-self.bs, -self.bi],
+            np.r_[self.bs, self.bi],
+            **OSQP_SETTINGS,
         )
         self.x = np.zeros(n)
-        self.u = np.zeros(2)
+        self.u = np.zeros(nd)
         self.failures = 0
+        self.plan, self.plan_i = np.zeros((N, nd)), 0
 
-    def steady(self, f_ac: float, rate_ac: float) -> None:
-        """Start at rest, tilted to give the current specific force, filters in steady state."""
-        g = G0_MPS2
-        th = math.asin(max(-0.99, min(0.99, f_ac / g)))
+    def settle(self, rot_p: float) -> None:
+        """At rest at angle `rot_p` of the rotational dof, its vestibular states settled."""
         x = np.zeros(self.n)
-        x[2] = th
-        # filters' steady state for constant inputs: x = (I − A)⁻¹ B u
-        no = 3
-        Ao = self.A[3:, 3:]
-        Bf = self.A[3:, 2] * th + self.B[3:, 1] * 0.0
-        x[3:] = np.linalg.solve(np.eye(self.n - no) - Ao, Bf)
+        if self.has_can:  # the rotational dof is the last one
+            x[2 * (self.nd - 1)] = rot_p
+        # steady state of the filters for the constant inputs the dofs give: 0 = A x + B·0
+        k = slice(2 * self.nd, self.n)
+        Af = self.Ac[k, k]
+        if self.n > 2 * self.nd:
+            x[k] = np.linalg.solve(Af, -self.Ac[k, : 2 * self.nd] @ x[: 2 * self.nd])
         self.x = x
-        self.u = np.zeros(2)
+        self.u = np.zeros(self.nd)
+        self.plan, self.plan_i = np.zeros((self.N, self.nd)), 0
 
-    def solve(self, ref_f: float, ref_w: float) -> np.ndarray:
-        N = self.N
-        yref = np.tile([ref_f, ref_w, 0.0, 0.0, 0.0], N)
-        e0 = self.Phi @ self.x - yref
-        q = self.Gam.T @ (self.W * e0)
-        c0 = self.Phi[self.rows] @ self.x
+    def solve(self, ref: np.ndarray) -> np.ndarray:
+        """ref: (N, npv) perceived reference over the horizon, steps 1..N."""
+        N, ny, npv = self.N, self.ny, self.npv
+        yref = np.zeros((N, ny))
+        yref[:, :npv] = ref
+        e0 = self.Phi @ self.x - yref.ravel()
+        q = self.S * (self.Gam.T @ (self.W * e0))
+        c0 = self.rs * (self.Phi[self.rows] @ self.x)
         self.prob.update(q=q, l=np.r_[-self.bs - c0, -self.bi], u=np.r_[self.bs - c0, self.bi])
         res = self.prob.solve(raise_error=False)
-        if res.info.status_val not in (1, 2) or res.x is None or not np.all(np.isfinite(res.x)):
+        ok = res.info.status_val in (1, 2) and res.x is not None and np.all(np.isfinite(res.x))
+        if ok:
+            self.plan, self.plan_i = (self.S * res.x).reshape(N, self.nd), 0
+        else:  # follow the last solution's plan on: feasible, and at rest at its end
             self.failures += 1
-            self.u = np.zeros(2)  # no solution: coast
-        else:
-            self.u = res.x[:2]
+            self.plan_i += 1
+        i = self.plan_i
+        self.u = self.plan[i] if i < N else np.zeros(self.nd)
         return self.u
 
-    def advance(self, Ts: float) -> None:
-        """Integrate the held input over one MPC step (the model's own discretization)."""
-        self.x = self.A @ self.x + self.B @ self.u
+    def advance_frame(self) -> None:
+        """The held inputs over one frame: exact for a piecewise-constant acceleration."""
+        self.x = self.Ad_frame @ self.x + self.Bd_frame @ self.u
+
+    def p(self, i: int) -> float:
+        return float(self.x[2 * i])
+
+
+class _Perceived:
+    """The aircraft's perceived motion on one channel's outputs, and its prediction with the
+    input held over the horizon; same realization as the channels' models."""
+
+    def __init__(self, tfs: list[ct.TransferFunction], dt_s: float, Ts: float, N: int) -> None:
+        self.f = []
+        for tf in tfs:
+            A, B, C, D = _ss(tf)
+            Ad, Bd = _zoh(A, B, dt_s)
+            AT, BT = _zoh(A, B, Ts)
+            n = A.shape[0]
+            # y_k = C AT^k x + C (Σ_{j<k} AT^j) BT u + D u, k = 1..N
+            Pk, S = np.eye(n), np.zeros((n, 1))
+            Phi, Gam = np.zeros((N, n)), np.zeros(N)
+            for k in range(N):
+                S = S + Pk @ BT
+                Pk = Pk @ AT
+                Phi[k], Gam[k] = C[0] @ Pk, float(C[0] @ S[:, 0]) + float(D[0, 0])
+            self.f.append(
+                {"A": Ad, "B": Bd[:, 0], "C": C[0], "D": float(D[0, 0]), "Phi": Phi, "Gam": Gam}
+            )
+        self.x = [np.zeros(f["A"].shape[0]) for f in self.f]
+        self.u = np.zeros(len(self.f))
+
+    def reset(self, u0: np.ndarray) -> None:
+        for i, f in enumerate(self.f):
+            n = f["A"].shape[0]
+            self.x[i] = np.linalg.solve(np.eye(n) - f["A"], f["B"] * u0[i])
+        self.u = np.asarray(u0, float).copy()
+
+    def step(self, u: np.ndarray) -> np.ndarray:
+        """Perceived now (outputs for this frame's input), then advance."""
+        y = np.empty(len(self.f))
+        for i, f in enumerate(self.f):
+            y[i] = f["C"] @ self.x[i] + f["D"] * u[i]
+            self.x[i] = f["A"] @ self.x[i] + f["B"] * u[i]
+        self.u = np.asarray(u, float)
+        return y
+
+    def held(self) -> np.ndarray:
+        """(N, k) prediction with the last input held."""
+        return np.stack(
+            [f["Phi"] @ x + f["Gam"] * u for f, x, u in zip(self.f, self.x, self.u)], axis=1
+        )
+
+
+def channel_inputs(cue: Cue) -> list[np.ndarray]:
+    """Each channel's aircraft inputs (the felt force and/or the rate the channel cues)."""
+    f, w = cue.f_P_B_mps2, cue.omega_B_rps
+    return [
+        np.array([f[0], w[1]]),
+        np.array([f[1], w[0]]),
+        np.array([f[2] + G0_MPS2]),
+        np.array([w[2]]),
+    ]
+
+
+def _channel_tfs() -> list[list[ct.TransferFunction]]:
+    oto, can = otolith_tf(), scc_tf()
+    return [[oto, can], [oto, can], [oto], [can]]
 
 
 class MPCCueing:
-    """MCA: MPC on x/pitch-tilt and y/roll-tilt; the washout's heave and rotational channels."""
+    """MCA: the four channels' MPCs; their positions are the command."""
 
     def __init__(self, p: MPCParams, dt_s: float) -> None:
         self.p = p
@@ -183,63 +344,74 @@ class MPCCueing:
         self.every = max(1, int(round(p.solve_every_s / dt_s)))
         Ts = self.every * dt_s
         N = max(2, int(round(p.horizon_s / Ts)))
-        self.cx = _Channel(p.x, p.weights, Ts, N, +1.0)
-        self.cy = _Channel(p.y, p.weights, Ts, N, -1.0)
-        self.wash = ClassicalWashout(p.washout, dt_s)
-        self.rail_lp = DiscreteSS(p.washout.channel_tfs()["rail"][0], dt_s)
-        self.oto = [DiscreteSS(otolith_tf(), dt_s) for _ in range(2)]
-        self.can = [DiscreteSS(scc_tf(), dt_s) for _ in range(2)]
+        self.N, self.Ts = N, Ts
+        g, wo, wc = G0_MPS2, p.w_otolith, p.w_canal
+        B = _Box
+        args = (p.error_decay_s, dt_s, Ts, N)
+        self.ch = [
+            Channel("surge_pitch", [B(p.rail), B(p.x)], B(p.pitch), g, wo, wc, *args),
+            Channel("sway_roll", [B(p.y)], B(p.roll), -g, wo, wc, *args),
+            Channel("heave", [B(p.z)], None, 0.0, wo, wc, *args),
+            Channel("yaw", [], B(p.yaw), 0.0, wo, wc, *args),
+        ]
+        self.per = [_Perceived(t, dt_s, Ts, N) for t in _channel_tfs()]
+        self.future: list[np.ndarray] | None = None  # per channel (frames, k) perceived
+        self.future_inputs: list[np.ndarray] = []  # per channel, the inputs it came from
         self.k = 0
         self.saturated = 0
-        # the frame-rate integrators of what the MPC commands (explicit state)
-        self.pos = np.zeros(2)
-        self.vel = np.zeros(2)
-        self.tilt = np.zeros(2)
+        self.solve_s: list[float] = []  # wall time of each solve (all channels), for the bench
+
+    def set_future(self, cues: list[Cue]) -> None:
+        """The cues the MCA will be given (future: known): the reset's, then each step's."""
+        ins = [channel_inputs(c) for c in cues]
+        self.future, self.future_inputs = [], []
+        for i, tfs in enumerate(_channel_tfs()):
+            per = _Perceived(tfs, self.dt_s, self.Ts, 1)
+            u = np.array([x[i] for x in ins])
+            per.reset(u[0])
+            self.future.append(np.array([per.step(uk) for uk in u[1:]]))
+            self.future_inputs.append(u)
 
     def reset(self, cue: Cue) -> MotionCommand:
-        cmd = self.wash.reset(cue)
-        f, w = cue.f_P_B_mps2, cue.omega_B_rps
-        self.cx.steady(f[0], w[1])
-        self.cy.steady(f[1], -w[0])
-        for o, v in zip(self.oto, (f[0], f[1])):
-            o.reset(v)
-        for c, v in zip(self.can, (w[1], -w[0])):
-            c.reset(v)
-        self.rail_lp.reset(0.0)
-        self.pos[:] = 0.0
-        self.vel[:] = 0.0
-        self.tilt[:] = (self.cx.x[2], self.cy.x[2])
+        ins = channel_inputs(cue)
+        for per, u in zip(self.per, ins):
+            per.reset(u)
+        th = math.asin(max(-0.5, min(0.5, cue.f_P_B_mps2[0] / G0_MPS2)))
+        ph = -math.asin(max(-0.5, min(0.5, cue.f_P_B_mps2[1] / G0_MPS2)))
+        lim_th, lim_ph = math.radians(self.p.pitch.p_deg), math.radians(self.p.roll.p_deg)
+        self.ch[0].settle(max(-lim_th, min(lim_th, th)))
+        self.ch[1].settle(max(-lim_ph, min(lim_ph, ph)))
+        self.ch[2].settle(0.0)
+        self.ch[3].settle(0.0)
         self.k = 0
-        return self._command(cmd)
+        self.solve_s = []
+        return self._command()
+
+    def _reference(self, i: int) -> np.ndarray:
+        if self.future is not None and self.p.future == "known":
+            fut = self.future[i]
+            idx = np.minimum(self.k + self.every * np.arange(1, self.N + 1), len(fut) - 1)
+            return fut[idx]
+        return self.per[i].held()
 
     def step(self, cue: Cue) -> MotionCommand:
-        f, w = cue.f_P_B_mps2, cue.omega_B_rps
-        # the aircraft's perceived motion on each channel (lateral in the tilt's sign)
-        rf = (self.oto[0].step(f[0]), self.oto[1].step(f[1]))
-        rw = (self.can[0].step(w[1]), self.can[1].step(-w[0]))
+        ins = channel_inputs(cue)
+        for per, u in zip(self.per, ins):
+            per.step(u)
         if self.k % self.every == 0:
-            for i, ch in enumerate((self.cx, self.cy)):
-                if self.k:
-                    ch.advance(ch.Ts)
-                # re-anchor the model on the integrated state (they agree; rounding aside)
-                ch.x[0], ch.x[1], ch.x[2] = self.pos[i], self.vel[i], self.tilt[i]
-                ch.solve(rf[i], rw[i])
+            t0 = time.perf_counter()
+            for i, ch in enumerate(self.ch):
+                ch.solve(self._reference(i))
+            self.solve_s.append(time.perf_counter() - t0)
         self.k += 1
-        dt = self.dt_s
-        for i, ch in enumerate((self.cx, self.cy)):
-            a, th_dot = ch.u
-            self.pos[i] += self.vel[i] * dt + 0.5 * a * dt * dt
-            self.vel[i] += a * dt
-            self.tilt[i] += th_dot * dt
-        cmd = self.wash.step(cue)
-        return self._command(cmd)
+        for ch in self.ch:
+            ch.advance_frame()
+        return self._command()
 
-    def _command(self, wash: MotionCommand) -> MotionCommand:
-        pos = np.array([self.pos[0], self.pos[1], wash.pos_I_m[2]])
-        # washout's rotational share (its tilt removed) plus the MPC's tilt
-        rot = wash.euler_rad - np.array([self.wash.tilt[1], self.wash.tilt[0], 0.0])
-        euler = rot + np.array([-self.tilt[1], self.tilt[0], 0.0])
-        travel = self.p.washout.rail.travel_m
-        rail = min(max(self.rail_lp.step(pos[0]), -travel), travel)
-        self.saturated = self.wash.saturated + self.cx.failures + self.cy.failures
+    def _command(self) -> MotionCommand:
+        sp, sr, hv, yw = self.ch
+        rail = sp.p(0)
+        pos = np.array([rail + sp.p(1), sr.p(0), hv.p(0)])
+        euler = np.array([sr.p(1), sp.p(2), yw.p(0)])
+        self.saturated = sum(c.failures for c in self.ch)
         return MotionCommand(pos_I_m=pos, euler_rad=euler, rail_m=rail)

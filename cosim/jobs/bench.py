@@ -1,7 +1,8 @@
 """`cosim bench`: what the co-simulation costs on top of JSBSim, measured in one process.
 
 On one flight (the fighter plan, aggressive, MCA tuned, platform sivor): the full chain with a
-timer around every stage; then JSBSim alone, replaying the same pilot inputs; their ratio; peak
+timer around every stage; then JSBSim alone, replaying the same pilot inputs; their ratio; the
+same flight with the MPC (its QP solve times, median and p99, and the loop's speed); peak
 memory; and campaign throughput (runs per minute) on 1 worker and on all cores, on a short
 version of the default campaign. Figures are ratios measured in the same run: machines are noisy.
 """
@@ -15,6 +16,7 @@ import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
 import yaml
 
 from cosim.recorder import write_atomic
@@ -37,7 +39,7 @@ class _Timer:
             self.n += 1
 
 
-def _instrumented_run(duration_s: float | None):
+def _instrumented_run(duration_s: float | None, mca: str = "tuned"):
     from cosim.run import Run, RunSpec
 
     run = Run(
@@ -45,7 +47,7 @@ def _instrumented_run(duration_s: float | None):
             "f16",
             plan="fighter",
             profile="aggressive",
-            mca="tuned",
+            mca=mca,
             platform="sivor",
             duration_s=duration_s,
         )
@@ -131,6 +133,18 @@ def bench(
     jsb = _jsbsim_alone(cols)
     full = wall / frames
     stages = {k: 1e6 * t.s / frames for k, t in timers.items()}
+    # the same flight with the MPC: its solve time (a solve frame's cost) and real-time factor
+    mrun, mres, mwall, _ = _instrumented_run(duration_s, mca="mpc")
+    solve_ms = 1e3 * np.array(mrun.mca.solve_s)
+    mpc = {
+        "solves": len(solve_ms),
+        "solve_every_frames": mrun.mca.every,
+        "solve_ms_median": float(np.median(solve_ms)),
+        "solve_ms_p99": float(np.percentile(solve_ms, 99)),
+        "solve_ms_max": float(solve_ms.max()),
+        "full_us_per_frame": 1e6 * mwall / mres.frames,
+        "realtime_factor_full": dt * mres.frames / mwall,
+    }
     cores = os.cpu_count() or 1
     thr = {1: _throughput(1, campaign_s)}
     if cores > 1:
@@ -145,6 +159,7 @@ def bench(
         "realtime_factor_jsbsim": dt / jsb,
         "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
         "stages": stages,
+        "mpc": mpc,
         "campaign_runs_per_min": {str(k): v for k, v in thr.items()},
         "campaign_speedup": thr.get(cores, thr[1]) / thr[1],
         "campaign_run_s": campaign_s,
@@ -167,6 +182,14 @@ def format_bench(b: dict) -> str:
         "stages (us/frame; the platform ones are inside 'motion'):",
     ]
     lines += [f"  {k:34s} {v:8.1f}" for k, v in b["stages"].items()]
+    m = b["mpc"]
+    lines += [
+        f"MPC (same flight): QP solve (all channels, every {m['solve_every_frames']} frames) "
+        f"median {m['solve_ms_median']:.2f} ms, p99 {m['solve_ms_p99']:.2f} ms, "
+        f"max {m['solve_ms_max']:.2f} ms over {m['solves']} solves",
+        f"  full co-simulation with it: {m['full_us_per_frame']:8.1f} us/frame  "
+        f"{m['realtime_factor_full']:7.1f} x real time",
+    ]
     lines += [f"campaign throughput ({b['campaign_run_s']:g} s runs):"]
     lines += [f"  {k} worker(s): {v:6.1f} runs/min" for k, v in b["campaign_runs_per_min"].items()]
     lines.append(f"  speed-up on all cores: {b['campaign_speedup']:.2f}")

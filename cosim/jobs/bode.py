@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.config import ConfigError
 from cosim.cueing import load_preset
 from cosim.cueing.filters import DiscreteSS, continuous_response
 from cosim.cueing.mpc import MPCParams
@@ -22,8 +23,10 @@ def bode_rows(platform: str, mcas: list[str], omega_rps: np.ndarray, dt_s: float
     rows = []
     for name in mcas:
         p = load_preset(platform, name)
-        if isinstance(p, (ThresholdParams, MPCParams)):
-            p = p.washout  # the filters they run (the MPC's heave and rotation; its x/y are a QP)
+        if isinstance(p, MPCParams):
+            continue  # a QP, no transfer function: its frequency response is `cosim omct`'s
+        if isinstance(p, ThresholdParams):
+            p = p.washout  # the filters it runs behind its gates
         for channel, tfs in p.channel_tfs().items():
             for axis, tf in zip(AXES[channel], tfs):
                 h = (
@@ -42,6 +45,11 @@ def bode_rows(platform: str, mcas: list[str], omega_rps: np.ndarray, dt_s: float
 def bode(platform: str, mcas: list[str], out_dir: str | Path, dt_s: float | None = None) -> Path:
     omega = np.logspace(-2, 2, 161)
     rows = bode_rows(platform, mcas, omega, dt_s)
+    if not rows:
+        raise ConfigError(
+            f"--mca {','.join(mcas)}: no transfer functions to plot (an MPC is a QP: "
+            "measure its frequency response with cosim omct)"
+        )
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     buf = io.StringIO()
