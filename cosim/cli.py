@@ -92,6 +92,29 @@ def _campaign(args: argparse.Namespace) -> int:
     return 1 if n_fail else 0
 
 
+def _tune(args: argparse.Namespace) -> int:
+    from cosim.jobs.tune import tune
+
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"cosim tune: --workers must be >= 1, got {args.workers}")
+    r = tune(
+        args.spec,
+        args.out,
+        workers=args.workers,
+        executor=args.executor,
+        address=args.address,
+        show_progress=not args.quiet,
+    )
+    b, s0 = r["best"], r["start"]
+    print(
+        f"{r['evaluations']} candidates; start objective {s0['objective']:.4f}"
+        f"{'' if s0['feasible'] else ' (infeasible)'}, best {b['objective']:.4f}"
+        f"{'' if b['feasible'] else ' (infeasible: no candidate was collision and limit free)'}"
+        f" ({b['candidate']}): {r['out'] / 'best.yaml'}, table {r['out'] / 'tune.csv'}"
+    )
+    return 0 if r["feasible"] else 1
+
+
 def _delay_test(args: argparse.Namespace) -> int:
     from cosim.jobs.delay_test import AXES, delay_test
 
@@ -264,6 +287,22 @@ def build_parser() -> argparse.ArgumentParser:
     )
     c.add_argument("--quiet", action="store_true", help="no progress bar")
     c.set_defaults(func=_campaign)
+
+    tu = sub.add_parser(
+        "tune",
+        help="search MCA preset parameters minimizing a campaign's masked RMSE (no collision, "
+        "no limit hit)",
+        description="Differential evolution over the parameters a tune spec names, each "
+        "population one campaign through the campaign executor: OUT/tune.csv (every candidate), "
+        "OUT/best.yaml (the best collision- and limit-free preset). Exit 1 if none was.",
+    )
+    tu.add_argument("spec", help="tune YAML (e.g. scripts/tunes/fighter-baseline.yaml)")
+    tu.add_argument("--out", required=True, help="output folder")
+    tu.add_argument("--workers", type=int, default=None, help="parallel runs (default: the cores)")
+    tu.add_argument("--executor", choices=["process", "ray"], default="process")
+    tu.add_argument("--address", default=None, help="Ray cluster address")
+    tu.add_argument("--quiet", action="store_true", help="no progress bars")
+    tu.set_defaults(func=_tune)
 
     d = sub.add_parser(
         "delay-test",

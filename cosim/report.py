@@ -175,8 +175,10 @@ def campaign_report(spec, out: Path, results: list[dict]) -> Path:
     from cosim.recorder import read_csv
 
     out = Path(out)
+    from cosim.jobs.campaign import mca_label
+
     flights = [f.label for f in spec.flights]
-    mcas = list(spec.mcas)
+    mcas = [mca_label(m) for m in spec.mcas]
     lines = [f"# Campaign `{spec.name}`", ""]
     if spec.description:
         lines += [spec.description, ""]
@@ -293,9 +295,11 @@ def _campaign_figures(spec, out: Path, results, logs, flight_logs) -> list[tuple
     import shutil
 
     from cosim.jobs.bode import bode
+    from cosim.jobs.campaign import mca_label
     from cosim.metrics import CHANNELS, masked_error
     from cosim.recorder import read_csv
 
+    mcas = [mca_label(m) for m in spec.mcas]
     figs = []
     for fl, c in flight_logs.items():
         t = c["t"]
@@ -320,7 +324,7 @@ def _campaign_figures(spec, out: Path, results, logs, flight_logs) -> list[tuple
         figs.append((f"Perceived motion, {fl}", name))
         # perception error per MCA (Figs 10, 11)
         fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
-        for m_i, mca in enumerate(spec.mcas):
+        for m_i, mca in enumerate(mcas):
             rname = f"{fl}__{mca}"
             if rname not in logs:
                 continue

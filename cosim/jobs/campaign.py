@@ -48,6 +48,11 @@ class FlightSpec:
         return base if self.seed == 0 else f"{base}-s{self.seed}"
 
 
+def mca_label(mca: str) -> str:
+    """An MCA's name in the outputs: the preset's name, or a preset file's stem."""
+    return Path(mca).stem if mca.endswith((".yaml", ".yml")) else mca
+
+
 @dataclass(frozen=True)
 class CampaignSpec:
     name: str
@@ -69,7 +74,10 @@ class CampaignSpec:
         labels = [f.label for f in self.flights]
         if len(set(labels)) != len(labels):
             raise ValueError(f"flights: two flights share a name ({labels}); give them `name`s")
-        for lab in labels + list(self.mcas):
+        mca_labels = [mca_label(m) for m in self.mcas]
+        if len(set(mca_labels)) != len(mca_labels):
+            raise ValueError(f"mcas: two MCAs share a name ({mca_labels})")
+        for lab in labels + mca_labels:
             if not lab or any(c in lab for c in "/\\") or lab.startswith(".") or ".." in lab:
                 raise ValueError(
                     f"flights/mcas: '{lab}' cannot be used as a folder name inside the output"
@@ -135,8 +143,9 @@ def plan_jobs(spec: CampaignSpec, out: Path) -> list[RunJob]:
                 on_collision=spec.on_collision,
                 duration_s=spec.duration_s,
             )
-            d = out / "runs" / f"{f.label}__{m}"
-            jobs.append(RunJob(f.label, m, config.to_plain(rs), str(d), run_hash(rs)))
+            label = mca_label(m)
+            d = out / "runs" / f"{f.label}__{label}"
+            jobs.append(RunJob(f.label, label, config.to_plain(rs), str(d), run_hash(rs)))
     return jobs
 
 

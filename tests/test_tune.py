@@ -1,0 +1,113 @@
+"""`cosim tune`: candidates are flown as campaigns, scored as documented, the best reproduces."""
+
+import csv
+import json
+
+import pytest
+import yaml
+
+from cosim.config import ConfigError
+from cosim.jobs.campaign import run_campaign
+from cosim.jobs.tune import INFEASIBLE, load_tune, objective, tune
+
+
+def _specs(tmp_path, duration=20.0, params=None):
+    camp = {
+        "name": "one",
+        "flights": [{"aircraft": "f16", "plan": "fighter", "profile": "aggressive", "seed": 0}],
+        "mcas": ["baseline"],
+        "platform": "sivor",
+        "on_collision": "continue",
+        "figures": False,
+    }
+    (tmp_path / "camp.yaml").write_text(yaml.safe_dump(camp))
+    t = {
+        "name": "small",
+        "campaign": "camp.yaml",
+        "preset": "baseline",
+        "duration_s": duration,
+        "parameters": params
+        or [
+            {"key": "translational.wn_rps.0", "lower": 1.0, "upper": 6.0},
+            {"key": "tilt.wn_rps.0", "lower": 1.0, "upper": 8.0},
+        ],
+        "optimizer": {"popsize": 3, "maxiter": 1, "seed": 0},
+    }
+    p = tmp_path / "tune.yaml"
+    p.write_text(yaml.safe_dump(t))
+    return p
+
+
+def test_a_bad_parameter_key_or_bound_is_named(tmp_path):
+    p = _specs(tmp_path, params=[{"key": "tilt.wn_rps.7", "lower": 1.0, "upper": 2.0}])
+    with pytest.raises(
+        ConfigError, match=r"tune.yaml: parameters\[0\].key: 'tilt.wn_rps.7'.*allowed: "
+    ):
+        load_tune(p)
+    p = _specs(tmp_path, params=[{"key": "tilt.wn_rps.0", "lower": 3.0, "upper": 2.0}])
+    with pytest.raises(ConfigError, match=r"parameters\[0\]: lower 3.0 must be below upper 2.0"):
+        load_tune(p)
+
+
+@pytest.fixture(scope="module")
+def small(tmp_path_factory):
+    d = tmp_path_factory.mktemp("tune")
+    spec = _specs(d)
+    return d, tune(spec, d / "out", workers=2, show_progress=False)
+
+
+def test_every_candidate_is_scored_from_its_campaign(small):
+    d, r = small
+    rows = list(csv.DictReader((r["out"] / "tune.csv").open()))
+    # the start, then (maxiter + 1) populations of popsize × parameters
+    assert len(rows) == r["evaluations"] == 1 + 2 * 3 * 2
+    start = json.loads(
+        (
+            r["out"]
+            / "evals"
+            / "g000"
+            / "runs"
+            / "f16-fighter-aggressive__small-g000-c000"
+            / "result.json"
+        ).read_text()
+    )
+    base = objective([start], None)["rmse"]
+    for row in rows:
+        g = int(row["generation"])
+        res = json.loads(
+            (
+                r["out"]
+                / "evals"
+                / f"g{g:03d}"
+                / "runs"
+                / f"f16-fighter-aggressive__{row['candidate']}"
+                / "result.json"
+            ).read_text()
+        )
+        ev = objective([res], base)
+        assert float(row["objective"]) == ev["score"]
+        assert (row["feasible"] == "True") == ev["feasible"]
+        # the baseline washout saturates the workspace on this flight: infeasible, as scored
+        assert ev["feasible"] or ev["score"] > INFEASIBLE
+    assert float(rows[0]["objective"]) > INFEASIBLE  # the start itself hits the limits
+
+
+def test_best_preset_flies_to_its_recorded_objective(small, tmp_path):
+    d, r = small
+    best = r["best"]
+    camp = yaml.safe_load((d / "camp.yaml").read_text())
+    camp.update({"mcas": [str(r["out"] / "best.yaml")], "duration_s": 20.0})
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(camp))
+    res = run_campaign(tmp_path / "c.yaml", tmp_path / "o", workers=1, show_progress=False)
+    start = json.loads(
+        (
+            r["out"]
+            / "evals"
+            / "g000"
+            / "runs"
+            / "f16-fighter-aggressive__small-g000-c000"
+            / "result.json"
+        ).read_text()
+    )
+    again = objective(res.results, objective([start], None)["rmse"])
+    assert again["score"] == best["objective"]
