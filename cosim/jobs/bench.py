@@ -9,6 +9,7 @@ version of the default campaign. Figures are ratios measured in the same run: ma
 
 from __future__ import annotations
 
+import gc
 import json
 import os
 import resource
@@ -133,6 +134,9 @@ def bench(
     jsb = _jsbsim_alone(cols)
     full = wall / frames
     stages = {k: 1e6 * t.s / frames for k, t in timers.items()}
+    rss_one_run = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    del run, res, cols, timers  # the next run's memory is not added to this one's
+    gc.collect()
     # the same flight with the MPC: its solve time (a solve frame's cost) and real-time factor
     mrun, mres, mwall, _ = _instrumented_run(duration_s, mca="mpc")
     solve_ms = 1e3 * np.array(mrun.mca.solve_s)
@@ -157,7 +161,8 @@ def bench(
         "ratio_full_to_jsbsim": full / jsb,
         "realtime_factor_full": dt / full,
         "realtime_factor_jsbsim": dt / jsb,
-        "peak_rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
+        "peak_rss_mb": rss_one_run,  # one run of the full chain, in this process
+        "peak_rss_mb_with_mpc_run": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
         "stages": stages,
         "mpc": mpc,
         "campaign_runs_per_min": {str(k): v for k, v in thr.items()},
