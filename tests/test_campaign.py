@@ -16,6 +16,29 @@ from cosim.recorder import read_csv
 from tests.conftest import ROOT
 
 CAMPAIGNS = ROOT / "scripts" / "campaigns"
+GOLDEN = ROOT / "tests" / "data" / "golden"
+
+
+def assert_golden(metrics: Path, name: str) -> None:
+    """metrics.csv against the stored copy: byte for byte on the numeric stack it was made with
+    (versions.json; speed work must not change a result, issue #10); on another stack, where the
+    last bits of floating point may differ, every number to 1e-9 relative."""
+    from importlib.metadata import version
+
+    gold = (GOLDEN / name).read_text()
+    new = metrics.read_text()
+    stack = json.loads((GOLDEN / "versions.json").read_text())
+    same = all(version(p) == v for p, v in stack.items() if p not in ("python", "machine"))
+    if same:
+        assert new == gold, f"{metrics} differs from {GOLDEN / name}"
+        return
+    g_rows, n_rows = gold.splitlines(), new.splitlines()
+    assert len(g_rows) == len(n_rows) and g_rows[0] == n_rows[0]
+    for a, b in zip(g_rows[1:], n_rows[1:]):
+        fa, fb = a.split(","), b.split(",")
+        assert fa[:5] == fb[:5]
+        for x, y in zip(fa[5:], fb[5:]):
+            assert float(y) == pytest.approx(float(x), rel=1e-9, abs=1e-12, nan_ok=True), (a, b)
 
 
 def short_spec(tmp_path: Path, name: str, duration_s: float, figures: bool = False) -> Path:
@@ -68,6 +91,11 @@ def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short)
         "workspace_f16-fighter-smooth__tuned.png",
     ):
         assert (out / fig).read_bytes()[:4] == b"\x89PNG", fig
+
+
+def test_short_default_campaign_reproduces_its_stored_metrics(fighter_short):
+    _, res = fighter_short
+    assert_golden(res.out / "metrics.csv", "fighter-washout-25s.metrics.csv")
 
 
 def test_metrics_csv_equals_a_plain_recomputation_from_each_log(fighter_short):
@@ -229,6 +257,7 @@ def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(
     whole-flight masked RMSE below both washouts' on at least five of the six vestibular
     channels, on each flight, with no collision and no joint beyond its limits."""
     res = run_campaign(CAMPAIGNS / "fighter-washout.yaml", tmp_path / "out", show_progress=False)
+    assert_golden(res.out / "metrics.csv", "fighter-washout.metrics.csv")
     rows = list(csv.DictReader((res.out / "metrics.csv").open()))
     # 2 flights × 3 MCAs × (whole + 4 maneuvers) × 6 channels
     assert len(rows) == 2 * 3 * 5 * 6
