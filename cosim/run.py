@@ -157,6 +157,7 @@ class RunResult:
     plan_completed: bool = False
     error: str | None = None
     platform: dict | None = None  # safety summary of the platform, when there is one
+    log: dict[str, np.ndarray] | None = None  # log.csv's columns, once write_outputs wrote it
 
 
 class Run:
@@ -471,15 +472,21 @@ def run_hash(spec: RunSpec) -> str:
     return config.config_hash(*parts)
 
 
-def log_text(result: RunResult) -> str:
-    """log.csv: the recorded columns plus vest_*, in DESIGN.md's order."""
+def log_table(result: RunResult) -> dict[str, np.ndarray]:
+    """log.csv's columns: the recorded ones plus vest_*, in DESIGN.md's order."""
     from cosim.perception import vestibular_columns
 
     cols = result.recorder.columns()
     if "sim_fx" in cols and len(cols["t"]) > 1:
         cols.update(vestibular_columns(cols, 1.0 / result.spec.record_hz))
     first = [n for n in DESIGN_ORDER if n in cols]
-    names = first + [n for n in cols if n not in first]
+    return {n: cols[n] for n in first + [n for n in cols if n not in first]}
+
+
+def log_text(result: RunResult, cols: dict[str, np.ndarray] | None = None) -> str:
+    """log.csv's text (its columns from `log_table` unless given)."""
+    cols = log_table(result) if cols is None else cols
+    names = list(cols)
     rec = Recorder([(n, None) for n in names])
     rec.rows = list(zip(*(cols[n].tolist() for n in names))) if len(cols["t"]) else []
     return rec.to_csv_text()
@@ -505,7 +512,8 @@ DESIGN_ORDER = (
 def write_outputs(result: RunResult, out_dir: str | Path, run: Run | None = None) -> Path:
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    write_atomic(out / "log.csv", log_text(result))
+    result.log = log_table(result)
+    write_atomic(out / "log.csv", log_text(result, result.log))
     if result.spec.plan is not None and result.recorder.rows:
         from cosim.report import plot_flight_path
 

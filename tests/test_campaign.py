@@ -19,16 +19,29 @@ CAMPAIGNS = ROOT / "scripts" / "campaigns"
 GOLDEN = ROOT / "tests" / "data" / "golden"
 
 
+def _cpu() -> str:
+    """The CPU model: BLAS picks its kernels by it, and with them the last bits of a result."""
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return "unknown"
+
+
 def assert_golden(metrics: Path, name: str) -> None:
-    """metrics.csv against the stored copy: byte for byte on the numeric stack it was made with
-    (versions.json; speed work must not change a result, issue #10); on another stack, where the
-    last bits of floating point may differ, every number to 1e-9 relative."""
+    """metrics.csv against the stored copy: byte for byte on the numeric stack and CPU model it
+    was made with (versions.json; speed work must not change a result, issue #10); elsewhere,
+    where the last bits of floating point may differ, every number to 1e-9 relative."""
     from importlib.metadata import version
 
     gold = (GOLDEN / name).read_text()
     new = metrics.read_text()
     stack = json.loads((GOLDEN / "versions.json").read_text())
-    same = all(version(p) == v for p, v in stack.items() if p not in ("python", "machine"))
+    same = _cpu() == stack["cpu"] and all(
+        version(p) == v for p, v in stack.items() if p not in ("python", "machine", "cpu")
+    )
     if same:
         assert new == gold, f"{metrics} differs from {GOLDEN / name}"
         return

@@ -154,7 +154,6 @@ def execute_job(
 ) -> dict:
     """Fly one run and write its folder; never raises: a failure is a result with an error."""
     from cosim.metrics import flight_metrics
-    from cosim.recorder import read_csv
     from cosim.run import Run, RunSpec, write_outputs
 
     t0 = time.perf_counter()
@@ -173,7 +172,7 @@ def execute_job(
         res = run.execute(progress=on_progress)
         write_outputs(res, out, run)
         partial.remove()
-        cols = read_csv(out / "log.csv")
+        cols = res.log  # what log.csv holds (numbers round-trip exactly), not parsed back
         result["metrics"] = flight_metrics(cols) if len(cols["t"]) > 2 else []
         summary = json.loads((out / "summary.json").read_text())
         result["summary"] = {
