@@ -111,3 +111,16 @@ def test_best_preset_flies_to_its_recorded_objective(small, tmp_path):
     )
     again = objective(res.results, objective([start], None)["rmse"])
     assert again["score"] == best["objective"]
+
+
+def test_ray_executor_gives_the_same_search(tmp_path):
+    pytest.importorskip("ray")
+    spec = _specs(tmp_path, duration=3.0)
+    data = yaml.safe_load(spec.read_text())
+    data["optimizer"]["maxiter"] = 0  # the start and one population
+    spec.write_text(yaml.safe_dump(data))
+    a = tune(spec, tmp_path / "pool", workers=2, show_progress=False)
+    b = tune(spec, tmp_path / "ray", executor="ray", show_progress=False)
+    assert a["evaluations"] == b["evaluations"] == 1 + 3 * 2
+    ta = (a["out"] / "tune.csv").read_text()
+    assert ta == (b["out"] / "tune.csv").read_text()
