@@ -19,15 +19,22 @@ CAMPAIGNS = ROOT / "scripts" / "campaigns"
 GOLDEN = ROOT / "tests" / "data" / "golden"
 
 
-def _cpu() -> str:
-    """The CPU model: BLAS picks its kernels by it, and with them the last bits of a result."""
+def _cpu() -> tuple[str, str]:
+    """The CPU model and vector extensions: BLAS picks its kernels by them, and with them the
+    last bits of a result."""
+    model, flags = "unknown", ""
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                return line.split(":", 1)[1].strip()
+            if line.startswith("model name") and model == "unknown":
+                model = line.split(":", 1)[1].strip()
+            if line.startswith("flags") and not flags:
+                ext = (
+                    f for f in line.split(":", 1)[1].split() if f.startswith(("avx", "fma", "sse4"))
+                )
+                flags = " ".join(sorted(ext))
     except OSError:
         pass
-    return "unknown"
+    return model, flags
 
 
 def assert_golden(metrics: Path, name: str) -> None:
@@ -39,8 +46,9 @@ def assert_golden(metrics: Path, name: str) -> None:
     gold = (GOLDEN / name).read_text()
     new = metrics.read_text()
     stack = json.loads((GOLDEN / "versions.json").read_text())
-    same = _cpu() == stack["cpu"] and all(
-        version(p) == v for p, v in stack.items() if p not in ("python", "machine", "cpu")
+    hw = ("python", "machine", "cpu", "cpu_flags")
+    same = _cpu() == (stack["cpu"], stack["cpu_flags"]) and all(
+        version(p) == v for p, v in stack.items() if p not in hw
     )
     if same:
         assert new == gold, f"{metrics} differs from {GOLDEN / name}"

@@ -369,3 +369,17 @@ def test_onset_delays_measure_a_known_simulator_lag_per_degree_of_freedom():
         100.0, abs=1000 * DT
     )
     assert rep["longitudinal"]["aircraft_onsets"] == 0
+
+
+def test_offline_filtering_is_scipy_dlsim_to_the_bit():
+    """DiscreteSS.run replaces scipy's dlsim for speed; every output bit must stay the same."""
+    from scipy import signal as sps
+
+    rng = np.random.default_rng(7)
+    for tf in (otolith_tf(), scc_tf()):
+        f = DiscreteSS(tf, 1 / 120)
+        u = np.cumsum(rng.normal(size=5000)) * 0.1
+        x0 = np.linalg.solve(np.eye(f.n) - f.A, f.B * u[0])
+        sys = (f.A, f.B[:, None], f.C[None, :], np.array([[f.D]]), f.dt_s)
+        _, ref, _ = sps.dlsim(sys, u, x0=x0)
+        assert np.array_equal(f.run(u, u0=u[0]), ref[:, 0])
