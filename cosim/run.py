@@ -485,11 +485,24 @@ def log_table(result: RunResult) -> dict[str, np.ndarray]:
 
 def log_text(result: RunResult, cols: dict[str, np.ndarray] | None = None) -> str:
     """log.csv's text (its columns from `log_table` unless given)."""
+    import csv
+    import io
+
     cols = log_table(result) if cols is None else cols
-    names = list(cols)
-    rec = Recorder([(n, None) for n in names])
-    rec.rows = list(zip(*(cols[n].tolist() for n in names))) if len(cols["t"]) else []
-    return rec.to_csv_text()
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(list(cols))
+    # formatted a column at a time, as the recorder formats a value (recorder._fmt)
+    w.writerows(zip(*(_text_column(c) for c in cols.values())))
+    return buf.getvalue()
+
+
+def _text_column(c: np.ndarray) -> list[str]:
+    if c.dtype.kind == "f":
+        return list(map(repr, c.tolist()))  # shortest round-trip, as recorder._fmt
+    if c.dtype.kind in "iub":
+        return list(map(str, c.astype(int).tolist()))
+    return c.tolist()
 
 
 DESIGN_ORDER = (
