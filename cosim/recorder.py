@@ -73,11 +73,11 @@ def read_csv(path: str | Path) -> dict[str, np.ndarray]:
     with open(path, newline="") as fh:
         rows = list(csv.reader(fh))
     header, body = rows[0], rows[1:]
+    cols = list(zip(*body)) if body else [()] * len(header)
     out: dict[str, np.ndarray] = {}
-    for i, name in enumerate(header):
-        col = [r[i] for r in body]
+    for name, col in zip(header, cols):
         try:
-            out[name] = np.array([float(v) for v in col])
+            out[name] = np.array(list(map(float, col)))
         except ValueError:
             out[name] = np.array(col)
     return out

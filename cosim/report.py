@@ -258,14 +258,18 @@ def campaign_report(spec, out: Path, results: list[dict]) -> Path:
         "| flight | ac_fx | ac_fy | ac_fz | ac_p | ac_q | ac_r |",
         "|---|---|---|---|---|---|---|",
     ]
+    import functools
+
     from cosim.metrics import high_frequency_share
 
+    # every log is read once (the tables and figures use each several times)
+    read_log = functools.lru_cache(maxsize=None)(lambda run: read_csv(logs[run]))
     flight_logs = {}
     for fl in flights:
         run = next((r["run"] for r in results if r["flight"] == fl and r["run"] in logs), None)
         if run is None:
             continue
-        c = read_csv(logs[run])
+        c = read_log(run)
         flight_logs[fl] = c
         dt = float(np.median(np.diff(c["t"])))
         shares = [
@@ -275,13 +279,40 @@ def campaign_report(spec, out: Path, results: list[dict]) -> Path:
         lines.append(f"| {fl} | " + " | ".join(f"{100 * s:.3f} %" for s in shares) + " |")
     lines.append("")
     if spec.figures:
-        figs = _campaign_figures(spec, out, results, logs, flight_logs)
+        figs = _campaign_figures(spec, out, results, logs, flight_logs, read_log)
         lines += ["## Figures", ""] + [f"- [{title}]({name})" for title, name in figs] + [""]
     path = out / "report.md"
     from cosim.recorder import write_atomic
 
     write_atomic(path, "\n".join(lines) + "\n")
     return path
+
+
+WORKSPACE_COLUMNS = [f"q_{n}" for n in ("rail_m_joint", *(f"a{i}_rad" for i in range(1, 7)))]
+
+
+def plot_workspace(c: dict, ch, path: str | Path, run: str) -> Path:
+    """Each joint and the rail of a run against its limits, collision frames ticked."""
+    labels = ["rail [m]", "A1 [deg]", "A2 [deg]", "A3 [deg]", "A4 [deg]", "A5 [deg]", "A6 [deg]"]
+    fig, axes = plt.subplots(7, 1, figsize=(11, 11), sharex=True)
+    for i, (n, lab) in enumerate(zip(WORKSPACE_COLUMNS, labels)):
+        k = 1.0 if i == 0 else 180 / np.pi
+        ax = axes[i]
+        ax.plot(c["t"], c[n] * k, lw=0.8)
+        ax.axhline(ch.lower[i] * k, color="r", lw=0.8)
+        ax.axhline(ch.upper[i] * k, color="r", lw=0.8)
+        ax.set_ylabel(lab, fontsize=8)
+        ax.grid(alpha=0.3)
+        if i in (4, 6):  # ±350°: show the used band, not the huge range
+            lo, hi = np.min(c[n] * k), np.max(c[n] * k)
+            ax.set_ylim(min(lo, -30) - 10, max(hi, 30) + 10)
+    col = np.flatnonzero(np.asarray(c["collision"]) > 0)
+    for a in axes:
+        if len(col):
+            a.plot(c["t"][col], np.full(len(col), a.get_ylim()[0]), "|", color="r", ms=6)
+    axes[-1].set_xlabel("t [s]")
+    fig.suptitle(f"Workspace use, {run} (red: limits; ticks: collision frames)")
+    return save_figure(fig, path, dpi=80)
 
 
 def _shade_segments(ax, t, seg):
@@ -291,13 +322,14 @@ def _shade_segments(ax, t, seg):
             ax.axvspan(t[a], t[b - 1], color=colour_of(name, seen), alpha=0.12, lw=0)
 
 
-def _campaign_figures(spec, out: Path, results, logs, flight_logs) -> list[tuple[str, str]]:
+def _campaign_figures(
+    spec, out: Path, results, logs, flight_logs, read_log
+) -> list[tuple[str, str]]:
     import shutil
 
     from cosim.jobs.bode import bode
     from cosim.jobs.campaign import mca_label
     from cosim.metrics import CHANNELS, masked_error
-    from cosim.recorder import read_csv
 
     mcas = [mca_label(m) for m in spec.mcas]
     figs = []
@@ -328,7 +360,7 @@ def _campaign_figures(spec, out: Path, results, logs, flight_logs) -> list[tuple
             rname = f"{fl}__{mca}"
             if rname not in logs:
                 continue
-            cm = read_csv(logs[rname])
+            cm = read_log(rname)
             for k, (ch, (ac, sim, unit, thr, scale)) in enumerate(CHANNELS.items()):
                 ax = axes[k % 3, k // 3]
                 if m_i == 0:
@@ -366,44 +398,20 @@ def _campaign_figures(spec, out: Path, results, logs, flight_logs) -> list[tuple
         figs.append((f"Spectrograms, {fl}", name))
     bode(spec.platform, list(spec.mcas), out / "bode")
     figs.append(("Bode plots of the MCA channels (Fig. 9)", "bode/bode.png"))
-    # workspace use per run: each joint and the rail against its limits
+    # workspace use per run: drawn by the run's worker (in parallel) unless it was not
     from cosim.platforms.config import load_platform
     from cosim.platforms.kinematics import Chain
 
-    ch = Chain(load_platform(spec.platform))
-    names = [
-        "q_rail_m_joint",
-        "q_a1_rad",
-        "q_a2_rad",
-        "q_a3_rad",
-        "q_a4_rad",
-        "q_a5_rad",
-        "q_a6_rad",
-    ]
-    labels = ["rail [m]", "A1 [deg]", "A2 [deg]", "A3 [deg]", "A4 [deg]", "A5 [deg]", "A6 [deg]"]
+    ch = None
     for r in results:
         if r["run"] not in logs:
             continue
-        c = read_csv(logs[r["run"]])
-        fig, axes = plt.subplots(7, 1, figsize=(11, 11), sharex=True)
-        for i, (n, lab) in enumerate(zip(names, labels)):
-            k = 1.0 if i == 0 else 180 / np.pi
-            ax = axes[i]
-            ax.plot(c["t"], c[n] * k, lw=0.8)
-            ax.axhline(ch.lower[i] * k, color="r", lw=0.8)
-            ax.axhline(ch.upper[i] * k, color="r", lw=0.8)
-            ax.set_ylabel(lab, fontsize=8)
-            ax.grid(alpha=0.3)
-            if i in (4, 6):  # ±350°: show the used band, not the huge range
-                lo, hi = np.min(c[n] * k), np.max(c[n] * k)
-                ax.set_ylim(min(lo, -30) - 10, max(hi, 30) + 10)
-        col = np.flatnonzero(c["collision"] > 0)
-        for a in axes:
-            if len(col):
-                a.plot(c["t"][col], np.full(len(col), a.get_ylim()[0]), "|", color="r", ms=6)
-        axes[-1].set_xlabel("t [s]")
-        fig.suptitle(f"Workspace use, {r['run']} (red: limits; ticks: collision frames)")
         name = f"workspace_{r['run']}.png"
-        save_figure(fig, out / name, dpi=80)
+        src = out / "runs" / r["run"] / "workspace.png"
+        if src.exists():
+            shutil.copyfile(src, out / name)
+        else:
+            ch = ch or Chain(load_platform(spec.platform))
+            plot_workspace(read_log(r["run"]), ch, out / name, r["run"])
         figs.append((f"Workspace use, {r['run']}", name))
     return figs

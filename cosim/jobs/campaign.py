@@ -118,6 +118,7 @@ class RunJob:
     run_spec: dict
     out_dir: str
     hash: str
+    figures: bool = False  # the run's own figure of its workspace use (drawn by its worker)
 
     @property
     def name(self) -> str:
@@ -145,7 +146,9 @@ def plan_jobs(spec: CampaignSpec, out: Path) -> list[RunJob]:
             )
             label = mca_label(m)
             d = out / "runs" / f"{f.label}__{label}"
-            jobs.append(RunJob(f.label, label, config.to_plain(rs), str(d), run_hash(rs)))
+            jobs.append(
+                RunJob(f.label, label, config.to_plain(rs), str(d), run_hash(rs), spec.figures)
+            )
     return jobs
 
 
@@ -187,6 +190,11 @@ def execute_job(
             )
         }
         result["platform"] = summary.get("platform_detail")
+        if job.figures and run.platform is not None and len(cols["t"]) > 1:
+            from cosim.platforms.kinematics import Chain
+            from cosim.report import plot_workspace
+
+            plot_workspace(cols, Chain(run.platform_spec), out / "workspace.png", job.name)
         if onsets:
             from cosim.perception import onset_delays
 
