@@ -309,3 +309,29 @@ def test_a_campaign_with_the_mpc_writes_its_report_and_figures(tmp_path):
     report = (res.out / "report.md").read_text()
     assert "whole baseline | whole tuned | whole mpc" in report
     assert (res.out / "bode" / "bode.png").exists()
+
+
+def test_read_csv_fast_path_gives_the_plain_readers_arrays(fighter_short, tmp_path):
+    """read_csv parses numbers with numpy's C reader; it must give exactly what the csv module
+    and float() give, and fall back to them when a numeric-looking column holds text."""
+    from cosim.recorder import _read_csv_plain
+
+    _, res = fighter_short
+    logs = sorted(res.out.glob("runs/*/log.csv"))
+    assert logs
+    for p in logs:
+        a, b = _read_csv_plain(p), read_csv(p)
+        assert list(a) == list(b)
+        for k in a:
+            assert a[k].dtype == b[k].dtype and np.array_equal(a[k], b[k]), (p, k)
+    lines = logs[0].read_text().splitlines()
+    head = lines[0].split(",")
+    i = head.index("alt_m")
+    row = lines[5].split(",")
+    row[i] = "n/a"
+    lines[5] = ",".join(row)
+    odd = tmp_path / "odd.csv"
+    odd.write_text("\n".join(lines) + "\n")
+    c = read_csv(odd)
+    assert c["alt_m"].dtype.kind == "U" and c["alt_m"][4] == "n/a"
+    assert c["t"].dtype == float
