@@ -18,7 +18,13 @@ import numpy as np
 
 
 class Recorder:
-    """Rows of named values. `record(frame)` reads every column's getter from `frame`."""
+    """Rows of named values. `record(frame)` reads every column's getter from `frame`.
+
+    Rows are kept as tuples only until BLOCK of them are recorded, then as one numpy array per
+    column (what `columns()` would make of them): an hour at 120 Hz takes tens of MB, not a GB
+    of Python objects."""
+
+    BLOCK = 4096
 
     def __init__(self, columns: Sequence[tuple[str, Callable[[Any], float | str]]]) -> None:
         names = [n for n, _ in columns]
@@ -26,19 +32,56 @@ class Recorder:
             raise ValueError(f"duplicate recorder columns: {names}")
         self.names = names
         self._getters = [g for _, g in columns]
-        self.rows: list[tuple] = []
+        self._blocks: list[list[np.ndarray]] = []  # per block, one array per column
+        self._n_blocked = 0
+        self._pending: list[tuple] = []
 
     def record(self, frame: Any) -> None:
-        self.rows.append(tuple(g(frame) for g in self._getters))
+        self._pending.append(tuple(g(frame) for g in self._getters))
+        if len(self._pending) >= self.BLOCK:
+            self._blocks.append([np.array(c) for c in zip(*self._pending)])
+            self._n_blocked += len(self._pending)
+            self._pending = []
+
+    def __len__(self) -> int:
+        return self._n_blocked + len(self._pending)
+
+    @property
+    def rows(self) -> list[tuple]:
+        """Every row as a tuple of Python values (built on demand: prefer `columns()`)."""
+        return self.rows_from(0)
+
+    @rows.setter
+    def rows(self, rows: list[tuple]) -> None:
+        self._blocks, self._n_blocked, self._pending = [], 0, list(rows)
+
+    def rows_from(self, start: int) -> list[tuple]:
+        """Rows start.. as tuples of Python values."""
+        out: list[tuple] = []
+        first = 0
+        for b in self._blocks:
+            n = len(b[0])
+            if start < first + n:
+                a = max(start - first, 0)
+                out += zip(*(c[a:].tolist() for c in b))
+            first += n
+        out += self._pending[max(start - self._n_blocked, 0) :]
+        return out
 
     def column(self, name: str) -> np.ndarray:
-        i = self.names.index(name)
-        return np.array([r[i] for r in self.rows])
+        return self.columns()[name]
 
     def columns(self) -> dict[str, np.ndarray]:
         """All columns by name, as `read_csv` returns them from the written file."""
-        cols = list(zip(*self.rows)) if self.rows else [()] * len(self.names)
-        return {n: np.array(c) for n, c in zip(self.names, cols)}
+        if not len(self):
+            return {n: np.array(()) for n in self.names}
+        parts = list(self._blocks)
+        if self._pending:
+            parts.append([np.array(c) for c in zip(*self._pending)])
+        return {
+            n: parts[0][i] if len(parts) == 1 else np.concatenate([p[i] for p in parts])
+            for i, n in enumerate(self.names)
+        }
 
     def to_csv_text(self) -> str:
         buf = io.StringIO()
@@ -65,6 +108,17 @@ def write_atomic(path: str | Path, text: str) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
     tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def write_atomic_chunks(path: str | Path, chunks) -> None:
+    """`write_atomic` for text that comes in pieces, so it is never whole in memory."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
+    with open(tmp, "w") as fh:
+        for c in chunks:
+            fh.write(c)
     os.replace(tmp, path)
 
 

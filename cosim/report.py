@@ -262,8 +262,10 @@ def campaign_report(spec, out: Path, results: list[dict]) -> Path:
 
     from cosim.metrics import high_frequency_share
 
-    # every log is read once (the tables and figures use each several times)
-    read_log = functools.lru_cache(maxsize=None)(lambda run: read_csv(logs[run]))
+    # a log is read once for the tables and figures of its flight (they use it several times);
+    # no more are kept than one flight's runs: a whole campaign's would not fit in memory
+    keep = len(spec.mcas) + 1
+    read_log = functools.lru_cache(maxsize=keep)(lambda run: read_csv(logs[run]))
     flight_logs = {}
     for fl in flights:
         run = next((r["run"] for r in results if r["flight"] == fl and r["run"] in logs), None)

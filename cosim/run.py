@@ -29,7 +29,7 @@ from cosim.pilot_station import cue_at_eye
 from cosim.pilots import HandsOff, Pilot
 from cosim.pilots.plan import ScriptedPilot, check_for_aircraft, load_plan
 from cosim.pilots.stats import segment_stats
-from cosim.recorder import Recorder, write_atomic
+from cosim.recorder import Recorder, write_atomic, write_atomic_chunks
 from cosim.scheduler import Clock, FastClock, FrameStats, Scheduler, Task
 from cosim.signals import AircraftState, Controls, Cue, MotionCommand
 
@@ -426,7 +426,7 @@ def summary(result: RunResult) -> dict:
         "seed": spec.seed,
         "duration_s": result.duration_s,
         "frames": result.frames,
-        "recorded_rows": len(result.recorder.rows),
+        "recorded_rows": len(result.recorder),
         "collisions": None if result.platform is None else result.platform["collisions"],
         "min_clearance_m": None if result.platform is None else result.platform["min_clearance_m"],
         "workspace_saturation": None
@@ -440,7 +440,7 @@ def summary(result: RunResult) -> dict:
         "versions": versions(),
         "config_hash": run_hash(spec),
         "spec": config.to_plain(spec),
-        "maneuvers": segment_stats(result.recorder.columns()) if result.recorder.rows else [],
+        "maneuvers": segment_stats(result.recorder.columns()) if len(result.recorder) else [],
         "realtime": result.stats.summary(),
     }
 
@@ -483,18 +483,27 @@ def log_table(result: RunResult) -> dict[str, np.ndarray]:
     return {n: cols[n] for n in first + [n for n in cols if n not in first]}
 
 
-def log_text(result: RunResult, cols: dict[str, np.ndarray] | None = None) -> str:
-    """log.csv's text (its columns from `log_table` unless given)."""
+def log_chunks(cols: dict[str, np.ndarray], rows: int = 4096):
+    """log.csv's text in pieces of `rows` rows (a whole flight's text at once would take
+    hundreds of MB of strings), formatted a column at a time as recorder._fmt formats a value."""
     import csv
     import io
 
-    cols = log_table(result) if cols is None else cols
+    n = len(next(iter(cols.values()))) if cols else 0
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(list(cols))
-    # formatted a column at a time, as the recorder formats a value (recorder._fmt)
-    w.writerows(zip(*(_text_column(c) for c in cols.values())))
-    return buf.getvalue()
+    for a in range(0, n, rows):
+        w.writerows(zip(*(_text_column(c[a : a + rows]) for c in cols.values())))
+        yield buf.getvalue()
+        buf.seek(0)
+        buf.truncate()
+    yield buf.getvalue()
+
+
+def log_text(result: RunResult, cols: dict[str, np.ndarray] | None = None) -> str:
+    """log.csv's text (its columns from `log_table` unless given)."""
+    return "".join(log_chunks(log_table(result) if cols is None else cols))
 
 
 def _text_column(c: np.ndarray) -> list[str]:
@@ -526,8 +535,8 @@ def write_outputs(result: RunResult, out_dir: str | Path, run: Run | None = None
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     result.log = log_table(result)
-    write_atomic(out / "log.csv", log_text(result, result.log))
-    if result.spec.plan is not None and result.recorder.rows:
+    write_atomic_chunks(out / "log.csv", log_chunks(result.log))
+    if result.spec.plan is not None and len(result.recorder):
         from cosim.report import plot_flight_path
 
         plot_flight_path(result.recorder, out / "flight_path.png", title=_title(result))

@@ -335,3 +335,33 @@ def test_read_csv_fast_path_gives_the_plain_readers_arrays(fighter_short, tmp_pa
     c = read_csv(odd)
     assert c["alt_m"].dtype.kind == "U" and c["alt_m"][4] == "n/a"
     assert c["t"].dtype == float
+
+
+def test_recorder_blocks_give_the_same_columns_rows_and_text():
+    """The recorder keeps rows as numpy blocks past BLOCK rows: columns, rows and CSV text are
+    what plain tuples would give, across block boundaries and with the mixed types a log has."""
+    from types import SimpleNamespace
+
+    from cosim.recorder import Recorder
+
+    cols = [
+        ("t", lambda f: f.k / 120),
+        ("seg", lambda f: "level" if f.k < 5000 else "immelmann"),
+        ("x", lambda f: np.float64(np.sin(f.k))),
+        ("hit", lambda f: int(f.k % 7 == 0)),
+    ]
+    a, b = Recorder(cols), Recorder(cols)
+    a.BLOCK = 1000
+    b.BLOCK = 10**9
+    for k in range(4321):
+        f = SimpleNamespace(k=k)
+        a.record(f)
+        b.record(f)
+    assert len(a) == len(b) == 4321
+    ca, cb = a.columns(), b.columns()
+    for n in ca:
+        assert ca[n].dtype == cb[n].dtype and np.array_equal(ca[n], cb[n]), n
+    assert a.to_csv_text() == b.to_csv_text()
+    assert a.rows_from(2999)[:3] == [
+        tuple(v.item() if hasattr(v, "item") else v for v in r) for r in b.rows_from(2999)[:3]
+    ]

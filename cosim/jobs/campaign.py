@@ -221,13 +221,15 @@ class _PartialLog:
     def flush(self) -> None:
         import csv as _csv
 
-        rows = self.rec.rows[self.done :]
+        from cosim.recorder import _fmt
+
+        rows = self.rec.rows_from(self.done)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         with open(self.path, "a", newline="") as fh:
             w = _csv.writer(fh, lineterminator="\n")
             if self.done == 0:
                 w.writerow(self.rec.names)
-            w.writerows([repr(v) if isinstance(v, float) else v for v in r] for r in rows)
+            w.writerows([v if isinstance(v, str) else _fmt(v) for v in r] for r in rows)
         self.done += len(rows)
 
     def remove(self) -> None:
