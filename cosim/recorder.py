@@ -26,18 +26,31 @@ class Recorder:
 
     BLOCK = 4096
 
-    def __init__(self, columns: Sequence[tuple[str, Callable[[Any], float | str]]]) -> None:
-        names = [n for n, _ in columns]
+    def __init__(
+        self, columns: Sequence[tuple[str | tuple[str, ...], Callable[[Any], Any]]]
+    ) -> None:
+        # a name, or a tuple of names whose getter returns that many values (a vector at once)
+        names = [m for n, _ in columns for m in ((n,) if isinstance(n, str) else n)]
         if len(set(names)) != len(names):
             raise ValueError(f"duplicate recorder columns: {names}")
         self.names = names
-        self._getters = [g for _, g in columns]
+        self._getters = [(g, not isinstance(n, str)) for n, g in columns]
+        self._plain = all(not multi for _, multi in self._getters)
         self._blocks: list[list[np.ndarray]] = []  # per block, one array per column
         self._n_blocked = 0
         self._pending: list[tuple] = []
 
     def record(self, frame: Any) -> None:
-        self._pending.append(tuple(g(frame) for g in self._getters))
+        if self._plain:
+            self._pending.append(tuple(g(frame) for g, _ in self._getters))
+        else:
+            row: list = []
+            for g, multi in self._getters:
+                if multi:
+                    row += g(frame)
+                else:
+                    row.append(g(frame))
+            self._pending.append(tuple(row))
         if len(self._pending) >= self.BLOCK:
             self._blocks.append([np.array(c) for c in zip(*self._pending)])
             self._n_blocked += len(self._pending)

@@ -99,11 +99,12 @@ def _item(path: str, i: int):
 def log_columns(motion: bool = False) -> list[tuple[str, object]]:
     """The log.csv columns recorded each frame, with their getters (vest_* come after the run)."""
     cols: list[tuple[str, object]] = [("t", lambda f: f.t_s), ("segment", lambda f: f.segment)]
-    cols += [(f"ac_f{a}", _item("cue.f_P_B_mps2", i)) for i, a in enumerate("xyz")]
-    cols += [(f"ac_{a}", _item("cue.omega_B_rps", i)) for i, a in enumerate("pqr")]
+    # vectors a whole at a time (one getter, its values as Python floats)
+    cols += [(("ac_fx", "ac_fy", "ac_fz"), lambda f: f.cue.f_P_B_mps2.tolist())]
+    cols += [(("ac_p", "ac_q", "ac_r"), lambda f: f.cue.omega_B_rps.tolist())]
     if motion:
-        cols += [(f"sim_f{a}", _item("plat.f_B_mps2", i)) for i, a in enumerate("xyz")]
-        cols += [(f"sim_{a}", _item("plat.omega_B_rps", i)) for i, a in enumerate("pqr")]
+        cols += [(("sim_fx", "sim_fy", "sim_fz"), lambda f: f.plat.f_B_mps2.tolist())]
+        cols += [(("sim_p", "sim_q", "sim_r"), lambda f: f.plat.omega_B_rps.tolist())]
     cols += [
         ("alt_m", lambda f: f.state.alt_m),
         ("heading_deg", lambda f: f.state.heading_deg),
@@ -128,17 +129,16 @@ def log_columns(motion: bool = False) -> list[tuple[str, object]]:
         ("ctl_throttle", lambda f: f.controls.throttle),
     ]
     if motion:
-        cols += [(f"cmd_{a}_m", _item("cmd.pos_I_m", i)) for i, a in enumerate("xyz")]
+        cols += [(("cmd_x_m", "cmd_y_m", "cmd_z_m"), lambda f: list(f.cmd.pos_I_m))]
         cols += [
-            (f"cmd_{a}_rad", _item("cmd.euler_rad", i))
-            for i, a in enumerate(("roll", "pitch", "yaw"))
+            (("cmd_roll_rad", "cmd_pitch_rad", "cmd_yaw_rad"), lambda f: list(f.cmd.euler_rad))
         ]
         cols += [
             ("cmd_rail_m", lambda f: f.cmd.rail_m),
             ("saturated", lambda f: int(f.plat.saturated)),
             ("halted", lambda f: int(f.plat.halted)),
         ]
-        cols += [(f"q_{n}", _item("plat.q", i)) for i, n in enumerate(JOINT_COLUMNS)]
+        cols += [(tuple(f"q_{n}" for n in JOINT_COLUMNS), lambda f: f.plat.q.tolist())]
     return cols
 
 

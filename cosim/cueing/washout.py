@@ -134,16 +134,18 @@ class ClassicalWashout:
         self.saturated = 0  # frames where an input limit or the tilt bound clipped
 
     def _inputs(self, cue: Cue) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        f = np.clip(self.f_gain * cue.f_P_B_mps2, -self.f_lim, self.f_lim)
-        a = np.clip(self.f_gain * (cue.f_P_B_mps2 + cue.g_B_mps2), -self.f_lim, self.f_lim)
-        w = np.clip(self.w_gain * cue.omega_B_rps, -self.w_lim, self.w_lim)
+        # np.clip's definition, without its wrapper's microseconds a call
+        mn, mx, fl, wl = np.minimum, np.maximum, self.f_lim, self.w_lim
+        f = mn(mx(self.f_gain * cue.f_P_B_mps2, -fl), fl)
+        a = mn(mx(self.f_gain * (cue.f_P_B_mps2 + cue.g_B_mps2), -fl), fl)
+        w = mn(mx(self.w_gain * cue.omega_B_rps, -wl), wl)
         return f, a, w
 
     def _tilt_target(self, lp_xy: np.ndarray) -> np.ndarray:
         r = lp_xy / G0_MPS2
         if abs(r[0]) > self.sin_max or abs(r[1]) > self.sin_max:
             self.saturated += 1
-        r = np.clip(r, -self.sin_max, self.sin_max)
+        r = np.minimum(np.maximum(r, -self.sin_max), self.sin_max)
         return np.array([math.asin(r[0]), -math.asin(r[1])])
 
     def reset(self, cue: Cue) -> MotionCommand:

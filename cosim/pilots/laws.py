@@ -11,8 +11,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from cosim.config import num
 from cosim.signals import AircraftState, Controls
 
@@ -143,10 +141,10 @@ class FlightControl:
         self.p_cmd += min(max(p_cmd - self.p_cmd, -dp), dp)
         p_cmd = self.p_cmd
         p = s.omega_B_rps[0]
-        aileron = float(np.clip(k.p_ff * p_cmd + k.p_kp * (p_cmd - p) + self.trim.aileron, -1, 1))
+        aileron = float(min(max(k.p_ff * p_cmd + k.p_kp * (p_cmd - p) + self.trim.aileron, -1), 1))
 
         self.beta_int += s.beta_rad * dt
-        rudder_loop = float(np.clip(k.beta_kp * s.beta_rad + k.beta_ki * self.beta_int, -1, 1))
+        rudder_loop = float(min(max(k.beta_kp * s.beta_rad + k.beta_ki * self.beta_int, -1), 1))
         damper = s.yaw_damper if k.cancel_yaw_damper else 0.0
         rudder = rudder_loop - damper + self.trim.rudder
         yaw_trim = damper + self.trim.yaw_trim

@@ -308,7 +308,7 @@ class Platform:
         """The joints' response to their commands (critically damped: within every limit)."""
         if self.servo is None:
             return q_cmd
-        return np.clip(self.servo.step(q_cmd), self.chain.lower, self.chain.upper)
+        return np.minimum(np.maximum(self.servo.step(q_cmd), self.chain.lower), self.chain.upper)
 
     def margins(self, check_collisions: bool = True) -> dict[str, float]:
         """From neutral, with the rail at 0, how far the eye can move (m) or the cockpit tilt (deg)
