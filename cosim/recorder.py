@@ -35,24 +35,20 @@ class Recorder:
             raise ValueError(f"duplicate recorder columns: {names}")
         self.names = names
         self._getters = [(g, not isinstance(n, str)) for n, g in columns]
-        self._plain = all(not multi for _, multi in self._getters)
         self._blocks: list[list[np.ndarray]] = []  # per block, one array per column
         self._n_blocked = 0
         self._pending: list[tuple] = []
 
     def record(self, frame: Any) -> None:
-        if self._plain:
-            self._pending.append(tuple(g(frame) for g, _ in self._getters))
-        else:
-            row: list = []
-            for g, multi in self._getters:
-                if multi:
-                    row += g(frame)
-                else:
-                    row.append(g(frame))
-            self._pending.append(tuple(row))
+        row: list = []
+        for g, multi in self._getters:
+            if multi:
+                row += g(frame)
+            else:
+                row.append(g(frame))
+        self._pending.append(tuple(row))
         if len(self._pending) >= self.BLOCK:
-            self._blocks.append([np.array(c) for c in zip(*self._pending)])
+            self._blocks.append(_block(self._pending))
             self._n_blocked += len(self._pending)
             self._pending = []
 
@@ -63,10 +59,6 @@ class Recorder:
     def rows(self) -> list[tuple]:
         """Every row as a tuple of Python values (built on demand: prefer `columns()`)."""
         return self.rows_from(0)
-
-    @rows.setter
-    def rows(self, rows: list[tuple]) -> None:
-        self._blocks, self._n_blocked, self._pending = [], 0, list(rows)
 
     def rows_from(self, start: int) -> list[tuple]:
         """Rows start.. as tuples of Python values."""
@@ -88,9 +80,7 @@ class Recorder:
         """All columns by name, as `read_csv` returns them from the written file."""
         if not len(self):
             return {n: np.array(()) for n in self.names}
-        parts = list(self._blocks)
-        if self._pending:
-            parts.append([np.array(c) for c in zip(*self._pending)])
+        parts = self._blocks + ([_block(self._pending)] if self._pending else [])
         return {
             n: parts[0][i] if len(parts) == 1 else np.concatenate([p[i] for p in parts])
             for i, n in enumerate(self.names)
@@ -108,6 +98,35 @@ class Recorder:
         write_atomic(path, self.to_csv_text())
 
 
+def _block(rows: list[tuple]) -> list[np.ndarray]:
+    """Rows as one array per column (numpy infers each column's type, as `columns()` shows)."""
+    return [np.array(c) for c in zip(*rows)]
+
+
+def csv_chunks(cols: dict[str, np.ndarray], rows: int = 4096):
+    """The CSV text of whole columns in pieces of `rows` rows (a whole flight's text at once
+    would take hundreds of MB of strings), formatted a column at a time as `_fmt` formats a
+    value."""
+    n = len(next(iter(cols.values()))) if cols else 0
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(list(cols))
+    for a in range(0, n, rows):
+        w.writerows(zip(*(_text_column(c[a : a + rows]) for c in cols.values())))
+        yield buf.getvalue()
+        buf.seek(0)
+        buf.truncate()
+    yield buf.getvalue()
+
+
+def _text_column(c: np.ndarray) -> list[str]:
+    if c.dtype.kind == "f":
+        return list(map(repr, c.tolist()))  # shortest round-trip, as _fmt
+    if c.dtype.kind in "iub":
+        return list(map(str, c.astype(int).tolist()))
+    return c.tolist()
+
+
 def _fmt(v: float | int) -> str:
     # shortest round-trip repr: exact, and identical bytes for identical values
     if isinstance(v, (bool, int, np.integer)):
@@ -117,11 +136,7 @@ def _fmt(v: float | int) -> str:
 
 def write_atomic(path: str | Path, text: str) -> None:
     """Write a file so that readers see the old content or the new, never a half-written one."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    tmp.write_text(text)
-    os.replace(tmp, path)
+    write_atomic_chunks(path, (text,))
 
 
 def write_atomic_chunks(path: str | Path, chunks) -> None:
@@ -148,19 +163,16 @@ def read_csv(path: str | Path) -> dict[str, np.ndarray]:
     if header is None or first is None or len(first) != len(header):
         return _read_csv_plain(path)
     numeric = [i for i, v in enumerate(first) if _is_number(v)]
-    text = [i for i in range(len(header)) if i not in set(numeric)]
+    text = [i for i, v in enumerate(first) if not _is_number(v)]
     kw = dict(delimiter=",", skiprows=1, ndmin=2, quotechar='"', encoding="utf-8")
     try:
         nums = np.loadtxt(path, usecols=numeric, dtype=float, **kw) if numeric else None
         strs = np.loadtxt(path, usecols=text, dtype=str, **kw) if text else None
     except ValueError:
         return _read_csv_plain(path)
-    out: dict[str, np.ndarray] = {}
     cols = {i: nums[:, j].copy() for j, i in enumerate(numeric)}
     cols.update({i: np.array(strs[:, j].tolist()) for j, i in enumerate(text)})
-    for i, name in enumerate(header):
-        out[name] = cols[i]
-    return out
+    return {name: cols[i] for i, name in enumerate(header)}
 
 
 def _is_number(v: str) -> bool:

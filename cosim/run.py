@@ -29,7 +29,7 @@ from cosim.pilot_station import cue_at_eye
 from cosim.pilots import HandsOff, Pilot
 from cosim.pilots.plan import ScriptedPilot, check_for_aircraft, load_plan
 from cosim.pilots.stats import segment_stats
-from cosim.recorder import Recorder, write_atomic, write_atomic_chunks
+from cosim.recorder import Recorder, csv_chunks, write_atomic, write_atomic_chunks
 from cosim.scheduler import Clock, FastClock, FrameStats, Scheduler, Task
 from cosim.signals import AircraftState, Controls, Cue, MotionCommand
 
@@ -483,37 +483,6 @@ def log_table(result: RunResult) -> dict[str, np.ndarray]:
     return {n: cols[n] for n in first + [n for n in cols if n not in first]}
 
 
-def log_chunks(cols: dict[str, np.ndarray], rows: int = 4096):
-    """log.csv's text in pieces of `rows` rows (a whole flight's text at once would take
-    hundreds of MB of strings), formatted a column at a time as recorder._fmt formats a value."""
-    import csv
-    import io
-
-    n = len(next(iter(cols.values()))) if cols else 0
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(list(cols))
-    for a in range(0, n, rows):
-        w.writerows(zip(*(_text_column(c[a : a + rows]) for c in cols.values())))
-        yield buf.getvalue()
-        buf.seek(0)
-        buf.truncate()
-    yield buf.getvalue()
-
-
-def log_text(result: RunResult, cols: dict[str, np.ndarray] | None = None) -> str:
-    """log.csv's text (its columns from `log_table` unless given)."""
-    return "".join(log_chunks(log_table(result) if cols is None else cols))
-
-
-def _text_column(c: np.ndarray) -> list[str]:
-    if c.dtype.kind == "f":
-        return list(map(repr, c.tolist()))  # shortest round-trip, as recorder._fmt
-    if c.dtype.kind in "iub":
-        return list(map(str, c.astype(int).tolist()))
-    return c.tolist()
-
-
 DESIGN_ORDER = (
     ["t", "segment", "ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r"]
     + ["sim_fx", "sim_fy", "sim_fz", "sim_p", "sim_q", "sim_r"]
@@ -535,7 +504,7 @@ def write_outputs(result: RunResult, out_dir: str | Path, run: Run | None = None
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     result.log = log_table(result)
-    write_atomic_chunks(out / "log.csv", log_chunks(result.log))
+    write_atomic_chunks(out / "log.csv", csv_chunks(result.log))
     if result.spec.plan is not None and len(result.recorder):
         from cosim.report import plot_flight_path
 

@@ -106,9 +106,6 @@ def replay(log_path: str | Path, platform: str, mca: str, out_dir: str | Path) -
 
 
 def _csv(cols: dict[str, np.ndarray]) -> str:
-    from cosim.recorder import Recorder
+    from cosim.recorder import csv_chunks
 
-    names = list(cols)
-    rec = Recorder([(n, None) for n in names])
-    rec.rows = list(zip(*(cols[n].tolist() for n in names)))
-    return rec.to_csv_text()
+    return "".join(csv_chunks(cols))
