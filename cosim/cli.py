@@ -71,19 +71,36 @@ def _replay(args: argparse.Namespace) -> int:
     return 0
 
 
+def _executor(args: argparse.Namespace, command: str) -> dict:
+    """The campaign executor's options, as `cosim campaign` and `cosim tune` take them."""
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"cosim {command}: --workers must be >= 1, got {args.workers}")
+    return {
+        "workers": args.workers,
+        "executor": args.executor,
+        "address": args.address,
+        "show_progress": not args.quiet,
+    }
+
+
+def _add_executor_args(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--workers", type=int, default=None, help="parallel runs (default: the cores)")
+    p.add_argument(
+        "--executor",
+        choices=["process", "ray"],
+        default="process",
+        help="local process pool (default) or a Ray cluster",
+    )
+    p.add_argument(
+        "--address", default=None, help="Ray cluster address (default: a local instance)"
+    )
+    p.add_argument("--quiet", action="store_true", help="no progress bar")
+
+
 def _campaign(args: argparse.Namespace) -> int:
     from cosim.jobs.campaign import run_campaign
 
-    if args.workers is not None and args.workers < 1:
-        raise UsageError(f"cosim campaign: --workers must be >= 1, got {args.workers}")
-    res = run_campaign(
-        args.spec,
-        args.out,
-        workers=args.workers,
-        executor=args.executor,
-        address=args.address,
-        show_progress=not args.quiet,
-    )
+    res = run_campaign(args.spec, args.out, **_executor(args, "campaign"))
     n_fail = len(res.failed)
     print(
         f"{len(res.results)} runs ({res.skipped} already done, {n_fail} failed): "
@@ -95,16 +112,7 @@ def _campaign(args: argparse.Namespace) -> int:
 def _tune(args: argparse.Namespace) -> int:
     from cosim.jobs.tune import tune
 
-    if args.workers is not None and args.workers < 1:
-        raise UsageError(f"cosim tune: --workers must be >= 1, got {args.workers}")
-    r = tune(
-        args.spec,
-        args.out,
-        workers=args.workers,
-        executor=args.executor,
-        address=args.address,
-        show_progress=not args.quiet,
-    )
+    r = tune(args.spec, args.out, **_executor(args, "tune"))
     b, s0 = r["best"], r["start"]
     print(
         f"{r['evaluations']} candidates; start objective {s0['objective']:.4f}"
@@ -275,17 +283,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     c.add_argument("spec", help="campaign YAML (e.g. scripts/campaigns/fighter-washout.yaml)")
     c.add_argument("--out", required=True, help="output folder")
-    c.add_argument("--workers", type=int, default=None, help="parallel runs (default: the cores)")
-    c.add_argument(
-        "--executor",
-        choices=["process", "ray"],
-        default="process",
-        help="local process pool (default) or a Ray cluster",
-    )
-    c.add_argument(
-        "--address", default=None, help="Ray cluster address (default: a local instance)"
-    )
-    c.add_argument("--quiet", action="store_true", help="no progress bar")
+    _add_executor_args(c)
     c.set_defaults(func=_campaign)
 
     tu = sub.add_parser(
@@ -298,10 +296,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     tu.add_argument("spec", help="tune YAML (e.g. scripts/tunes/fighter-baseline.yaml)")
     tu.add_argument("--out", required=True, help="output folder")
-    tu.add_argument("--workers", type=int, default=None, help="parallel runs (default: the cores)")
-    tu.add_argument("--executor", choices=["process", "ray"], default="process")
-    tu.add_argument("--address", default=None, help="Ray cluster address")
-    tu.add_argument("--quiet", action="store_true", help="no progress bars")
+    _add_executor_args(tu)
     tu.set_defaults(func=_tune)
 
     d = sub.add_parser(

@@ -49,6 +49,14 @@ def test_a_bad_parameter_key_or_bound_is_named(tmp_path):
         load_tune(p)
 
 
+def _result(out, generation: int, candidate: str) -> dict:
+    """A candidate's run on the (one) flight, as its generation's campaign recorded it."""
+    run = f"f16-fighter-aggressive__{candidate}"
+    return json.loads(
+        (out / "evals" / f"g{generation:03d}" / "runs" / run / "result.json").read_text()
+    )
+
+
 @pytest.fixture(scope="module")
 def small(tmp_path_factory):
     d = tmp_path_factory.mktemp("tune")
@@ -61,29 +69,9 @@ def test_every_candidate_is_scored_from_its_campaign(small):
     rows = list(csv.DictReader((r["out"] / "tune.csv").open()))
     # the start, then (maxiter + 1) populations of popsize × parameters
     assert len(rows) == r["evaluations"] == 1 + 2 * 3 * 2
-    start = json.loads(
-        (
-            r["out"]
-            / "evals"
-            / "g000"
-            / "runs"
-            / "f16-fighter-aggressive__small-g000-c000"
-            / "result.json"
-        ).read_text()
-    )
-    base = objective([start], None)["rmse"]
+    base = objective([_result(r["out"], 0, "small-g000-c000")], None)["rmse"]
     for row in rows:
-        g = int(row["generation"])
-        res = json.loads(
-            (
-                r["out"]
-                / "evals"
-                / f"g{g:03d}"
-                / "runs"
-                / f"f16-fighter-aggressive__{row['candidate']}"
-                / "result.json"
-            ).read_text()
-        )
+        res = _result(r["out"], int(row["generation"]), row["candidate"])
         ev = objective([res], base)
         assert float(row["objective"]) == ev["score"]
         assert (row["feasible"] == "True") == ev["feasible"]
@@ -99,16 +87,7 @@ def test_best_preset_flies_to_its_recorded_objective(small, tmp_path):
     camp.update({"mcas": [str(r["out"] / "best.yaml")], "duration_s": 20.0})
     (tmp_path / "c.yaml").write_text(yaml.safe_dump(camp))
     res = run_campaign(tmp_path / "c.yaml", tmp_path / "o", workers=1, show_progress=False)
-    start = json.loads(
-        (
-            r["out"]
-            / "evals"
-            / "g000"
-            / "runs"
-            / "f16-fighter-aggressive__small-g000-c000"
-            / "result.json"
-        ).read_text()
-    )
+    start = _result(r["out"], 0, "small-g000-c000")
     again = objective(res.results, objective([start], None)["rmse"])
     assert again["score"] == best["objective"]
 

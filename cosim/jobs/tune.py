@@ -112,7 +112,7 @@ def load_tune(path: str | Path) -> Tune:
     camp = load_spec(camp_path)
     ppath = preset_path(camp.platform, spec.preset)
     preset = config.load_yaml(ppath)
-    load_preset(camp.platform, spec.preset)  # a valid start
+    params_cls = type(load_preset(camp.platform, spec.preset))  # a valid start, and its kind
     if not spec.parameters:
         raise ConfigError(f"{path}: parameters: a search needs at least one parameter")
     leaves = _leaves(preset)
@@ -133,7 +133,7 @@ def load_tune(path: str | Path) -> Tune:
             d = copy.deepcopy(preset)
             _set(d, p.key, bound)
             try:
-                config.build(type(load_preset(camp.platform, spec.preset)), d, str(ppath))
+                config.build(params_cls, d, str(ppath))
             except (ConfigError, ValueError) as e:
                 raise ConfigError(f"{path}: parameters[{i}]: bound {bound}: {e}") from None
     return t
