@@ -154,7 +154,7 @@ class Channel:
             B[2 * i + 1, i] = 1.0
         io, ic = 2 * nd, 2 * nd + no
         outs: list[np.ndarray] = []  # perceived outputs first, then (p, v) of each dof
-        self.has_oto, self.has_can = bool(trans), rot is not None
+        self.has_can = rot is not None
         if trans:
             A[io:ic, io:ic] = Ao
             for i in range(len(trans)):
@@ -179,8 +179,8 @@ class Channel:
                 outs.append(c)
         C = np.array(outs)
         ny = C.shape[0]
-        self.n, self.nd, self.ny, self.npv, self.io, self.ic = n, nd, ny, npv, io, ic
-        self.Ac, self.Bc = A, B
+        self.n, self.nd, self.ny, self.npv = n, nd, ny, npv
+        self.Ac = A  # continuous: the steady state of `settle`
         self.Ad_frame, self.Bd_frame = _zoh(A, B, dt_s)
         Ad, Bd = _zoh(A, B, Ts)
         # condensed prediction Y = Φ x0 + Γ U, outputs at steps 1..N
