@@ -55,47 +55,28 @@ class Recorder:
     def __len__(self) -> int:
         return self._n_blocked + len(self._pending)
 
-    @property
-    def rows(self) -> list[tuple]:
-        """Every row as a tuple of Python values (built on demand: prefer `columns()`)."""
-        return self.rows_from(0)
-
-    def rows_from(self, start: int) -> list[tuple]:
-        """Rows start.. as tuples of Python values."""
-        out: list[tuple] = []
+    def columns_from(self, start: int) -> dict[str, np.ndarray]:
+        """Rows start.. as columns (what `columns()` holds from that row on)."""
+        parts = self._blocks + ([_block(self._pending)] if self._pending else [])
+        out: list[list[np.ndarray]] = [[] for _ in self.names]
         first = 0
-        for b in self._blocks:
+        for b in parts:
             n = len(b[0])
             if start < first + n:
-                a = max(start - first, 0)
-                out += zip(*(c[a:].tolist() for c in b))
+                for i, c in enumerate(b):
+                    out[i].append(c[max(start - first, 0) :])
             first += n
-        out += self._pending[max(start - self._n_blocked, 0) :]
-        return out
+        return {
+            name: np.concatenate(o) if len(o) > 1 else (o[0] if o else np.array(()))
+            for name, o in zip(self.names, out)
+        }
 
     def column(self, name: str) -> np.ndarray:
         return self.columns()[name]
 
     def columns(self) -> dict[str, np.ndarray]:
         """All columns by name, as `read_csv` returns them from the written file."""
-        if not len(self):
-            return {n: np.array(()) for n in self.names}
-        parts = self._blocks + ([_block(self._pending)] if self._pending else [])
-        return {
-            n: parts[0][i] if len(parts) == 1 else np.concatenate([p[i] for p in parts])
-            for i, n in enumerate(self.names)
-        }
-
-    def to_csv_text(self) -> str:
-        buf = io.StringIO()
-        w = csv.writer(buf, lineterminator="\n")
-        w.writerow(self.names)
-        for r in self.rows:
-            w.writerow([v if isinstance(v, str) else _fmt(v) for v in r])
-        return buf.getvalue()
-
-    def write_csv(self, path: str | Path) -> None:
-        write_atomic(path, self.to_csv_text())
+        return self.columns_from(0)
 
 
 def _block(rows: list[tuple]) -> list[np.ndarray]:
@@ -103,14 +84,15 @@ def _block(rows: list[tuple]) -> list[np.ndarray]:
     return [np.array(c) for c in zip(*rows)]
 
 
-def csv_chunks(cols: dict[str, np.ndarray], rows: int = 4096):
-    """The CSV text of whole columns in pieces of `rows` rows (a whole flight's text at once
-    would take hundreds of MB of strings), formatted a column at a time as `_fmt` formats a
-    value."""
+def csv_chunks(cols: dict[str, np.ndarray], rows: int = 4096, header: bool = True):
+    """The CSV text of whole columns (the header line first, unless not wanted) in pieces of
+    `rows` rows (a whole flight's text at once would take hundreds of MB of strings), formatted
+    a column at a time as `_fmt` formats a value."""
     n = len(next(iter(cols.values()))) if cols else 0
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(list(cols))
+    if header:
+        w.writerow(list(cols))
     for a in range(0, n, rows):
         w.writerows(zip(*(_text_column(c[a : a + rows]) for c in cols.values())))
         yield buf.getvalue()

@@ -342,7 +342,7 @@ def test_recorder_blocks_give_the_same_columns_rows_and_text():
     what plain tuples would give, across block boundaries and with the mixed types a log has."""
     from types import SimpleNamespace
 
-    from cosim.recorder import Recorder
+    from cosim.recorder import Recorder, csv_chunks
 
     cols = [
         ("t", lambda f: f.k / 120),
@@ -361,7 +361,37 @@ def test_recorder_blocks_give_the_same_columns_rows_and_text():
     ca, cb = a.columns(), b.columns()
     for n in ca:
         assert ca[n].dtype == cb[n].dtype and np.array_equal(ca[n], cb[n]), n
-    assert a.to_csv_text() == b.to_csv_text()
-    assert a.rows_from(2999)[:3] == [
-        tuple(v.item() if hasattr(v, "item") else v for v in r) for r in b.rows_from(2999)[:3]
-    ]
+    assert "".join(csv_chunks(ca)) == "".join(csv_chunks(cb))
+    tail_a, tail_b = a.columns_from(2999), b.columns_from(2999)
+    for n in tail_a:
+        assert np.array_equal(tail_a[n], tail_b[n]) and np.array_equal(tail_a[n], cb[n][2999:])
+
+
+def test_partial_log_flushed_in_pieces_is_the_recorded_log(tmp_path):
+    """What a killed run leaves: the pieces flushed as it flew, across block boundaries, read
+    back as log.partial.csv with the recorded columns and one header; a piece cut short by the
+    kill is left out; a completed run leaves no partial log."""
+    from types import SimpleNamespace
+
+    from cosim.jobs.campaign import _PartialLog
+    from cosim.recorder import Recorder, read_csv
+
+    rec = Recorder([("t", lambda f: f.k / 120), ("x", lambda f: float(np.cos(f.k)))])
+    rec.BLOCK = 700
+    partial = _PartialLog(tmp_path, rec)
+    for k in range(2500):
+        rec.record(SimpleNamespace(k=k))
+        if k in (0, 699, 1234, 2400):
+            partial.flush()
+    partial.flush()
+    with open(tmp_path / "log.partial.bin", "ab") as fh:
+        fh.write(b"\x80\x05\x95")  # the start of a piece the kill cut short
+    _PartialLog(tmp_path).to_csv()
+    text = (tmp_path / "log.partial.csv").read_text()
+    assert text.count("t,x") == 1 and text.startswith("t,x\n")
+    back, cols = read_csv(tmp_path / "log.partial.csv"), rec.columns()
+    assert all(np.array_equal(back[n], cols[n]) for n in cols)
+    assert not (tmp_path / "log.partial.bin").exists()
+    partial.flush()
+    partial.remove()
+    assert not list(tmp_path.iterdir())

@@ -210,7 +210,7 @@ def _start(spec, out, workers=2):
 def _wait_for_partial_logs(out: Path, timeout=120):
     deadline = time.time() + timeout
     while time.time() < deadline:
-        if list(out.glob("runs/*/log.partial.csv")):
+        if list(out.glob("runs/*/log.partial.bin")):
             return True
         time.sleep(0.1)
     return False

@@ -162,10 +162,11 @@ def execute_job(
     t0 = time.perf_counter()
     out = Path(job.out_dir)
     result = {"run": job.name, "flight": job.flight, "mca": job.mca, "hash": job.hash}
+    partial = None
     try:
         spec = config.build(RunSpec, job.run_spec, job.name)
         run = Run(spec)
-        partial = _PartialLog(out / "log.partial.csv", run.recorder)
+        partial = _PartialLog(out, run.recorder)
 
         def on_progress(t: float) -> None:
             partial.flush()  # a killed worker still leaves the frames flown so far
@@ -205,6 +206,8 @@ def execute_job(
         result["status"] = "failed"
         result["error"] = f"{type(e).__name__}: {e}"
         result["traceback"] = traceback.format_exc(limit=5)
+        if partial is not None:
+            partial.to_csv()
     result["wall_s"] = round(time.perf_counter() - t0, 3)
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "result.json", json.dumps(result, indent=1) + "\n")
@@ -212,28 +215,49 @@ def execute_job(
 
 
 class _PartialLog:
-    """Appends a run's recorded rows to a CSV as it flies (no vest_* yet): what survives a
-    worker killed mid-run. Removed once the run's complete log.csv is written."""
+    """What survives a run that dies: its recorded rows (no vest_* yet), appended as it flies
+    to `log.partial.bin` as pickled column pieces (cheap: formatting them as CSV text as well
+    would cost a run a tenth of its time). A run that fails, or whose worker is killed, gets
+    them as `log.partial.csv` (`to_csv`); a run that completes removes them."""
 
-    def __init__(self, path: Path, recorder) -> None:
-        self.path, self.rec, self.done = path, recorder, 0
+    def __init__(self, out_dir: Path, recorder=None) -> None:
+        self.bin, self.csv = out_dir / "log.partial.bin", out_dir / "log.partial.csv"
+        self.rec, self.done = recorder, 0
 
     def flush(self) -> None:
-        import csv as _csv
+        import pickle
 
-        from cosim.recorder import _fmt
+        cols = self.rec.columns_from(self.done)
+        self.bin.parent.mkdir(parents=True, exist_ok=True)
+        with open(self.bin, "ab" if self.done else "wb") as fh:
+            pickle.dump(cols, fh, protocol=pickle.HIGHEST_PROTOCOL)
+        self.done += len(next(iter(cols.values()))) if cols else 0
 
-        rows = self.rec.rows_from(self.done)
-        self.path.parent.mkdir(parents=True, exist_ok=True)
-        with open(self.path, "a", newline="") as fh:
-            w = _csv.writer(fh, lineterminator="\n")
-            if self.done == 0:
-                w.writerow(self.rec.names)
-            w.writerows([v if isinstance(v, str) else _fmt(v) for v in r] for r in rows)
-        self.done += len(rows)
+    def to_csv(self) -> None:
+        """The pieces flushed so far (up to the last whole one) as log.partial.csv."""
+        import pickle
+
+        import numpy as np
+
+        from cosim.recorder import csv_chunks, write_atomic_chunks
+
+        pieces = []
+        try:
+            with open(self.bin, "rb") as fh:
+                while True:
+                    pieces.append(pickle.load(fh))
+        except FileNotFoundError:
+            return
+        except (EOFError, pickle.UnpicklingError, ValueError):  # the end, or a cut last piece
+            pass
+        if pieces:
+            cols = {n: np.concatenate([p[n] for p in pieces]) for n in pieces[0]}
+            write_atomic_chunks(self.csv, csv_chunks(cols))
+        self.bin.unlink(missing_ok=True)
 
     def remove(self) -> None:
-        self.path.unlink(missing_ok=True)
+        self.bin.unlink(missing_ok=True)
+        self.csv.unlink(missing_ok=True)  # a previous, killed attempt's
 
 
 def _cached(job: RunJob) -> dict | None:
@@ -362,6 +386,7 @@ def _failed(j: RunJob, error: str) -> dict:
     r["error"] = error
     d = Path(j.out_dir)
     d.mkdir(parents=True, exist_ok=True)
+    _PartialLog(d).to_csv()  # the frames it flew, as its worker last flushed them
     write_atomic(d / "result.json", json.dumps(r, indent=1) + "\n")
     return r
 

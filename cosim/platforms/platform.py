@@ -237,10 +237,8 @@ class Platform:
         lim = self.limiter
         q_prev, v_prev = lim.q.copy(), lim.v.copy()
         saturated = False
-        finite = (
-            np.all(np.isfinite(cmd.pos_I_m))
-            and np.all(np.isfinite(cmd.euler_rad))
-            and math.isfinite(cmd.rail_m)
+        finite = math.isfinite(cmd.rail_m) and all(
+            map(math.isfinite, (*cmd.pos_I_m, *cmd.euler_rad))
         )
         if self.halted:
             q = lim.brake()
