@@ -171,9 +171,11 @@ def figure13_table(flight: str, mcas: list[str], results: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def campaign_report(spec, out: Path, results: list[dict]) -> Path:
-    from cosim.recorder import read_csv
-
+def campaign_report(
+    spec, out: Path, results: list[dict], sections: dict | None = None, bode_done: bool = False
+) -> Path:
+    """report.md. `sections`: each flight's `flight_section`, if already made (as its runs
+    ended, while others still flew); `bode_done`: the Bode figure is already drawn."""
     out = Path(out)
     from cosim.jobs.campaign import mca_label
 
@@ -244,12 +246,10 @@ def campaign_report(spec, out: Path, results: list[dict]) -> Path:
                 cells = [r["run"], dof, str(o["aircraft_onsets"]), str(o["matched"])]
                 lines.append(_row(cells + [str(o["missed"]), med, mx]))
         lines.append("")
-    # spectral check and figures need the logs
-    logs = {}
-    for r in results:
-        p = out / "runs" / r["run"] / "log.csv"
-        if r.get("status") == "ok" and p.exists():
-            logs[r["run"]] = p
+    sections = dict(sections or {})
+    for fl in flights:
+        if sections.get(fl) is None:
+            sections[fl] = flight_section(spec, out, fl, results)
     lines += [
         "## Spectral check (seed 2, section 2.2)",
         "",
@@ -258,30 +258,14 @@ def campaign_report(spec, out: Path, results: list[dict]) -> Path:
         "| flight | ac_fx | ac_fy | ac_fz | ac_p | ac_q | ac_r |",
         "|---|---|---|---|---|---|---|",
     ]
-    import functools
-
-    from cosim.metrics import high_frequency_share
-
-    # a log is read once for the tables and figures of its flight (they use it several times);
-    # no more are kept than one flight's runs: a whole campaign's would not fit in memory
-    keep = len(spec.mcas) + 1
-    read_log = functools.lru_cache(maxsize=keep)(lambda run: read_csv(logs[run]))
-    flight_logs = {}
     for fl in flights:
-        run = next((r["run"] for r in results if r["flight"] == fl and r["run"] in logs), None)
-        if run is None:
-            continue
-        c = read_log(run)
-        flight_logs[fl] = c
-        dt = float(np.median(np.diff(c["t"])))
-        shares = [
-            high_frequency_share(c[k], dt, 6.0)
-            for k in ("ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r")
-        ]
-        lines.append(f"| {fl} | " + " | ".join(f"{100 * s:.3f} %" for s in shares) + " |")
+        shares = sections[fl]["shares"]
+        if shares is not None:
+            lines.append(f"| {fl} | " + " | ".join(f"{100 * s:.3f} %" for s in shares) + " |")
     lines.append("")
     if spec.figures:
-        figs = _campaign_figures(spec, out, results, logs, flight_logs, read_log)
+        figs = [f for fl in flights for f in sections[fl]["figures"]]
+        figs += _campaign_figures(spec, out, results, bode_done)
         lines += ["## Figures", ""] + [f"- [{title}]({name})" for title, name in figs] + [""]
     path = out / "report.md"
     from cosim.recorder import write_atomic
@@ -324,86 +308,132 @@ def _shade_segments(ax, t, seg):
             ax.axvspan(t[a], t[b - 1], color=colour_of(name, seen), alpha=0.12, lw=0)
 
 
-def _campaign_figures(
-    spec, out: Path, results, logs, flight_logs, read_log
-) -> list[tuple[str, str]]:
+def _ok_logs(out: Path, results: list[dict], flight: str | None = None) -> dict[str, Path]:
+    """The log of every run (of the flight) that flew to its end, by run name."""
+    logs = {}
+    for r in results:
+        p = out / "runs" / r["run"] / "log.csv"
+        if r.get("status") == "ok" and (flight is None or r["flight"] == flight) and p.exists():
+            logs[r["run"]] = p
+    return logs
+
+
+def flight_section(spec, out: Path, fl: str, results: list[dict]) -> dict:
+    """What the report needs from a flight's logs: the spectral shares of its MCA inputs and
+    its figures. Made as soon as the flight's runs have all ended, while other runs fly."""
+    import functools
+
+    from cosim.metrics import high_frequency_share
+    from cosim.recorder import read_csv
+
+    out = Path(out)
+    logs = _ok_logs(out, results, fl)
+    if not logs:
+        return {"shares": None, "figures": []}
+    # each log is read once for the flight's figures (they use it several times)
+    read_log = functools.lru_cache(maxsize=None)(lambda run: read_csv(logs[run]))
+    run = next(iter(logs))
+    c = read_log(run)
+    dt = float(np.median(np.diff(c["t"])))
+    keys = ("ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r")
+    shares = [high_frequency_share(c[k], dt, 6.0) for k in keys]
+    figures = _flight_figures(spec, out, fl, run, c, logs, read_log) if spec.figures else []
+    return {"shares": shares, "figures": figures}
+
+
+def _flight_figures(spec, out: Path, fl, run, c, logs, read_log) -> list[tuple[str, str]]:
     import shutil
 
-    from cosim.jobs.bode import bode
     from cosim.jobs.campaign import mca_label
     from cosim.metrics import CHANNELS, masked_error
 
     mcas = [mca_label(m) for m in spec.mcas]
     figs = []
-    for fl, c in flight_logs.items():
-        t = c["t"]
-        run = next(r["run"] for r in results if r["flight"] == fl and r["run"] in logs)
-        src = out / "runs" / run / "flight_path.png"
-        if src.exists():
-            shutil.copyfile(src, out / f"flight_path_{fl}.png")
-            figs.append((f"Flight path, {fl} (Fig. 3)", f"flight_path_{fl}.png"))
-        # perceived motion (Figs 7, 8)
-        fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
-        for k, (ch, (ac, _sim, unit, _thr, scale)) in enumerate(CHANNELS.items()):
+    t = c["t"]
+    src = out / "runs" / run / "flight_path.png"
+    if src.exists():
+        shutil.copyfile(src, out / f"flight_path_{fl}.png")
+        figs.append((f"Flight path, {fl} (Fig. 3)", f"flight_path_{fl}.png"))
+    # perceived motion (Figs 7, 8)
+    fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
+    for k, (ch, (ac, _sim, unit, _thr, scale)) in enumerate(CHANNELS.items()):
+        ax = axes[k % 3, k // 3]
+        _shade_segments(ax, t, c["segment"])
+        ax.plot(t, c[ac] * scale, lw=0.8, color="k")
+        ax.set_ylabel(f"{CHANNEL_LABELS[ch]} [{unit}]", fontsize=8)
+        ax.grid(alpha=0.3)
+    axes[-1, 0].set_xlabel("t [s]")
+    axes[-1, 1].set_xlabel("t [s]")
+    fig.suptitle(f"Perceived motion in the aircraft, {fl} (vestibular model, Figs 7/8)")
+    name = f"perceived_{fl}.png"
+    save_figure(fig, out / name, dpi=90)
+    figs.append((f"Perceived motion, {fl}", name))
+    # perception error per MCA (Figs 10, 11)
+    fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
+    for m_i, mca in enumerate(mcas):
+        rname = f"{fl}__{mca}"
+        if rname not in logs:
+            continue
+        cm = read_log(rname)
+        for k, (ch, (ac, sim, unit, thr, scale)) in enumerate(CHANNELS.items()):
             ax = axes[k % 3, k // 3]
-            _shade_segments(ax, t, c["segment"])
-            ax.plot(t, c[ac] * scale, lw=0.8, color="k")
+            if m_i == 0:
+                _shade_segments(ax, cm["t"], cm["segment"])
+            e = masked_error(cm[ac] * scale, cm[sim] * scale, thr)
+            ax.plot(cm["t"], e, lw=0.7, label=mca, color=f"C{m_i}")
             ax.set_ylabel(f"{CHANNEL_LABELS[ch]} [{unit}]", fontsize=8)
             ax.grid(alpha=0.3)
-        axes[-1, 0].set_xlabel("t [s]")
-        axes[-1, 1].set_xlabel("t [s]")
-        fig.suptitle(f"Perceived motion in the aircraft, {fl} (vestibular model, Figs 7/8)")
-        name = f"perceived_{fl}.png"
-        save_figure(fig, out / name, dpi=90)
-        figs.append((f"Perceived motion, {fl}", name))
-        # perception error per MCA (Figs 10, 11)
-        fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
-        for m_i, mca in enumerate(mcas):
-            rname = f"{fl}__{mca}"
-            if rname not in logs:
-                continue
-            cm = read_log(rname)
-            for k, (ch, (ac, sim, unit, thr, scale)) in enumerate(CHANNELS.items()):
-                ax = axes[k % 3, k // 3]
-                if m_i == 0:
-                    _shade_segments(ax, cm["t"], cm["segment"])
-                e = masked_error(cm[ac] * scale, cm[sim] * scale, thr)
-                ax.plot(cm["t"], e, lw=0.7, label=mca, color=f"C{m_i}")
-                ax.set_ylabel(f"{CHANNEL_LABELS[ch]} [{unit}]", fontsize=8)
-                ax.grid(alpha=0.3)
-        axes[0, 0].legend(fontsize=8)
-        fig.suptitle(f"Perception error (masked by the thresholds), {fl} (Figs 10/11)")
-        name = f"error_{fl}.png"
-        save_figure(fig, out / name, dpi=90)
-        figs.append((f"Perception error, {fl}", name))
-        # spectrograms of the MCA inputs (Figs 4, 5)
-        from scipy import signal as sps
+    axes[0, 0].legend(fontsize=8)
+    fig.suptitle(f"Perception error (masked by the thresholds), {fl} (Figs 10/11)")
+    name = f"error_{fl}.png"
+    save_figure(fig, out / name, dpi=90)
+    figs.append((f"Perception error, {fl}", name))
+    # spectrograms of the MCA inputs (Figs 4, 5)
+    from scipy import signal as sps
 
-        dt = float(np.median(np.diff(t)))
-        fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
-        for k, key in enumerate(("ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r")):
-            ax = axes[k % 3, k // 3]
-            seg = min(512, len(t))  # short (CI-sized) flights: one window of the whole flight
-            f, tt, S = sps.spectrogram(
-                c[key] - np.mean(c[key]), fs=1 / dt, nperseg=seg, noverlap=seg * 3 // 4
-            )
-            ax.pcolormesh(tt + t[0], f, 10 * np.log10(S + 1e-12), shading="auto", cmap="jet")
-            ax.set_ylim(0, 15)
-            ax.axhline(6.0, color="w", ls="--", lw=0.8)
-            for name_, a, _b in segment_runs(np.asarray(c["segment"])):
-                if name_ != "level":
-                    ax.axvline(t[a], color="w", ls=":", lw=0.8)
-            ax.set_ylabel(f"{key} f [Hz]", fontsize=8)
-        fig.suptitle(f"Spectrograms of the MCA inputs, {fl} (dB; dashed: 6 Hz; Figs 4/5)")
-        name = f"spectrogram_{fl}.png"
-        save_figure(fig, out / name, dpi=90)
-        figs.append((f"Spectrograms, {fl}", name))
-    bode(spec.platform, list(spec.mcas), out / "bode")
+    dt = float(np.median(np.diff(t)))
+    fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
+    for k, key in enumerate(("ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r")):
+        ax = axes[k % 3, k // 3]
+        seg = min(512, len(t))  # short (CI-sized) flights: one window of the whole flight
+        f, tt, S = sps.spectrogram(
+            c[key] - np.mean(c[key]), fs=1 / dt, nperseg=seg, noverlap=seg * 3 // 4
+        )
+        ax.pcolormesh(tt + t[0], f, 10 * np.log10(S + 1e-12), shading="auto", cmap="jet")
+        ax.set_ylim(0, 15)
+        ax.axhline(6.0, color="w", ls="--", lw=0.8)
+        for name_, a, _b in segment_runs(np.asarray(c["segment"])):
+            if name_ != "level":
+                ax.axvline(t[a], color="w", ls=":", lw=0.8)
+        ax.set_ylabel(f"{key} f [Hz]", fontsize=8)
+    fig.suptitle(f"Spectrograms of the MCA inputs, {fl} (dB; dashed: 6 Hz; Figs 4/5)")
+    name = f"spectrogram_{fl}.png"
+    save_figure(fig, out / name, dpi=90)
+    figs.append((f"Spectrograms, {fl}", name))
+    return figs
+
+
+def draw_bode(spec, out: Path) -> None:
+    """The campaign's Bode figure (Fig. 9), from its presets alone."""
+    from cosim.jobs.bode import bode
+
+    bode(spec.platform, list(spec.mcas), Path(out) / "bode")
+
+
+def _campaign_figures(spec, out: Path, results, bode_done: bool) -> list[tuple[str, str]]:
+    """The figures of the whole campaign: Bode, then each run's workspace use."""
+    import shutil
+
+    figs = []
+    if not bode_done:
+        draw_bode(spec, out)
     figs.append(("Bode plots of the MCA channels (Fig. 9)", "bode/bode.png"))
     # workspace use per run: drawn by the run's worker (in parallel) unless it was not
     from cosim.platforms.config import load_platform
     from cosim.platforms.kinematics import Chain
+    from cosim.recorder import read_csv
 
+    logs = _ok_logs(out, results)
     ch = None
     for r in results:
         if r["run"] not in logs:
@@ -414,6 +444,6 @@ def _campaign_figures(
             shutil.copyfile(src, out / name)
         else:
             ch = ch or Chain(load_platform(spec.platform))
-            plot_workspace(read_log(r["run"]), ch, out / name, r["run"])
+            plot_workspace(read_csv(logs[r["run"]]), ch, out / name, r["run"])
         figs.append((f"Workspace use, {r['run']}", name))
     return figs

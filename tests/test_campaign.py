@@ -119,6 +119,23 @@ def test_short_default_campaign_reproduces_its_stored_metrics(fighter_short):
     assert_golden(res.out / "metrics.csv", "fighter-washout-25s.metrics.csv")
 
 
+def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short):
+    """The campaign makes each flight's section (logs read, figures drawn) as soon as its runs
+    end, and the Bode figure at the start: the report and figures are those made at the end."""
+    from cosim.jobs.campaign import _mpc_labels, load_spec
+    from cosim.report import campaign_report
+
+    spec_path, res = fighter_short
+    out = res.out
+    figs = ["perceived_f16-fighter-smooth.png", "error_f16-fighter-aggressive.png"]
+    early = [(out / "report.md").read_text()] + [(out / f).read_bytes() for f in figs]
+    spec = load_spec(spec_path)
+    campaign_report(spec, out, res.results)  # no section made before: all of it now
+    late = [(out / "report.md").read_text()] + [(out / f).read_bytes() for f in figs]
+    assert early == late
+    assert _mpc_labels(spec) == {"mpc"}  # submitted first in its flight: the longest runs
+
+
 def test_metrics_csv_equals_a_plain_recomputation_from_each_log(fighter_short):
     _, res = fighter_short
     lines = (res.out / "metrics.csv").read_text().splitlines()[1:]

@@ -309,23 +309,88 @@ def run_campaign(
             done[j.name] = cached
         else:
             todo.append(j)
+    # the heaviest runs first (an MPC solves a QP every few frames), each flight's runs together
+    # so its report section can be made while the next flight's runs fly
+    heavy = _mpc_labels(spec)
+    flight_order = {f.label: i for i, f in enumerate(spec.flights)}
+    todo.sort(key=lambda j: (flight_order[j.flight], j.mca not in heavy))
+    report = _EarlyReport(spec, out, jobs, done)
     bar = _progress_bar(len(jobs), len(done), show_progress)
+
+    def ended(name: str, result: dict) -> None:
+        done[name] = result
+        bar.update(1)
+        report.ended(name, result)
+
     try:
         if executor == "ray":
-            done.update(_run_ray(todo, address, spec.onsets, bar))
+            _run_ray(todo, address, spec.onsets, ended, report.start)
         elif workers <= 1 or len(todo) <= 1:
+            report.start()
             for j in todo:
-                done[j.name] = execute_job(
-                    j, lambda n, t: bar.set_postfix_str(f"{n} t={t:.0f}s"), spec.onsets
-                )
-                bar.update(1)
+                r = execute_job(j, lambda n, t: bar.set_postfix_str(f"{n} t={t:.0f}s"), spec.onsets)
+                ended(j.name, r)
         else:
-            done.update(_run_pool(todo, workers, spec.onsets, bar))
+            _run_pool(todo, workers, spec.onsets, bar, ended, report.start)
     finally:
         bar.close()
     results = [done[j.name] for j in jobs]
-    write_campaign_outputs(spec, out, results, Path(spec_path))
+    write_campaign_outputs(
+        spec, out, results, Path(spec_path), report.sections, bode_done=report.bode_done
+    )
     return CampaignResult(out, results, skipped=len(jobs) - len(todo))
+
+
+def _mpc_labels(spec: CampaignSpec) -> set[str]:
+    from cosim.cueing import load_preset
+    from cosim.cueing.mpc import MPCParams
+
+    heavy = set()
+    for m in spec.mcas:
+        try:
+            if isinstance(load_preset(spec.platform, m), MPCParams):
+                heavy.add(mca_label(m))
+        except (ConfigError, OSError):  # its runs fail and say why; the order does not matter
+            pass
+    return heavy
+
+
+class _EarlyReport:
+    """The report's slow parts, made while runs still fly: the Bode figure once the runs have
+    started (the pool's workers are still importing), and each flight's section (its logs
+    read, its figures drawn) as soon as all its runs have ended."""
+
+    def __init__(self, spec: CampaignSpec, out: Path, jobs: list[RunJob], done: dict) -> None:
+        self.spec, self.out = spec, out
+        self.order = [j.name for j in jobs]
+        self.flights = {
+            f.label: [j.name for j in jobs if j.flight == f.label] for f in spec.flights
+        }
+        self.results = dict(done)
+        self.sections: dict[str, dict] = {}
+        self.bode_done = False
+
+    def start(self) -> None:
+        from cosim.report import draw_bode
+
+        if self.spec.figures:
+            try:
+                draw_bode(self.spec, self.out)
+                self.bode_done = True
+            except Exception:  # noqa: BLE001 - drawn again with the report, which says why
+                pass
+
+    def ended(self, name: str, result: dict) -> None:
+        from cosim.report import flight_section
+
+        self.results[name] = result
+        for fl, names in self.flights.items():
+            if fl not in self.sections and all(n in self.results for n in names):
+                runs = [self.results[n] for n in names]
+                try:
+                    self.sections[fl] = flight_section(self.spec, self.out, fl, runs)
+                except Exception:  # noqa: BLE001 - made again with the report, which says why
+                    self.sections[fl] = None
 
 
 def _progress_bar(total: int, initial: int, show: bool):
@@ -334,7 +399,7 @@ def _progress_bar(total: int, initial: int, show: bool):
     return tqdm(total=total, initial=initial, unit="run", disable=not show, dynamic_ncols=True)
 
 
-def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar) -> dict[str, dict]:
+def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, started) -> None:
     """Runs on a spawn process pool. A worker that dies (killed, out of memory) fails the runs
     that were on the pool with the error; Ctrl-C cancels what has not started, stops the
     workers and propagates, keeping every run already finished."""
@@ -342,12 +407,12 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar) -> dict[str, 
     from concurrent.futures.process import BrokenProcessPool
 
     ctx = mp.get_context("spawn")
-    out: dict[str, dict] = {}
     with ctx.Manager() as manager:
         queue = manager.Queue()
         pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
         try:
             futures = {pool.submit(_worker, j, queue, onsets): j for j in todo}
+            started()
             latest: dict[str, float] = {}
             pending = set(futures)
             while pending:
@@ -361,11 +426,11 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar) -> dict[str, 
                 for fut in finished:
                     j = futures[fut]
                     try:
-                        out[j.name] = fut.result()
+                        r = fut.result()
                     except (BrokenProcessPool, Exception) as e:  # noqa: BLE001
-                        out[j.name] = _failed(j, f"worker died: {type(e).__name__}: {e}")
+                        r = _failed(j, f"worker died: {type(e).__name__}: {e}")
                     latest.pop(j.name, None)
-                    bar.update(1)
+                    ended(j.name, r)
                 if latest:
                     bar.set_postfix_str(
                         ", ".join(f"{n} t={t:.0f}s" for n, t in sorted(latest.items()))
@@ -377,7 +442,6 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar) -> dict[str, 
             raise
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
-    return out
 
 
 def _failed(j: RunJob, error: str) -> dict:
@@ -391,7 +455,7 @@ def _failed(j: RunJob, error: str) -> dict:
     return r
 
 
-def _run_ray(todo: list[RunJob], address: str | None, onsets: bool, bar) -> dict[str, dict]:
+def _run_ray(todo: list[RunJob], address: str | None, onsets: bool, ended, started) -> None:
     try:
         import ray
     except ImportError:
@@ -404,18 +468,17 @@ def _run_ray(todo: list[RunJob], address: str | None, onsets: bool, bar) -> dict
     try:
         remote = ray.remote(execute_job)
         refs = {remote.remote(j, None, onsets): j for j in todo}
-        out: dict[str, dict] = {}
+        started()
         pending = list(refs)
         while pending:
             ready, pending = ray.wait(pending, num_returns=1)
             for r in ready:
                 j = refs[r]
                 try:
-                    out[j.name] = ray.get(r)
+                    res = ray.get(r)
                 except Exception as e:  # noqa: BLE001
-                    out[j.name] = _failed(j, f"ray task failed: {e}")
-                bar.update(1)
-        return out
+                    res = _failed(j, f"ray task failed: {e}")
+                ended(j.name, res)
     finally:
         if started_here:
             ray.shutdown()
@@ -442,7 +505,12 @@ def metrics_csv(results: list[dict]) -> str:
 
 
 def write_campaign_outputs(
-    spec: CampaignSpec, out: Path, results: list[dict], spec_path: Path
+    spec: CampaignSpec,
+    out: Path,
+    results: list[dict],
+    spec_path: Path,
+    sections: dict | None = None,
+    bode_done: bool = False,
 ) -> None:
     from cosim.report import campaign_report
 
@@ -450,4 +518,4 @@ def write_campaign_outputs(
     shutil.copyfile(spec_path, out / "campaign.yaml") if spec_path.resolve() != (
         out / "campaign.yaml"
     ).resolve() else None
-    campaign_report(spec, out, results)
+    campaign_report(spec, out, results, sections, bode_done)
