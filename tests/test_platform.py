@@ -101,6 +101,30 @@ def test_ik_returns_up_to_eight_exact_solutions():
     assert set(counts) <= {4, 8} and 8 in counts and 4 in counts
 
 
+def test_ik_leaves_out_only_solutions_on_another_branch():
+    """`ik_all(only=branch)` builds fewer solutions, but every one on the branch (as `branch`
+    judges it, dead bands included) is there, the same doubles in the same order; poses are
+    drawn near the singularities too, where a side is within the dead band."""
+    from cosim.platforms.kinematics import _same_branch
+
+    rng = np.random.default_rng(11)
+    pruned = full = 0
+    for k in range(1500):
+        q = CHAIN.lower + (CHAIN.upper - CHAIN.lower) * rng.random(7)
+        if k % 3 == 1:  # wrist near its singularity: A5 within the dead band or at its edge
+            q[5] = rng.choice([-1, 1]) * rng.uniform(0.0, 0.06)
+        if k % 3 == 2:  # elbow near stretched: A3 near e_delta, sin(phi) near the dead band
+            q[3] = CHAIN.e_delta + rng.choice([-1, 1]) * rng.uniform(0.0, 0.06)
+        pose = CHAIN.eye(q)
+        prev = CHAIN.lower + (CHAIN.upper - CHAIN.lower) * rng.random(7)
+        b = CHAIN.branch(prev)
+        on = [s for s in CHAIN.ik_all(pose, q[0]) if _same_branch(CHAIN.branch(s), b)]
+        some = CHAIN.ik_all(pose, q[0], only=b)
+        assert [s for s in some if _same_branch(CHAIN.branch(s), b)] == on
+        pruned, full = pruned + len(some), full + len(CHAIN.ik_all(pose, q[0]))
+    assert pruned < full / 2
+
+
 def test_fk_matches_pybullet_link_states(platform):
     rng = np.random.default_rng(7)
     for _ in range(200):

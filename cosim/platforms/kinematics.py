@@ -125,12 +125,21 @@ class Chain:
         return Pose(pw + R6 @ (np.array([self.wf, 0.0, 0.0]) + self.flange_to_eye), R6)
 
     # ---- inverse --------------------------------------------------------------------------
-    def ik_all(self, eye: Pose, rail_m: float, stretch: bool = False) -> list[list[float]]:
+    def ik_all(
+        self,
+        eye: Pose,
+        rail_m: float,
+        stretch: bool = False,
+        only: tuple[int, int, int] | None = None,
+    ) -> list[list[float]]:
         """Every exact solution (before joint limits), each a 7-list with the given rail.
 
         With `stretch`, a wrist centre out of the arm's reach (or inside its inner limit) gets
         the arm stretched (or folded) toward it: the solutions of the nearest reachable wrist
-        centre on the same bearing, which move continuously with the target.
+        centre on the same bearing, which move continuously with the target. With `only` (a
+        `branch`), the solutions certainly on another branch are not built: those whose
+        shoulder, elbow or wrist side is decided (beyond `_sgn`'s dead band, with a margin for
+        rounding) and opposite; the rest are, in the same order.
         Plain floats, not numpy: on 3-vectors the interpreter is faster than array calls."""
         R = eye.R.tolist() if isinstance(eye.R, np.ndarray) else eye.R
         p = eye.p.tolist() if isinstance(eye.p, np.ndarray) else eye.p
@@ -142,7 +151,11 @@ class Chain:
         r_xy = math.hypot(wx, wy)
         az = math.atan2(wy, wx)
         L2, L3 = self.L2, self.L3
+        sh, el, wr = only or (0, 0, 0)
         for q1, r in ((-az, r_xy), (-az + math.pi, -r_xy)):
+            # the wrist centre's reach r is the shoulder's side (`branch`'s r, to rounding)
+            if sh and _decided(r) and (r > 0) != (sh > 0):
+                continue
             q1 = (q1 + math.pi) % TWO_PI - math.pi
             dx, dz = r - self.off, wz - self.h2
             c = (dx * dx + dz * dz - L2 * L2 - L3 * L3) / (2.0 * L2 * L3)
@@ -151,7 +164,11 @@ class Chain:
             c = min(1.0, max(-1.0, c))
             base = math.atan2(dz, dx)
             c1, s1 = math.cos(q1), math.sin(q1)
+            # the elbow's side: the sign of sin(phi), ±sqrt(1 − c²) for phi = ±acos(c)
+            elbow_decided = el and _decided(math.sqrt(max(0.0, 1.0 - c * c)))
             for phi in (math.acos(c), -math.acos(c)):
+                if elbow_decided and (phi > 0) != (el > 0):
+                    continue
                 e2 = base - math.atan2(L3 * math.sin(phi), L2 + L3 * math.cos(phi))
                 q2 = -e2
                 q3 = self.e_delta - phi
@@ -166,6 +183,8 @@ class Chain:
                     for t in (t0, t1, t2)
                 ]
                 for wrist in _wrist(M):
+                    if wr and _decided(wrist[1]) and (wrist[1] > 0) != (wr > 0):
+                        continue
                     sols.append([rail_m, q1, q2, q3, *wrist])
         return sols
 
@@ -191,7 +210,7 @@ class Chain:
         lo, hi = self._lower, self._upper
         prev = q_prev.tolist() if isinstance(q_prev, np.ndarray) else list(q_prev)
         prev_branch = self.branch(prev) if keep_branch else None
-        for q in self.ik_all(eye, rail_m):
+        for q in self.ik_all(eye, rail_m, only=prev_branch):
             for i in (1, 4, 6):  # angles that wrap: choose the 2π copy nearest the previous one
                 q[i] = prev[i] + ((q[i] - prev[i] + math.pi) % TWO_PI - math.pi)
                 if q[i] > hi[i]:
@@ -225,8 +244,17 @@ class Chain:
         return np.array(best) if best is not None else np.array(prev)
 
 
-def _sgn(x: float, eps: float = 0.05) -> int:
+SGN_EPS = 0.05  # `branch`'s dead band: a side within it is either side
+
+
+def _sgn(x: float, eps: float = SGN_EPS) -> int:
     return 0 if abs(x) < eps else (1 if x > 0 else -1)
+
+
+def _decided(x: float) -> bool:
+    """x's side is certain for `_sgn` even if `branch` computes it a little differently: the
+    same quantity through other roundings (errors ~1e-15, far below this 1e-6 margin)."""
+    return abs(x) >= SGN_EPS + 1e-6
 
 
 def _same_branch(a: tuple[int, int, int], b: tuple[int, int, int]) -> bool:
