@@ -16,18 +16,6 @@ import math
 import numpy as np
 
 
-def braking_speed(d: np.ndarray, a: np.ndarray, dt: float) -> np.ndarray:
-    """The largest speed from which a joint can stop within distance d ≥ 0 (positions updated
-    q += v·dt after each speed change of at most a·dt)."""
-    adt = a * dt
-    return adt * (np.sqrt(0.25 + 2.0 * np.maximum(d, 0.0) / (adt * dt)) - 0.5)
-
-
-def _brake1(d: float, a: float, dt: float) -> float:
-    adt = a * dt
-    return adt * (math.sqrt(0.25 + 2.0 * max(d, 0.0) / (adt * dt)) - 0.5)
-
-
 class JointLimiter:
     """Block: target joints → commanded joints, with explicit state (q, v)."""
 
@@ -37,6 +25,11 @@ class JointLimiter:
         self.dt = dt_s
         self._lo, self._hi = self.lower.tolist(), self.upper.tolist()
         self._vmax, self._amax = self.vmax.tolist(), self.amax.tolist()
+        # per joint: lower, upper, vmax, a·dt, a·dt·dt (as _brake1 forms them)
+        self._joints = [
+            (lo, hi, vm, a * dt_s, (a * dt_s) * dt_s)
+            for lo, hi, vm, a in zip(self._lo, self._hi, self._vmax, self._amax)
+        ]
         self.q = np.clip(np.zeros_like(self.lower), self.lower, self.upper)
         self.v = np.zeros_like(self.lower)
         self.last_target = self.q.copy()
@@ -47,27 +40,43 @@ class JointLimiter:
         self.last_target = self.q.copy()
 
     def step(self, q_target: np.ndarray) -> np.ndarray:
-        # plain floats per joint: on 7 joints the interpreter beats a dozen numpy calls
+        # plain floats per joint: on 7 joints the interpreter beats a dozen numpy calls. The
+        # clamps are written out as min/max evaluate them (the same operand on ties); a braking
+        # bound that cannot act (v_des on the other side of zero) is not computed.
         dt = self.dt
-        q, v, last = self.q.tolist(), self.v.tolist(), self.last_target.tolist()
-        lo, hi, vmax, amax = self._lo, self._hi, self._vmax, self._amax
         q_new, v_out, tgt_out = [], [], []
-        for i, t in enumerate(q_target.tolist() if isinstance(q_target, np.ndarray) else q_target):
-            qi, vi, a = q[i], v[i], amax[i]
+        targets = q_target.tolist() if isinstance(q_target, np.ndarray) else q_target
+        for t, qi, vi, last, (lo, hi, vmax, adt, adt2) in zip(
+            targets, self.q.tolist(), self.v.tolist(), self.last_target.tolist(), self._joints
+        ):
             if not math.isfinite(t):  # a NaN never reaches the joints: hold the joint's target
-                t = last[i]
-            t = min(max(t, lo[i]), hi[i])
+                t = last
+            t = lo if lo > t else t
+            t = hi if hi < t else t
             err = t - qi
-            v_tgt = min(max((t - last[i]) / dt, -vmax[i]), vmax[i])
+            v_tgt = (t - last) / dt
+            v_tgt = -vmax if -vmax > v_tgt else v_tgt
+            v_tgt = vmax if vmax < v_tgt else v_tgt
             # (1) follow the target, closing the gap no faster than braking allows; stay inside
-            reach = _brake1(abs(err), a, dt)
-            v_des = v_tgt + min(max(err / dt - v_tgt, -reach), reach)
-            v_des = min(max(v_des, -_brake1(qi - lo[i], a, dt)), _brake1(hi[i] - qi, a, dt))
+            reach = adt * (math.sqrt(0.25 + 2.0 * max(abs(err), 0.0) / adt2) - 0.5)
+            gap = err / dt - v_tgt
+            gap = -reach if -reach > gap else gap
+            v_des = v_tgt + (reach if reach < gap else gap)
+            if v_des < 0.0:
+                stop = -(adt * (math.sqrt(0.25 + 2.0 * max(qi - lo, 0.0) / adt2) - 0.5))
+                v_des = stop if stop > v_des else v_des
+            elif v_des > 0.0:
+                stop = adt * (math.sqrt(0.25 + 2.0 * max(hi - qi, 0.0) / adt2) - 0.5)
+                v_des = stop if stop < v_des else v_des
             # (2) speed, (3) acceleration
-            v_des = min(max(v_des, -vmax[i]), vmax[i])
-            vn = min(max(v_des, vi - a * dt), vi + a * dt)
+            v_des = -vmax if -vmax > v_des else v_des
+            v_des = vmax if vmax < v_des else v_des
+            vn = vi - adt if vi - adt > v_des else v_des
+            vn = vi + adt if vi + adt < vn else vn
             v_out.append(vn)
-            q_new.append(min(max(qi + vn * dt, lo[i]), hi[i]))
+            qn = qi + vn * dt
+            qn = lo if lo > qn else qn
+            q_new.append(hi if hi < qn else qn)
             tgt_out.append(t)
         self.v = np.array(v_out)
         self.q = np.array(q_new)
