@@ -7,6 +7,8 @@ runs before the forces are recomputed), so it lags this value by one step.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from cosim.signals import AircraftState, Cue
@@ -21,8 +23,9 @@ def cue_at_eye(s: AircraftState) -> Cue:
 
 def gravity_B(roll_rad: float, pitch_rad: float, g_mps2: float) -> np.ndarray:
     """Gravity (0, 0, g) in NED expressed in body axes."""
-    cth = np.cos(pitch_rad)
-    return g_mps2 * np.array([-np.sin(pitch_rad), cth * np.sin(roll_rad), cth * np.cos(roll_rad)])
+    cth = math.cos(pitch_rad)  # math on scalars: numpy's doubles here, at a tenth of the cost
+    sth, sph, cph = math.sin(pitch_rad), math.sin(roll_rad), math.cos(roll_rad)
+    return np.array([g_mps2 * -sth, g_mps2 * (cth * sph), g_mps2 * (cth * cph)])
 
 
 def _cross(a, b) -> np.ndarray:

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import math
 import platform as _platform
 import sys
 from dataclasses import dataclass, field
@@ -189,6 +190,7 @@ class Run:
         self.frame.controls = self.aircraft.trim_controls
         self.sampled_controls = self.aircraft.trim_controls
         self._lat0, self._lon0 = self.aircraft.state.lat_deg, self.aircraft.state.lon_deg
+        self._cos_lat0 = math.cos(math.radians(self._lat0))
         self.mca = self.platform = self.mca_params = None
         self.cue_sink: list[Cue] | None = None  # collects each frame's cue (a known future)
         self.park_info: dict | None = None
@@ -308,9 +310,9 @@ class Run:
         f.state, f.cue, f.t_s = s, cue_at_eye(s), (k + 1) * self.scheduler.dt_s
         if self.cue_sink is not None:
             self.cue_sink.append(f.cue)
-        lat0 = np.radians(self._lat0)
-        f.north_m = np.radians(s.lat_deg - self._lat0) * EARTH_RADIUS_M
-        f.east_m = np.radians(s.lon_deg - self._lon0) * EARTH_RADIUS_M * np.cos(lat0)
+        # math, not numpy, on scalars: the same doubles (the same libm), a tenth of the cost
+        f.north_m = math.radians(s.lat_deg - self._lat0) * EARTH_RADIUS_M
+        f.east_m = math.radians(s.lon_deg - self._lon0) * EARTH_RADIUS_M * self._cos_lat0
 
     def _step_motion(self, k: int) -> None:
         f = self.frame
