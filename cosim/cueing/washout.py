@@ -166,7 +166,8 @@ class ClassicalWashout:
         lp = self.tilt_lp.step((f[0], f[1]))
         target = self._tilt_target(lp[:2])
         if self.tilt_step > 0:
-            target = self.tilt + np.clip(target - self.tilt, -self.tilt_step, self.tilt_step)
+            step = self.tilt_step  # np.clip's definition, without its wrapper
+            target = self.tilt + np.minimum(np.maximum(target - self.tilt, -step), step)
         self.tilt = target
         travel = self.p.rail.travel_m
         rail = min(max(self.rail_lp.step(pos[0]), -travel), travel)
