@@ -109,8 +109,8 @@ def log_columns(motion: bool = False) -> list[tuple[str, object]]:
     cols += [
         ("alt_m", lambda f: f.state.alt_m),
         ("heading_deg", lambda f: f.state.heading_deg),
-        ("pitch_deg", lambda f: float(np.degrees(f.state.pitch_rad))),
-        ("roll_deg", lambda f: float(np.degrees(f.state.roll_rad))),
+        ("pitch_deg", lambda f: math.degrees(f.state.pitch_rad)),  # numpy's doubles, faster
+        ("roll_deg", lambda f: math.degrees(f.state.roll_rad)),
         ("nz_g", lambda f: f.state.nz_g),
     ]
     if motion:
@@ -121,7 +121,7 @@ def log_columns(motion: bool = False) -> list[tuple[str, object]]:
         ]
     cols += [
         ("vt_mps", lambda f: f.state.vt_mps),
-        ("alpha_deg", lambda f: float(np.degrees(f.state.alpha_rad))),
+        ("alpha_deg", lambda f: math.degrees(f.state.alpha_rad)),
         ("north_m", lambda f: f.north_m),
         ("east_m", lambda f: f.east_m),
         ("ctl_elevator", lambda f: f.controls.elevator),

@@ -6,6 +6,7 @@ x forward, y right, z down).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -65,7 +66,7 @@ class AircraftState:
 
     @property
     def heading_deg(self) -> float:
-        return float(np.degrees(self.yaw_rad) % 360.0)
+        return math.degrees(self.yaw_rad) % 360.0  # math on scalars: numpy's doubles
 
 
 @dataclass(frozen=True, slots=True, eq=False)

@@ -369,3 +369,31 @@ def test_campaign_runs_report_zero_limit_violations(tmp_path):
     for r in res.results:
         assert r["platform"]["limit_violations"] == 0
         assert math.isfinite(r["platform"]["min_clearance_m"])
+
+
+def test_limit_invariant_counts_each_kind_of_violation(platform):
+    """The per-frame invariant that must stay 0 does fire: a joint past its range, a step too
+    fast, a speed change too sharp, and NaN, each counted once; motion within limits is not."""
+    ch, dt = platform.chain, platform.dt_s
+    q0 = platform.q_neutral.copy()
+
+    def count(*frames):
+        platform._q_hist = None
+        before = platform.limit_violations
+        for q in frames:
+            platform._check_invariants(np.asarray(q, float))
+        return platform.limit_violations - before
+
+    small = np.full(7, 0.2 * dt) * ch.vmax  # a fifth of every speed limit, reached gently
+    assert count(q0, q0 + 0.5 * small * 0.1, q0 + 1.5 * small * 0.1) == 0
+    past = q0.copy()
+    past[3] = ch.upper[3] + 1e-6
+    assert count(past) == 1
+    fast = q0.copy()
+    fast[1] += 1.01 * ch.vmax[1] * dt
+    assert count(q0, fast) == 1
+    sharp = q0.copy()
+    sharp[0] += 0.5 * ch.vmax[0] * dt  # from rest to half the rail's speed in one frame
+    assert 0.5 * ch.vmax[0] / dt > ch.amax[0]
+    assert count(q0, q0, sharp) == 1
+    assert count(np.full(7, np.nan)) == 1

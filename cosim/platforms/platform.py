@@ -101,6 +101,13 @@ class Platform:
         self.nan_commands = 0
         self.min_clearance = (math.inf, None, False, "")  # (clearance, q, colliding, nearest)
         self.q_last_target = self.q_neutral.copy()
+        ch, lim = self.chain, self.limiter
+        self._tolerated = (  # the invariants' bounds, rounding tolerance included
+            [x - 1e-9 for x in ch._lower],
+            [x + 1e-9 for x in ch._upper],
+            [x * (1 + 1e-6) + 1e-9 for x in lim._vmax],
+            [x * (1 + 1e-6) + 1e-6 for x in lim._amax],
+        )
 
     def close(self) -> None:
         self.bullet.close()
@@ -281,25 +288,18 @@ class Platform:
     def _check_invariants(self, q: np.ndarray) -> None:
         """Every frame: the joints as they are within position, speed and acceleration limits
         (a small tolerance for rounding). A violation is counted, never silent."""
-        ch, dt = self.chain, self.dt_s
+        dt = self.dt_s
         ql = q.tolist()
-        bad = False
-        lo, hi, vmax, amax = ch._lower, ch._upper, self.limiter._vmax, self.limiter._amax
+        lo, hi, vmax, amax = self._tolerated
+        bad = not all(a <= x <= b for a, x, b in zip(lo, ql, hi))  # NaN fails this too
         prev = self._q_hist
-        v = [0.0] * 7
-        for i, x in enumerate(ql):
-            if not (lo[i] - 1e-9 <= x <= hi[i] + 1e-9):  # NaN fails this too
-                bad = True
-            if prev is not None:
-                v[i] = (x - prev[0][i]) / dt
-                if abs(v[i]) > vmax[i] * (1 + 1e-6) + 1e-9:
-                    bad = True
-                if (
-                    prev[1] is not None
-                    and abs(v[i] - prev[1][i]) / dt > amax[i] * (1 + 1e-6) + 1e-6
-                ):
-                    bad = True
-        self._q_hist = (ql, v if prev is not None else None)
+        v = None
+        if prev is not None:
+            v = [(x - x0) / dt for x, x0 in zip(ql, prev[0])]
+            bad = bad or any(abs(vi) > m for vi, m in zip(v, vmax))
+            if prev[1] is not None:
+                bad = bad or any(abs(vi - v0) / dt > m for vi, v0, m in zip(v, prev[1], amax))
+        self._q_hist = (ql, v)
         self.limit_violations += int(bad)
 
     def _servo(self, q_cmd: np.ndarray) -> np.ndarray:
