@@ -352,7 +352,11 @@ def build_parser() -> argparse.ArgumentParser:
     be.add_argument("--json", default=None, help="also write the figures to this JSON file")
     be.add_argument("--duration", type=float, default=None, help="cap the bench flight (s)")
     be.add_argument(
-        "--campaign-s", type=float, default=60.0, help="length of the throughput runs (s)"
+        "--campaign-s",
+        type=float,
+        default=None,
+        help="cap the throughput campaign's flights (s), without figures; default: the whole "
+        "default campaign as shipped",
     )
     be.set_defaults(func=_bench)
 

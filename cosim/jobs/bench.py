@@ -3,8 +3,8 @@
 On one flight (the fighter plan, aggressive, MCA tuned, platform sivor): the full chain with a
 timer around every stage; then JSBSim alone, replaying the same pilot inputs; their ratio; the
 same flight with the MPC (its QP solve times, median and p99, and the loop's speed); peak
-memory; and campaign throughput (runs per minute) on 1 worker and on all cores, on a short
-version of the default campaign. Figures are ratios measured in the same run: machines are noisy.
+memory; and campaign throughput (runs per minute) on 1 worker and on all cores, on the default
+campaign (or its short version). Figures are ratios measured in the same run: machines are noisy.
 """
 
 from __future__ import annotations
@@ -110,11 +110,14 @@ def _jsbsim_alone(cols) -> float:
     return (time.perf_counter() - t0) / len(ctl)
 
 
-def _throughput(workers: int, duration_s: float) -> float:
+def _throughput(workers: int, duration_s: float | None) -> float:
+    """Runs per minute of the default campaign as shipped (figures and report included), on a
+    fresh output folder; with duration_s, its short version: flights capped, no figures."""
     from cosim.jobs.campaign import run_campaign
 
     spec = yaml.safe_load((ROOT / "scripts" / "campaigns" / "fighter-washout.yaml").read_text())
-    spec.update({"duration_s": duration_s, "figures": False})
+    if duration_s is not None:
+        spec.update({"duration_s": duration_s, "figures": False})
     with tempfile.TemporaryDirectory() as d:
         p = Path(d) / "spec.yaml"
         p.write_text(yaml.safe_dump(spec))
@@ -125,7 +128,9 @@ def _throughput(workers: int, duration_s: float) -> float:
 
 
 def bench(
-    json_path: str | Path | None = None, duration_s: float | None = None, campaign_s: float = 60.0
+    json_path: str | Path | None = None,
+    duration_s: float | None = None,
+    campaign_s: float | None = None,
 ) -> dict:
     run, res, wall, timers = _instrumented_run(duration_s)
     frames = res.frames
@@ -195,7 +200,8 @@ def format_bench(b: dict) -> str:
         f"  full co-simulation with it: {m['full_us_per_frame']:8.1f} us/frame  "
         f"{m['realtime_factor_full']:7.1f} x real time",
     ]
-    lines += [f"campaign throughput ({b['campaign_run_s']:g} s runs):"]
+    length = "whole flights" if b["campaign_run_s"] is None else f"{b['campaign_run_s']:g} s runs"
+    lines += [f"campaign throughput (the default campaign, {length}):"]
     lines += [f"  {k} worker(s): {v:6.1f} runs/min" for k, v in b["campaign_runs_per_min"].items()]
     lines.append(f"  speed-up on all cores: {b['campaign_speedup']:.2f}")
     return "\n".join(lines)
