@@ -132,8 +132,9 @@ def write_atomic_chunks(path: str | Path, chunks) -> None:
     os.replace(tmp, path)
 
 
-def read_csv(path: str | Path) -> dict[str, np.ndarray]:
-    """Read a log written by `Recorder` back into columns (numbers as float, others as str).
+def read_csv(path: str | Path, columns: Sequence[str] | None = None) -> dict[str, np.ndarray]:
+    """Read a log written by `Recorder` back into columns (numbers as float, others as str);
+    with `columns`, only those (the others are not parsed: less time and memory).
 
     Columns whose first value is a number are parsed by numpy's C reader (3× the speed of the
     csv module, the same doubles); if any of their values is not a number, the whole file is
@@ -143,18 +144,19 @@ def read_csv(path: str | Path) -> dict[str, np.ndarray]:
         header = next(reader, None)
         first = next(reader, None)
     if header is None or first is None or len(first) != len(header):
-        return _read_csv_plain(path)
-    numeric = [i for i, v in enumerate(first) if _is_number(v)]
-    text = [i for i, v in enumerate(first) if not _is_number(v)]
+        return _read_csv_plain(path, columns)
+    wanted = [i for i, n in enumerate(header) if columns is None or n in columns]
+    numeric = [i for i in wanted if _is_number(first[i])]
+    text = [i for i in wanted if not _is_number(first[i])]
     kw = dict(delimiter=",", skiprows=1, ndmin=2, quotechar='"', encoding="utf-8")
     try:
         nums = np.loadtxt(path, usecols=numeric, dtype=float, **kw) if numeric else None
         strs = np.loadtxt(path, usecols=text, dtype=str, **kw) if text else None
     except ValueError:
-        return _read_csv_plain(path)
+        return _read_csv_plain(path, columns)
     cols = {i: nums[:, j].copy() for j, i in enumerate(numeric)}
     cols.update({i: np.array(strs[:, j].tolist()) for j, i in enumerate(text)})
-    return {name: cols[i] for i, name in enumerate(header)}
+    return {header[i]: cols[i] for i in wanted}
 
 
 def _is_number(v: str) -> bool:
@@ -165,13 +167,17 @@ def _is_number(v: str) -> bool:
     return True
 
 
-def _read_csv_plain(path: str | Path) -> dict[str, np.ndarray]:
+def _read_csv_plain(
+    path: str | Path, columns: Sequence[str] | None = None
+) -> dict[str, np.ndarray]:
     with open(path, newline="") as fh:
         rows = list(csv.reader(fh))
     header, body = rows[0], rows[1:]
     cols = list(zip(*body)) if body else [()] * len(header)
     out: dict[str, np.ndarray] = {}
     for name, col in zip(header, cols):
+        if columns is not None and name not in columns:
+            continue
         try:
             out[name] = np.array(list(map(float, col)))
         except ValueError:

@@ -323,15 +323,17 @@ def flight_section(spec, out: Path, fl: str, results: list[dict]) -> dict:
     its figures. Made as soon as the flight's runs have all ended, while other runs fly."""
     import functools
 
-    from cosim.metrics import high_frequency_share
+    from cosim.metrics import CHANNELS, high_frequency_share
     from cosim.recorder import read_csv
 
     out = Path(out)
     logs = _ok_logs(out, results, fl)
     if not logs:
         return {"shares": None, "figures": []}
-    # each log is read once for the flight's figures (they use it several times)
-    read_log = functools.lru_cache(maxsize=None)(lambda run: read_csv(logs[run]))
+    # each log is read once, and only the columns the section draws
+    needed = ["t", "segment", "ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r"]
+    needed += [n for ac, sim, *_ in CHANNELS.values() for n in (ac, sim)]
+    read_log = functools.lru_cache(maxsize=None)(lambda run: read_csv(logs[run], needed))
     run = next(iter(logs))
     c = read_log(run)
     dt = float(np.median(np.diff(c["t"])))

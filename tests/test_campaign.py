@@ -352,6 +352,12 @@ def test_read_csv_fast_path_gives_the_plain_readers_arrays(fighter_short, tmp_pa
     c = read_csv(odd)
     assert c["alt_m"].dtype.kind == "U" and c["alt_m"][4] == "n/a"
     assert c["t"].dtype == float
+    # only some columns: those, in the file's order, the same arrays, on both paths
+    some = ["vest_sim_q", "t", "segment", "alt_m"]
+    for path, full in ((logs[0], read_csv(logs[0])), (odd, c)):
+        part = read_csv(path, some)
+        assert list(part) == [n for n in full if n in some]
+        assert all(np.array_equal(part[n], full[n]) for n in part)
 
 
 def test_recorder_blocks_give_the_same_columns_rows_and_text():
