@@ -156,6 +156,12 @@ def execute_job(
     job: RunJob, progress: Callable[[str, float], None] | None = None, onsets: bool = False
 ) -> dict:
     """Fly one run and write its folder; never raises: a failure is a result with an error."""
+    result = _fly(job, progress, onsets)
+    release_memory()  # the run's objects are gone now: the next run starts from a trimmed heap
+    return result
+
+
+def _fly(job: RunJob, progress, onsets: bool) -> dict:
     from cosim.metrics import flight_metrics
     from cosim.run import Run, RunSpec, write_outputs
 
@@ -212,6 +218,20 @@ def execute_job(
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "result.json", json.dumps(result, indent=1) + "\n")
     return result
+
+
+def release_memory() -> None:
+    """Give the memory a finished run (or report section) freed back to the system: without it
+    a process that flies runs one after the other peaks higher at each (glibc keeps freed heap
+    pages; a 1-worker campaign peaked at 320-330 MB, with it at the single run's 283)."""
+    import ctypes
+    import gc
+
+    gc.collect()
+    try:
+        ctypes.CDLL("libc.so.6").malloc_trim(0)
+    except (OSError, AttributeError):  # not glibc: nothing to trim
+        pass
 
 
 class _PartialLog:
@@ -391,6 +411,7 @@ class _EarlyReport:
                     self.sections[fl] = flight_section(self.spec, self.out, fl, runs)
                 except Exception:  # noqa: BLE001 - made again with the report, which says why
                     self.sections[fl] = None
+                release_memory()
 
 
 def _progress_bar(total: int, initial: int, show: bool):
