@@ -223,15 +223,33 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
 def release_memory() -> None:
     """Give the memory a finished run (or report section) freed back to the system: without it
     a process that flies runs one after the other peaks higher at each (glibc keeps freed heap
-    pages; a 1-worker campaign peaked at 320-330 MB, with it at the single run's 283)."""
+    pages; a 1-worker campaign peaked at 320-330 MB, with it at 290).
+
+    A Ctrl-C during the collection would be raised inside some object's finalizer, where Python
+    prints and drops it: it is held until the collection is over, then handled as it would
+    have been."""
     import ctypes
     import gc
+    import signal
+    import threading
 
-    gc.collect()
+    held: list[int] = []
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, lambda *_: held.append(1)) if main else None
     try:
-        ctypes.CDLL("libc.so.6").malloc_trim(0)
-    except (OSError, AttributeError):  # not glibc: nothing to trim
-        pass
+        gc.collect()
+        try:
+            ctypes.CDLL("libc.so.6").malloc_trim(0)
+        except (OSError, AttributeError):  # not glibc: nothing to trim
+            pass
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, previous)
+    if held:
+        if callable(previous):
+            previous(signal.SIGINT, None)
+        elif previous == signal.SIG_DFL:
+            signal.raise_signal(signal.SIGINT)
 
 
 class _PartialLog:
