@@ -170,3 +170,38 @@ def test_the_known_future_is_exactly_the_cues_the_mca_is_given():
     assert res.error is None and len(given) == 480
     for i, fut in enumerate(run.mca.future_inputs):
         assert np.array_equal(fut[1 : 1 + len(given)], np.array([g[i] for g in given]))
+
+
+def test_a_ctrl_c_caught_by_osqp_stops_the_run_a_failed_solve_does_not(params):
+    """OSQP catches a SIGINT that lands inside a solve and returns "interrupted": that is the
+    user's Ctrl-C and must reach Python; a solve that fails otherwise (here: out of iterations)
+    is counted, and the last plan is followed on."""
+    from types import SimpleNamespace
+
+    import osqp
+
+    mca = build_mca(params, 1 / 120)
+    ch = mca.ch[0]
+    ref = mca._reference(0)
+
+    class Stub:  # the solver's answer only; the MPC's handling of it is under test
+        def __init__(self, status):
+            self.status = status
+
+        def update(self, **_):
+            pass
+
+        def solve(self, raise_error=False):
+            return SimpleNamespace(info=SimpleNamespace(status_val=int(self.status)), x=None)
+
+    real = ch.prob
+    try:
+        ch.prob = Stub(osqp.SolverStatus.OSQP_MAX_ITER_REACHED)
+        before = ch.failures
+        u = ch.solve(ref)
+        assert ch.failures == before + 1 and np.all(np.isfinite(u))
+        ch.prob = Stub(osqp.SolverStatus.OSQP_SIGINT)
+        with pytest.raises(KeyboardInterrupt):
+            ch.solve(ref)
+    finally:
+        ch.prob = real

@@ -140,6 +140,7 @@ class Channel:
         import osqp
 
         self.name, self.N = name, N
+        self._interrupted = int(osqp.SolverStatus.OSQP_SIGINT)
         dofs = trans + ([rot] if rot is not None else [])
         nd = len(dofs)
         Ao, Bo, Co, _ = _ss(otolith_tf())
@@ -255,6 +256,9 @@ class Channel:
         c0 = self.rs * (self.Phi[self.rows] @ self.x)
         self.prob.update(q=q, l=np.r_[-self.bs - c0, -self.bi], u=np.r_[self.bs - c0, self.bi])
         res = self.prob.solve(raise_error=False)
+        if res.info.status_val == self._interrupted:
+            # OSQP catches a Ctrl-C that lands in a solve: it is the user's, not a bad solve
+            raise KeyboardInterrupt
         ok = res.info.status_val in (1, 2) and res.x is not None and np.all(np.isfinite(res.x))
         if ok:
             self.plan, self.plan_i = (self.S * res.x).reshape(N, self.nd), 0
