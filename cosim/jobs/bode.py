@@ -59,5 +59,10 @@ def bode(platform: str, mcas: list[str], out_dir: str | Path, dt_s: float | None
     write_atomic(out / "bode.csv", buf.getvalue())
     from cosim.report import plot_bode
 
-    plot_bode(rows, out / "bode.png", title=f"{platform}: {', '.join(mcas)}")
+    shown = list(dict.fromkeys(r[0] for r in rows))
+    skipped = [m for m in mcas if m not in shown]
+    title = f"{platform}: {', '.join(shown)}"
+    if skipped:  # say so: the figure's legend would otherwise just lack them
+        title += f" ({', '.join(skipped)}: an MPC, no transfer function; see cosim omct)"
+    plot_bode(rows, out / "bode.png", title=title)
     return out
