@@ -291,14 +291,21 @@ class Platform:
         dt = self.dt_s
         ql = q.tolist()
         lo, hi, vmax, amax = self._tolerated
-        bad = not all(a <= x <= b for a, x, b in zip(lo, ql, hi))  # NaN fails this too
         prev = self._q_hist
-        v = None
-        if prev is not None:
-            v = [(x - x0) / dt for x, x0 in zip(ql, prev[0])]
-            bad = bad or any(abs(vi) > m for vi, m in zip(v, vmax))
-            if prev[1] is not None:
-                bad = bad or any(abs(vi - v0) / dt > m for vi, v0, m in zip(v, prev[1], amax))
+        bad = False
+        if prev is None:
+            for i, x in enumerate(ql):
+                if not (lo[i] <= x <= hi[i]):  # NaN fails this too
+                    bad = True
+            v = None
+        else:
+            q0, v0 = prev
+            v = [(x - x0) / dt for x, x0 in zip(ql, q0)]
+            for i, x in enumerate(ql):
+                if not (lo[i] <= x <= hi[i]) or abs(v[i]) > vmax[i]:
+                    bad = True
+                elif v0 is not None and abs(v[i] - v0[i]) / dt > amax[i]:
+                    bad = True
         self._q_hist = (ql, v)
         self.limit_violations += int(bad)
 
