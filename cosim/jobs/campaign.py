@@ -400,7 +400,6 @@ class _EarlyReport:
 
     def __init__(self, spec: CampaignSpec, out: Path, jobs: list[RunJob], done: dict) -> None:
         self.spec, self.out = spec, out
-        self.order = [j.name for j in jobs]
         self.flights = {
             f.label: [j.name for j in jobs if j.flight == f.label] for f in spec.flights
         }
