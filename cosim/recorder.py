@@ -71,9 +71,6 @@ class Recorder:
             for name, o in zip(self.names, out)
         }
 
-    def column(self, name: str) -> np.ndarray:
-        return self.columns()[name]
-
     def columns(self) -> dict[str, np.ndarray]:
         """All columns by name, as `read_csv` returns them from the written file."""
         return self.columns_from(0)
@@ -87,7 +84,7 @@ def _block(rows: list[tuple]) -> list[np.ndarray]:
 def csv_chunks(cols: dict[str, np.ndarray], rows: int = 4096, header: bool = True):
     """The CSV text of whole columns (the header line first, unless not wanted) in pieces of
     `rows` rows (a whole flight's text at once would take hundreds of MB of strings), formatted
-    a column at a time as `_fmt` formats a value."""
+    a column at a time (`_text_column`)."""
     n = len(next(iter(cols.values()))) if cols else 0
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
@@ -102,18 +99,13 @@ def csv_chunks(cols: dict[str, np.ndarray], rows: int = 4096, header: bool = Tru
 
 
 def _text_column(c: np.ndarray) -> list[str]:
+    """A column's values as text: floats as their shortest round-trip repr (exact, and the same
+    bytes for the same values), integers and booleans as integers, text as it is."""
     if c.dtype.kind == "f":
-        return list(map(repr, c.tolist()))  # shortest round-trip, as _fmt
+        return list(map(repr, c.tolist()))
     if c.dtype.kind in "iub":
         return list(map(str, c.astype(int).tolist()))
     return c.tolist()
-
-
-def _fmt(v: float | int) -> str:
-    # shortest round-trip repr: exact, and identical bytes for identical values
-    if isinstance(v, (bool, int, np.integer)):
-        return str(int(v))
-    return repr(float(v))
 
 
 def write_atomic(path: str | Path, text: str) -> None:
