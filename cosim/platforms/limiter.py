@@ -16,6 +16,12 @@ import math
 import numpy as np
 
 
+def _stop_speed(d: float, adt: float, adt2: float) -> float:
+    """The largest speed from which a joint stops within distance d ≥ 0 (adt = a·dt,
+    adt2 = a·dt·dt; positions updated q += v·dt after each speed change of at most a·dt)."""
+    return adt * (math.sqrt(0.25 + 2.0 * max(d, 0.0) / adt2) - 0.5)
+
+
 class JointLimiter:
     """Block: target joints → commanded joints, with explicit state (q, v)."""
 
@@ -23,12 +29,12 @@ class JointLimiter:
         self.lower, self.upper = np.asarray(lower, float), np.asarray(upper, float)
         self.vmax, self.amax = np.asarray(vmax, float), np.asarray(amax, float)
         self.dt = dt_s
-        self._lo, self._hi = self.lower.tolist(), self.upper.tolist()
-        self._vmax, self._amax = self.vmax.tolist(), self.amax.tolist()
-        # per joint: lower, upper, vmax, a·dt, a·dt·dt (as _brake1 forms them)
+        # per joint, as plain floats: lower, upper, vmax, a·dt, a·dt·dt
         self._joints = [
             (lo, hi, vm, a * dt_s, (a * dt_s) * dt_s)
-            for lo, hi, vm, a in zip(self._lo, self._hi, self._vmax, self._amax)
+            for lo, hi, vm, a in zip(
+                *(x.tolist() for x in (self.lower, self.upper, self.vmax, self.amax))
+            )
         ]
         self.q = np.clip(np.zeros_like(self.lower), self.lower, self.upper)
         self.v = np.zeros_like(self.lower)
@@ -58,15 +64,15 @@ class JointLimiter:
             v_tgt = -vmax if -vmax > v_tgt else v_tgt
             v_tgt = vmax if vmax < v_tgt else v_tgt
             # (1) follow the target, closing the gap no faster than braking allows; stay inside
-            reach = adt * (math.sqrt(0.25 + 2.0 * max(abs(err), 0.0) / adt2) - 0.5)
+            reach = _stop_speed(abs(err), adt, adt2)
             gap = err / dt - v_tgt
             gap = -reach if -reach > gap else gap
             v_des = v_tgt + (reach if reach < gap else gap)
             if v_des < 0.0:
-                stop = -(adt * (math.sqrt(0.25 + 2.0 * max(qi - lo, 0.0) / adt2) - 0.5))
+                stop = -_stop_speed(qi - lo, adt, adt2)
                 v_des = stop if stop > v_des else v_des
             elif v_des > 0.0:
-                stop = adt * (math.sqrt(0.25 + 2.0 * max(hi - qi, 0.0) / adt2) - 0.5)
+                stop = _stop_speed(hi - qi, adt, adt2)
                 v_des = stop if stop < v_des else v_des
             # (2) speed, (3) acceleration
             v_des = -vmax if -vmax > v_des else v_des

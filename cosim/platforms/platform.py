@@ -105,8 +105,8 @@ class Platform:
         self._tolerated = (  # the invariants' bounds, rounding tolerance included
             [x - 1e-9 for x in ch._lower],
             [x + 1e-9 for x in ch._upper],
-            [x * (1 + 1e-6) + 1e-9 for x in lim._vmax],
-            [x * (1 + 1e-6) + 1e-6 for x in lim._amax],
+            [x * (1 + 1e-6) + 1e-9 for x in lim.vmax.tolist()],
+            [x * (1 + 1e-6) + 1e-6 for x in lim.amax.tolist()],
         )
 
     def close(self) -> None:
