@@ -4,7 +4,7 @@ PYTHON ?= python3
 VENV := .venv
 STAMP := $(VENV)/.installed
 BIN := $(VENV)/bin
-CAMPAIGN ?= scripts/campaigns/fighter-washout.yaml
+CAMPAIGN ?= fighter-washout
 CAMPAIGN_OUT ?= runs/fighter-washout
 
 .PHONY: setup test test-all lint format campaign clean

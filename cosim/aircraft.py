@@ -18,14 +18,11 @@ from typing import Literal
 import jsbsim
 import numpy as np
 
-from cosim import config
+from cosim import config, resources
 from cosim.config import num
 from cosim.frames import FT_TO_M, LBF_TO_N, SLUG_TO_KG, structural_to_body_m
 from cosim.pilots.laws import PilotGains
 from cosim.signals import AircraftState, Controls
-
-ROOT = Path(__file__).resolve().parent.parent
-AIRCRAFT_DIR = ROOT / "aircraft"
 
 TRIM_MODES = {"longitudinal": 0, "full": 1}
 TRIM_TURN = 5
@@ -64,7 +61,7 @@ class AircraftConfig:
     model: str
     role: Literal["fighter", "business_jet", "transport"]
     description: str = ""
-    model_dir: str | None = None  # a folder inside aircraft/ holding a (corrected) model copy
+    model_dir: str | None = None  # a folder beside the YAML holding a (corrected) model copy
     initial: InitialCondition = field(default_factory=InitialCondition)
     trim: Literal["longitudinal", "full"] = "full"
     afterburner_above: float | None = num(None, 0.0, 1.0)  # throttle above this lights it
@@ -73,17 +70,29 @@ class AircraftConfig:
     pilot: PilotGains = field(default_factory=PilotGains)
     # an FCS yaw-damper term (rudder-command units) the scripted pilot may cancel in turns
     yaw_damper_property: str | None = None
+    source_dir: str = config.internal("")  # the YAML's folder
 
 
 def load_config(name_or_path: str | Path) -> AircraftConfig:
-    """`f16` → aircraft/f16.yaml; a path is read as given."""
-    path = Path(name_or_path)
-    if path.suffix not in (".yaml", ".yml"):
-        path = AIRCRAFT_DIR / f"{name_or_path}.yaml"
-        if not path.exists():
-            known = ", ".join(sorted(p.stem for p in AIRCRAFT_DIR.glob("*.yaml")))
-            raise config.ConfigError(f"{path}: no such aircraft '{name_or_path}', known: {known}")
-    return config.load(AircraftConfig, path)
+    """`f16` → aircraft/f16.yaml along the search path (cosim.resources); a path as given."""
+    path = resources.find("aircraft", name_or_path)
+    cfg = config.load(AircraftConfig, path)
+    object.__setattr__(cfg, "source_dir", str(path.parent.resolve()))
+    return cfg
+
+
+def _model_dir(cfg: AircraftConfig) -> Path:
+    """The folder of the model copy: beside the aircraft's YAML, else in the aircraft folders
+    along the search path (a user's copy of a shipped YAML keeps using the shipped models)."""
+    candidates = [Path(cfg.source_dir)] if cfg.source_dir else []
+    candidates += resources.folders("aircraft")
+    for d in candidates:
+        if (d / cfg.model_dir / cfg.model).is_dir():
+            return d / cfg.model_dir
+    where = ", ".join(str(d) for d in candidates)
+    raise config.ConfigError(
+        f"{cfg.name}: model_dir: no '{cfg.model_dir}/{cfg.model}' folder in {where}"
+    )
 
 
 class _Silenced:
@@ -129,7 +138,7 @@ class Aircraft:
         fdm.set_output_path(self._outdir.name)  # models with <output> write here, not in cwd
         with _Silenced() as quiet:
             if cfg.model_dir is not None:
-                model_dir = AIRCRAFT_DIR / cfg.model_dir
+                model_dir = _model_dir(cfg)
                 ok = fdm.load_model_with_paths(
                     cfg.model,
                     str(model_dir),

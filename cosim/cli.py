@@ -9,6 +9,7 @@ import argparse
 import os
 import sys
 
+from cosim import resources
 from cosim.aircraft import AircraftError
 from cosim.config import ConfigError
 from cosim.scheduler import SchedulerError
@@ -195,6 +196,24 @@ def _omct(args: argparse.Namespace) -> int:
     return 0
 
 
+def _list(args) -> int:
+    from cosim.cueing import list_presets
+
+    for kind in resources.KINDS:
+        where = ", ".join(str(d) for d in resources.folders(kind))
+        if kind == "platforms":
+            names = sorted(
+                {p.parent.name for d in resources.folders(kind) for p in d.glob("*/platform.yaml")}
+            )
+        else:
+            names = resources.known(kind)
+        print(f"{kind} ({where}):")
+        for n in names:
+            extra = f"  MCA presets: {', '.join(list_presets(n))}" if kind == "platforms" else ""
+            print(f"  {n}{extra}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     from cosim import __version__
 
@@ -205,7 +224,23 @@ def build_parser() -> argparse.ArgumentParser:
         "the pilot feels.",
     )
     p.add_argument("--version", action="version", version=f"cosim {__version__}")
+    p.add_argument(
+        "--path",
+        action="append",
+        default=[],
+        metavar="DIR",
+        help="a folder of your own data (DIR/aircraft, DIR/platforms, DIR/plans, "
+        "DIR/campaigns, DIR/tunes), searched before COSIM_PATH and the shipped data; repeatable",
+    )
     sub = p.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
+
+    ls = sub.add_parser(
+        "list",
+        help="list the aircraft, platforms, MCA presets, plans, campaigns and tunes by name",
+        description="Every name a command accepts, with the folders searched (--path, "
+        "COSIM_PATH, then the data shipped with cosim).",
+    )
+    ls.set_defaults(func=_list)
 
     f = sub.add_parser(
         "fly",
@@ -213,11 +248,12 @@ def build_parser() -> argparse.ArgumentParser:
         description="Fly one aircraft through the scheduler (as fast as possible) and write "
         "OUT/log.csv (one row per frame, SI units) and OUT/summary.json.",
     )
-    f.add_argument("--aircraft", default="f16", help="aircraft name in aircraft/ (default f16)")
+    f.add_argument("--aircraft", default="f16", help="aircraft, by name or YAML path (default f16)")
     f.add_argument(
         "--plan",
         default=None,
-        help="flight plan in scripts/plans/ (fighter, transport, ...); without one the aircraft "
+        help="flight plan, by name (fighter, transport, ...; see cosim list) or path; without one "
+        "the aircraft "
         "flies trimmed level flight hands-off",
     )
     f.add_argument("--profile", default="smooth", help="pilot profile of the plan (default smooth)")
@@ -281,7 +317,9 @@ def build_parser() -> argparse.ArgumentParser:
         "OUT/metrics.csv, OUT/report.md, figures, and one folder per run under OUT/runs/. "
         "Rerunning resumes: runs already done with the same configuration are skipped.",
     )
-    c.add_argument("spec", help="campaign YAML (e.g. scripts/campaigns/fighter-washout.yaml)")
+    c.add_argument(
+        "spec", help="campaign, by name (e.g. fighter-washout; see cosim list) or YAML path"
+    )
     c.add_argument("--out", required=True, help="output folder")
     _add_executor_args(c)
     c.set_defaults(func=_campaign)
@@ -294,7 +332,7 @@ def build_parser() -> argparse.ArgumentParser:
         "population one campaign through the campaign executor: OUT/tune.csv (every candidate), "
         "OUT/best.yaml (the best collision- and limit-free preset). Exit 1 if none was.",
     )
-    tu.add_argument("spec", help="tune YAML (e.g. scripts/tunes/fighter-baseline.yaml)")
+    tu.add_argument("spec", help="tune spec, by name (e.g. fighter-baseline) or YAML path")
     tu.add_argument("--out", required=True, help="output folder")
     _add_executor_args(tu)
     tu.set_defaults(func=_tune)
@@ -379,6 +417,8 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
+        if args.path:
+            resources.add_search_path(args.path)
         if not getattr(args, "func", None):
             parser.print_help()
             return EXIT_USAGE

@@ -35,6 +35,12 @@ def num(default: float, lo: float | None = None, hi: float | None = None, **kw: 
     return dataclasses.field(default=default, metadata=limits(lo, hi, **kw))
 
 
+def internal(default: Any) -> Any:
+    """A field set after loading (where its file was found), not read from YAML, not part of
+    what the file says (left out of to_plain and so of hashes)."""
+    return dataclasses.field(default=default, compare=False, metadata={"internal": True})
+
+
 def load_yaml(path: str | Path) -> Any:
     """Read a YAML file with `safe_load`; syntax errors become a ConfigError naming the file."""
     path = Path(path)
@@ -169,7 +175,9 @@ def _convert(tp: Any, value: Any, source: str, key: str, meta: dict | None) -> A
 def _convert_dataclass(cls: Any, value: Any, source: str, key: str) -> Any:
     if not isinstance(value, dict):
         raise ConfigError(f"{_where(source, key)}: expected a mapping, got {value!r}")
-    fields = {f.name: f for f in dataclasses.fields(cls) if f.init}
+    fields = {
+        f.name: f for f in dataclasses.fields(cls) if f.init and not f.metadata.get("internal")
+    }
     unknown = [k for k in value if k not in fields]
     if unknown:
         allowed = ", ".join(sorted(fields))
@@ -200,7 +208,8 @@ def _convert_dataclass(cls: Any, value: Any, source: str, key: str) -> Any:
 def to_plain(obj: Any) -> Any:
     """A dataclass tree as plain JSON-able data (for summaries and hashes)."""
     if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
-        return {f.name: to_plain(getattr(obj, f.name)) for f in dataclasses.fields(obj)}
+        fields = [f for f in dataclasses.fields(obj) if not f.metadata.get("internal")]
+        return {f.name: to_plain(getattr(obj, f.name)) for f in fields}
     if isinstance(obj, (tuple, list)):
         return [to_plain(v) for v in obj]
     if isinstance(obj, (dict, types.MappingProxyType)):

@@ -23,7 +23,7 @@ import jsbsim
 import numpy as np
 
 import cosim
-from cosim import config
+from cosim import config, resources
 from cosim.aircraft import Aircraft, AircraftConfig, load_config
 from cosim.config import num
 from cosim.pilot_station import cue_at_eye
@@ -454,16 +454,9 @@ def _title(result: RunResult) -> str:
 
 def run_hash(spec: RunSpec) -> str:
     """Hash of everything that decides a run's result: the spec and every file it reads."""
-    from cosim.pilots.plan import PLANS_DIR
-
     parts: list = [config.to_plain(spec), config.to_plain(load_config(spec.aircraft))]
     if spec.plan is not None:
-        path = (
-            Path(spec.plan)
-            if spec.plan.endswith((".yaml", ".yml"))
-            else PLANS_DIR / f"{spec.plan}.yaml"
-        )
-        parts.append(path.read_text() if path.exists() else spec.plan)
+        parts.append(resources.find("plans", spec.plan).read_text())
     if spec.platform is not None:
         from cosim.cueing import preset_path
         from cosim.platforms.config import load_platform

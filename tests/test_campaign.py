@@ -15,7 +15,7 @@ from cosim.metrics import flight_metrics
 from cosim.recorder import read_csv
 from tests.conftest import ROOT
 
-CAMPAIGNS = ROOT / "scripts" / "campaigns"
+CAMPAIGNS = ROOT / "data" / "campaigns"
 GOLDEN = ROOT / "tests" / "data" / "golden"
 
 

@@ -32,8 +32,8 @@ FILES = {
         lambda p: config.load(PlatformSpec, p),
     ),
     "preset": (ROOT / "platforms" / "sivor" / "tuned.yaml", lambda p: load_preset("sivor", str(p))),
-    "plan": (ROOT / "scripts" / "plans" / "fighter.yaml", lambda p: load_plan(str(p))),
-    "campaign": (ROOT / "scripts" / "campaigns" / "fighter-washout.yaml", lambda p: load_spec(p)),
+    "plan": (ROOT / "data" / "plans" / "fighter.yaml", lambda p: load_plan(str(p))),
+    "campaign": (ROOT / "data" / "campaigns" / "fighter-washout.yaml", lambda p: load_spec(p)),
 }
 BAD_VALUES = st.sampled_from(
     ["text", -1e12, 1e12, float("nan"), float("inf"), -5, True, [], {"a": 1}, None, "5 m"]
@@ -127,7 +127,7 @@ def test_bad_logs_for_replay_exit_2_in_one_line_and_write_nothing(
 
 
 def test_bad_campaign_spec_writes_nothing_over_existing_results(tmp_path, cosim_cli):
-    spec = yaml.safe_load((ROOT / "scripts" / "campaigns" / "fighter-washout.yaml").read_text())
+    spec = yaml.safe_load((ROOT / "data" / "campaigns" / "fighter-washout.yaml").read_text())
     spec["mcas"] = ["baseline", 3.5]
     p = tmp_path / "bad.yaml"
     p.write_text(yaml.safe_dump(spec))
@@ -142,12 +142,12 @@ def test_bad_campaign_spec_writes_nothing_over_existing_results(tmp_path, cosim_
 # ---- faults mid-run ------------------------------------------------------------------------
 
 
-_DEFAULT = yaml.safe_load((ROOT / "scripts" / "campaigns" / "fighter-washout.yaml").read_text())
+_DEFAULT = yaml.safe_load((ROOT / "data" / "campaigns" / "fighter-washout.yaml").read_text())
 RUNS = len(_DEFAULT["flights"]) * len(_DEFAULT["mcas"])
 
 
 def _short_spec(tmp_path: Path, duration=12.0, extra=None) -> Path:
-    data = yaml.safe_load((ROOT / "scripts" / "campaigns" / "fighter-washout.yaml").read_text())
+    data = yaml.safe_load((ROOT / "data" / "campaigns" / "fighter-washout.yaml").read_text())
     data.update({"duration_s": duration, "figures": False, **(extra or {})})
     p = tmp_path / "spec.yaml"
     p.write_text(yaml.safe_dump(data))

@@ -10,11 +10,9 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Protocol
 
-from cosim import config
+from cosim import config, resources
 from cosim.config import ConfigError
 from cosim.signals import Cue, MotionCommand
-
-PLATFORMS_DIR = Path(__file__).resolve().parent.parent.parent / "platforms"
 
 
 class MCA(Protocol):
@@ -25,25 +23,38 @@ class MCA(Protocol):
     def step(self, cue: Cue) -> MotionCommand: ...
 
 
+def _preset_folders(platform: str) -> list[Path]:
+    """The platform's folder and, along the search path, every `platforms/<name>/` folder of
+    the same name (where a user keeps presets of their own for a shipped platform)."""
+    home = resources.platform_folder(platform)
+    if resources.is_path(platform):
+        return [home]
+    name = home.name
+    return [d / name for d in resources.folders("platforms") if (d / name).is_dir()]
+
+
 def preset_path(platform: str, name: str) -> Path:
-    folder = PLATFORMS_DIR / platform
-    if not folder.is_dir():
-        known = ", ".join(sorted(p.name for p in PLATFORMS_DIR.iterdir() if p.is_dir()))
-        raise ConfigError(f"{folder}: no such platform '{platform}', known: {known}")
-    path = Path(name) if name.endswith((".yaml", ".yml")) else folder / f"{name}.yaml"
-    if not path.exists():
-        known = ", ".join(sorted(list_presets(platform)))
-        raise ConfigError(f"{path}: no MCA preset '{name}' for {platform}, known: {known}")
-    return path
+    if resources.is_path(name):
+        path = Path(name)
+        if not path.is_file():
+            raise ConfigError(f"{path}: no such MCA preset file")
+        return path
+    for folder in _preset_folders(platform):
+        path = folder / f"{name}.yaml"
+        if path.is_file() and name != "platform":
+            return path
+    known = ", ".join(list_presets(platform))
+    raise ConfigError(f"no MCA preset '{name}' for platform {platform}, known: {known}")
 
 
 def list_presets(platform: str) -> list[str]:
-    out = []
-    for p in sorted((PLATFORMS_DIR / platform).glob("*.yaml")):
-        data = config.load_yaml(p)
-        if isinstance(data, dict) and "kind" in data:
-            out.append(p.stem)
-    return out
+    out = set()
+    for folder in _preset_folders(platform):
+        for p in folder.glob("*.yaml"):
+            data = config.load_yaml(p)
+            if p.stem != "platform" and isinstance(data, dict) and "kind" in data:
+                out.add(p.stem)
+    return sorted(out)
 
 
 def load_preset(platform: str, name: str):

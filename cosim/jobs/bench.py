@@ -20,9 +20,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from cosim import resources
 from cosim.recorder import write_atomic
-
-ROOT = Path(__file__).resolve().parent.parent.parent
 
 
 class _Timer:
@@ -115,7 +114,7 @@ def _throughput(workers: int, duration_s: float | None) -> float:
     fresh output folder; with duration_s, its short version: flights capped, no figures."""
     from cosim.jobs.campaign import run_campaign
 
-    spec = yaml.safe_load((ROOT / "scripts" / "campaigns" / "fighter-washout.yaml").read_text())
+    spec = yaml.safe_load(resources.find("campaigns", "fighter-washout").read_text())
     if duration_s is not None:
         spec.update({"duration_s": duration_s, "figures": False})
     with tempfile.TemporaryDirectory() as d:

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
-from cosim import config
+from cosim import config, resources
 from cosim.config import ConfigError, num
 from cosim.recorder import write_atomic
 
@@ -85,7 +85,8 @@ class CampaignSpec:
 
 
 def load_spec(path: str | Path) -> CampaignSpec:
-    path = Path(path)
+    """A campaign by name (campaigns/<name>.yaml along the search path) or path."""
+    path = resources.find("campaigns", path)
     spec = config.load(CampaignSpec, path)
     # validate every name now, so a typo fails before hours of flying
     from cosim.aircraft import load_config
@@ -334,6 +335,7 @@ def run_campaign(
     address: str | None = None,
     show_progress: bool = True,
 ) -> CampaignResult:
+    spec_path = resources.find("campaigns", spec_path)
     spec = load_spec(spec_path)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)

@@ -27,7 +27,7 @@ from typing import Literal
 import numpy as np
 import yaml
 
-from cosim import config
+from cosim import config, resources
 from cosim.config import ConfigError, num
 from cosim.recorder import write_atomic
 
@@ -104,11 +104,17 @@ def load_tune(path: str | Path) -> Tune:
     from cosim.cueing import load_preset, preset_path
     from cosim.jobs.campaign import load_spec
 
-    path = Path(path)
+    path = resources.find("tunes", path)
     spec = config.load(TuneSpec, path)
-    camp_path = (path.parent / spec.campaign).resolve()
-    if not camp_path.exists():
-        raise ConfigError(f"{path}: campaign: no such file {camp_path}")
+    if resources.is_path(spec.campaign):  # relative to the tune file
+        camp_path = (path.parent / spec.campaign).resolve()
+        if not camp_path.exists():
+            raise ConfigError(f"{path}: campaign: no such file {camp_path}")
+    else:
+        try:
+            camp_path = resources.find("campaigns", spec.campaign)
+        except ConfigError as e:
+            raise ConfigError(f"{path}: campaign: {e}") from None
     camp = load_spec(camp_path)
     ppath = preset_path(camp.platform, spec.preset)
     preset = config.load_yaml(ppath)

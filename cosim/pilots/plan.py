@@ -1,4 +1,4 @@
-"""Flight plans and pilot profiles as data (scripts/plans/*.yaml), and the scripted pilot.
+"""Flight plans and pilot profiles as data (data/plans/*.yaml), and the scripted pilot.
 
 A plan is a list of maneuvers plus the profiles it can be flown with (`smooth`, `aggressive`).
 A profile says how hard the pilot flies: g levels, g-onset rate, roll rate, bank, throttle. A seeded
@@ -15,13 +15,11 @@ from typing import Literal
 
 import numpy as np
 
-from cosim import config
+from cosim import config, resources
 from cosim.config import ConfigError, num
 from cosim.pilots import maneuvers as mv
 from cosim.pilots.laws import Demand, FlightControl, PilotGains
 from cosim.signals import AircraftState, Controls
-
-PLANS_DIR = Path(__file__).resolve().parent.parent.parent / "scripts" / "plans"
 
 ManeuverType = Literal[
     "level", "turn", "loop", "immelmann", "roll", "pitch_doublet", "step", "climb", "descent"
@@ -118,13 +116,9 @@ def check_plan(plan: Plan, source: str) -> None:
 
 
 def load_plan(name_or_path: str | Path) -> tuple[Plan, str]:
-    """`fighter` → scripts/plans/fighter.yaml. Returns the plan and its file name."""
-    path = Path(name_or_path)
-    if path.suffix not in (".yaml", ".yml"):
-        path = PLANS_DIR / f"{name_or_path}.yaml"
-        if not path.exists():
-            known = ", ".join(sorted(p.stem for p in PLANS_DIR.glob("*.yaml")))
-            raise ConfigError(f"{path}: no such plan '{name_or_path}', known: {known}")
+    """`fighter` → plans/fighter.yaml along the search path (cosim.resources); a path as given.
+    Returns the plan and its file name."""
+    path = resources.find("plans", name_or_path)
     plan = config.load(Plan, path)
     check_plan(plan, str(path))
     return plan, str(path)

@@ -6,10 +6,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
-from cosim import config
+from cosim import config, resources
 from cosim.config import ConfigError, num
-
-PLATFORMS_DIR = Path(__file__).resolve().parent.parent.parent / "platforms"
 
 Vec3 = tuple[float, float, float]
 
@@ -103,6 +101,7 @@ class PlatformSpec:
     park: Park = field(default_factory=Park)
     safety: Safety = field(default_factory=Safety)
     pipeline: Pipeline = field(default_factory=Pipeline)
+    source_dir: str = config.internal("")  # platform.yaml's folder
 
     def __post_init__(self) -> None:
         if len(self.joints) != 6:
@@ -110,15 +109,14 @@ class PlatformSpec:
 
     @property
     def folder(self) -> Path:
-        return PLATFORMS_DIR / self.name
+        return Path(self.source_dir)
 
 
-def load_platform(name: str) -> PlatformSpec:
-    path = PLATFORMS_DIR / name / "platform.yaml"
-    if not path.exists():
-        known = ", ".join(sorted(p.parent.name for p in PLATFORMS_DIR.glob("*/platform.yaml")))
-        raise ConfigError(f"{path}: no such platform '{name}', known: {known}")
+def load_platform(name_or_path: str | Path) -> PlatformSpec:
+    folder = resources.platform_folder(name_or_path)
+    path = folder / "platform.yaml"
     spec = config.load(PlatformSpec, path)
-    if spec.name != name:
-        raise ConfigError(f"{path}: name: '{spec.name}' must be the folder's name '{name}'")
+    if spec.name != folder.name:
+        raise ConfigError(f"{path}: name: '{spec.name}' must be the folder's name '{folder.name}'")
+    object.__setattr__(spec, "source_dir", str(folder.resolve()))
     return spec
