@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import control as ct
 import numpy as np
 
-from cosim.cueing.filters import AxisFilters, DiscreteSS
+from cosim.lti import AxisFilters, DiscreteSS
 
 OTOLITH_THRESHOLD_MPS2 = 0.08
 SCC_THRESHOLD_DPS = 3.0

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import csv
+import io
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -11,8 +13,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from cosim.config import ConfigError  # noqa: E402
+from cosim.cueing import capabilities, load_preset  # noqa: E402
+from cosim.lti import DiscreteSS, continuous_response  # noqa: E402
 from cosim.pilots.stats import segment_runs  # noqa: E402
-from cosim.recorder import Recorder  # noqa: E402
+from cosim.recorder import Recorder, write_atomic  # noqa: E402
 
 # seed 2's Figure 3 colours: 180° turn pink, 360° turn blue, loop green, Immelmann orange
 SEGMENT_COLOURS = {
@@ -177,7 +182,7 @@ def campaign_report(
     """report.md. `sections`: each flight's `flight_section`, if already made (as its runs
     ended, while others still flew); `bode_done`: the Bode figure is already drawn."""
     out = Path(out)
-    from cosim.jobs.campaign import mca_label
+    from cosim.cueing import mca_label
 
     flights = [f.label for f in spec.flights]
     mcas = [mca_label(m) for m in spec.mcas]
@@ -346,7 +351,7 @@ def flight_section(spec, out: Path, fl: str, results: list[dict]) -> dict:
 def _flight_figures(spec, out: Path, fl, run, c, logs, read_log) -> list[tuple[str, str]]:
     import shutil
 
-    from cosim.jobs.campaign import mca_label
+    from cosim.cueing import mca_label
     from cosim.metrics import CHANNELS, masked_error
 
     mcas = [mca_label(m) for m in spec.mcas]
@@ -417,9 +422,7 @@ def _flight_figures(spec, out: Path, fl, run, c, logs, read_log) -> list[tuple[s
 
 def draw_bode(spec, out: Path) -> None:
     """The campaign's Bode figure (Fig. 9), from its presets alone."""
-    from cosim.jobs.bode import bode
-
-    bode(spec.platform, list(spec.mcas), Path(out) / "bode")
+    write_bode(spec.platform, list(spec.mcas), Path(out) / "bode")
 
 
 def _campaign_figures(spec, out: Path, results, bode_done: bool) -> list[tuple[str, str]]:
@@ -449,3 +452,59 @@ def _campaign_figures(spec, out: Path, results, bode_done: bool) -> list[tuple[s
             plot_workspace(read_csv(logs[r["run"]]), ch, out / name, r["run"])
         figs.append((f"Workspace use, {r['run']}", name))
     return figs
+
+
+BODE_AXES = {
+    "translational": "xyz",
+    "rotational": ("roll", "pitch", "yaw"),
+    "tilt": "xy",
+    "rail": "x",
+}
+
+
+def bode_rows(platform: str, mcas: list[str], omega_rps: np.ndarray, dt_s: float | None = None):
+    rows = []
+    for name in mcas:
+        p = load_preset(platform, name)
+        if "channel_tfs" not in capabilities(p):
+            continue  # e.g. an MPC: a QP, its frequency response is `cosim omct`'s
+        for channel, tfs in p.channel_tfs().items():
+            for axis, tf in zip(BODE_AXES[channel], tfs):
+                h = (
+                    DiscreteSS(tf, dt_s).freqresp(omega_rps)
+                    if dt_s
+                    else continuous_response(tf, omega_rps)
+                )
+                for w, v in zip(omega_rps, h):
+                    mag_db = float(20 * np.log10(abs(v)))
+                    rows.append(
+                        (name, channel, axis, float(w), mag_db, float(np.degrees(np.angle(v))))
+                    )
+    return rows
+
+
+def write_bode(
+    platform: str, mcas: list[str], out_dir: str | Path, dt_s: float | None = None
+) -> Path:
+    """Fig. 9: bode.csv and bode.png of the presets' filters (those that have any)."""
+    omega = np.logspace(-2, 2, 161)
+    rows = bode_rows(platform, mcas, omega, dt_s)
+    if not rows:
+        raise ConfigError(
+            f"--mca {','.join(mcas)}: no transfer functions to plot (an MPC is a QP: "
+            "measure its frequency response with cosim omct)"
+        )
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["mca", "channel", "axis", "omega_rps", "mag_db", "phase_deg"])
+    w.writerows([(r[0], r[1], r[2], repr(r[3]), repr(r[4]), repr(r[5])) for r in rows])
+    write_atomic(out / "bode.csv", buf.getvalue())
+    shown = list(dict.fromkeys(r[0] for r in rows))
+    skipped = [m for m in mcas if m not in shown]
+    title = f"{platform}: {', '.join(shown)}"
+    if skipped:  # say so: the figure's legend would otherwise just lack them
+        title += f" ({', '.join(skipped)}: an MPC, no transfer function; see cosim omct)"
+    plot_bode(rows, out / "bode.png", title=title)
+    return out

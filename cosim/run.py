@@ -11,15 +11,11 @@ runs over the recorded ac_* and sim_* signals (the vest_* columns).
 from __future__ import annotations
 
 import dataclasses
-import json
 import math
-import platform as _platform
-import sys
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Literal
 
-import jsbsim
 import numpy as np
 
 import cosim
@@ -28,9 +24,9 @@ from cosim.aircraft import Aircraft, AircraftConfig, load_config
 from cosim.config import num
 from cosim.pilot_station import cue_at_eye
 from cosim.pilots import HandsOff, Pilot
-from cosim.pilots.plan import ScriptedPilot, check_for_aircraft, load_plan
-from cosim.pilots.stats import segment_stats
-from cosim.recorder import Recorder, csv_chunks, write_atomic, write_atomic_chunks
+from cosim.pilots.plan import Plan, ScriptedPilot, check_for_aircraft, load_plan
+from cosim.platforms.config import PlatformSpec
+from cosim.recorder import Recorder
 from cosim.scheduler import Clock, FastClock, FrameStats, Scheduler, Task
 from cosim.signals import AircraftState, Controls, Cue, MotionCommand
 
@@ -164,12 +160,27 @@ class RunResult:
 class Run:
     """The assembled chain for one spec; `execute()` steps it to the end."""
 
-    def __init__(self, spec: RunSpec, pilot: Pilot | None = None) -> None:
+    def __init__(
+        self,
+        spec: RunSpec,
+        pilot: Pilot | None = None,
+        *,
+        plan: Plan | None = None,
+        mca_params: object | None = None,
+        platform_spec: PlatformSpec | None = None,
+    ) -> None:
+        """The chain for `spec`. Its plan, MCA preset and platform are loaded by the names the
+        spec gives, unless given here as objects built in memory (spec.plan is then only the
+        plan's label)."""
         self.spec = spec
         self.ac_cfg = load_config(spec.aircraft)
         self.plan = None
+        self._given = (mca_params, platform_spec)
         if spec.plan is not None:
-            self.plan, plan_src = load_plan(spec.plan)
+            if plan is None:
+                self.plan, plan_src = load_plan(spec.plan)
+            else:
+                self.plan, plan_src = plan, f"plan '{spec.plan}' (in memory)"
             check_for_aircraft(
                 self.plan, plan_src, self.ac_cfg, f"aircraft/{self.ac_cfg.name}.yaml"
             )
@@ -207,73 +218,55 @@ class Run:
         self.recorder = Recorder(log_columns(motion=self.mca is not None))
         self.scheduler = Scheduler(tasks, base_hz=spec.base_hz)
 
+    # ---- hooks: how jobs change a chain (never by reaching into it) ----------------------------
+    STAGES = ("pilot", "aircraft", "motion", "recorder")
+
+    def replace_pilot(self, pilot: Pilot) -> None:
+        """Fly with another pilot (the keyboard) from the next tick on."""
+        self.pilot = pilot
+
+    def add_task(self, task: Task, first: bool = False) -> None:
+        """Run one more task on the scheduler, before the chain's stages or after them."""
+        self.scheduler.insert(task, 0 if first else None)
+
+    def stage(self, name: str) -> Callable[[int], None]:
+        """The step a stage runs each tick (one of STAGES present in this chain)."""
+        return self.scheduler.task(name).step
+
+    def wrap_stage(
+        self, name: str, wrap: Callable[[Callable[[int], None]], Callable[[int], None]]
+    ) -> None:
+        """Replace a stage's step by `wrap(step)`: a timer, a probe, work after it."""
+        self.scheduler.replace_step(name, wrap(self.stage(name)))
+
     def _build_motion(self) -> None:
-        from cosim.cueing import build_mca, load_preset
-        from cosim.delay import DelayLine, frames_for
+        from cosim.cueing import build_mca, capabilities, load_preset
+        from cosim.delay import DelayLine, transport_pipeline
         from cosim.platforms.config import load_platform
         from cosim.platforms.platform import Platform
 
         spec = self.spec
         dt = 1.0 / spec.base_hz
-        self.platform_spec = load_platform(spec.platform)
+        mca_params, platform_spec = self._given
+        self.platform_spec = platform_spec or load_platform(spec.platform)
         if not spec.servo:
             pipe = dataclasses.replace(self.platform_spec.pipeline, servo_bandwidth_hz=0.0)
             self.platform_spec = dataclasses.replace(self.platform_spec, pipeline=pipe)
-        self.mca_params = load_preset(spec.platform, spec.mca)
+        self.mca_params = mca_params or load_preset(spec.platform, spec.mca)
         self.mca = build_mca(self.mca_params, dt)
         self.platform = Platform(self.platform_spec, dt, on_collision=spec.on_collision)
-        pipe = self.platform_spec.pipeline
-        stages = [
-            ("input_sampling", pipe.input_sampling_ms, "controls → aircraft"),
-            ("host_frame", pipe.host_frame_ms, "pilot station → MCA"),
-            ("host_to_motion_link", pipe.link_ms + spec.extra_latency_ms, "MCA → platform"),
-            ("motion_computer", pipe.motion_computer_ms, "MCA → platform"),
-        ]
-        n = {}
-        for name, ms, where in stages:
-            frames, rounded = frames_for(ms, dt)
-            n[name] = frames
-            self.pipeline.append(
-                {
-                    "stage": name,
-                    "where": where,
-                    "configured_ms": ms,
-                    "frames": frames,
-                    "effective_ms": frames * dt * 1e3,
-                    "rounded_up": rounded,
-                }
-            )
-        self.pipeline.append(  # inherent: the joints move during a frame, seen at its end
-            {
-                "stage": "platform_frame",
-                "where": "joints move over one frame",
-                "configured_ms": dt * 1e3,
-                "frames": 1,
-                "effective_ms": dt * 1e3,
-                "rounded_up": False,
-            }
-        )
-        self.pipeline.append(
-            {
-                "stage": "servo",
-                "where": "joints",
-                "configured_ms": None,
-                "frames": None,
-                "effective_ms": None,
-                "bandwidth_hz": pipe.servo_bandwidth_hz,
-                "damping": pipe.servo_damping,
-            }
-        )
-        self.ctl_delay = DelayLine(n["input_sampling"])
-        self.cue_delay = DelayLine(n["host_frame"])
-        self.delay = DelayLine(n["host_to_motion_link"] + n["motion_computer"])
+        tp = transport_pipeline(self.platform_spec.pipeline, dt, spec.extra_latency_ms)
+        self.pipeline = list(tp.budget)
+        self.ctl_delay = DelayLine(tp.controls_frames)
+        self.cue_delay = DelayLine(tp.cue_frames)
+        self.delay = DelayLine(tp.command_frames)
         self.ctl_delay.reset(self.aircraft.trim_controls)
         self.cue_delay.reset(self.frame.cue)
         self.cue0 = self.frame.cue
-        if getattr(self.mca_params, "future", "hold") == "known":
+        if "needs_future" in capabilities(self.mca_params):
             # what the MCA will be given: the reset's cue, the delay line's fill, each frame's
-            lead = [self.cue0] * (1 + n["host_frame"])
-            self.mca.set_future(lead + self.known_cues(n["input_sampling"]))
+            lead = [self.cue0] * (1 + tp.cue_frames)
+            self.mca.set_future(lead + self.known_cues(tp.controls_frames))
         cmd0 = self.mca.reset(self.frame.cue)
         self.delay.reset(cmd0)
         self.park_info = self.platform.park_to(cmd0)
@@ -287,7 +280,7 @@ class Run:
 
         if self.plan is None:
             raise ValueError("future: known needs a scripted flight (a plan)")
-        pre = Run(dataclasses.replace(self.spec, mca=None, platform=None))
+        pre = Run(dataclasses.replace(self.spec, mca=None, platform=None), plan=self.plan)
         pre.ctl_delay = DelayLine(input_frames)
         pre.ctl_delay.reset(pre.aircraft.trim_controls)
         pre.cue_sink = []
@@ -401,57 +394,6 @@ class Run:
         }
 
 
-def versions() -> dict[str, str]:
-    import control
-    import scipy
-
-    return {
-        "cosim": cosim.__version__,
-        "jsbsim": jsbsim.__version__,
-        "numpy": np.__version__,
-        "scipy": scipy.__version__,
-        "control": control.__version__,
-        "python": sys.version.split()[0],
-        "platform": _platform.platform(),
-    }
-
-
-def summary(result: RunResult) -> dict:
-    spec = result.spec
-    return {
-        "aircraft": result.aircraft.name,
-        "jsbsim_model": result.aircraft.model,
-        "flight": {"plan": spec.plan or "hands-off", "profile": spec.profile},
-        "plan_completed": result.plan_completed,
-        "mca": spec.mca,
-        "platform": spec.platform,
-        "seed": spec.seed,
-        "duration_s": result.duration_s,
-        "frames": result.frames,
-        "recorded_rows": len(result.recorder),
-        "collisions": None if result.platform is None else result.platform["collisions"],
-        "min_clearance_m": None if result.platform is None else result.platform["min_clearance_m"],
-        "workspace_saturation": None
-        if result.platform is None
-        else {
-            "platform_frames": result.platform["workspace_saturation_frames"],
-            "mca_frames": result.platform["mca_saturation_frames"],
-        },
-        "platform_detail": result.platform,
-        "error": result.error,
-        "versions": versions(),
-        "config_hash": run_hash(spec),
-        "spec": config.to_plain(spec),
-        "maneuvers": segment_stats(result.recorder.columns()) if len(result.recorder) else [],
-        "realtime": result.stats.summary(),
-    }
-
-
-def _title(result: RunResult) -> str:
-    spec = result.spec
-    return f"{result.aircraft.name}: {spec.plan} plan, {spec.profile}, seed {spec.seed}"
-
-
 def run_hash(spec: RunSpec) -> str:
     """Hash of everything that decides a run's result: the spec and every file it reads."""
     parts: list = [config.to_plain(spec), config.to_plain(load_config(spec.aircraft))]
@@ -465,49 +407,3 @@ def run_hash(spec: RunSpec) -> str:
         parts += [config.to_plain(pspec), preset_path(spec.platform, spec.mca).read_text()]
     parts.append(cosim.__version__)
     return config.config_hash(*parts)
-
-
-def log_table(result: RunResult) -> dict[str, np.ndarray]:
-    """log.csv's columns: the recorded ones plus vest_*, in DESIGN.md's order."""
-    from cosim.perception import vestibular_columns
-
-    cols = result.recorder.columns()
-    if "sim_fx" in cols and len(cols["t"]) > 1:
-        cols.update(vestibular_columns(cols, 1.0 / result.spec.record_hz))
-    first = [n for n in DESIGN_ORDER if n in cols]
-    return {n: cols[n] for n in first + [n for n in cols if n not in first]}
-
-
-DESIGN_ORDER = (
-    ["t", "segment", "ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r"]
-    + ["sim_fx", "sim_fy", "sim_fz", "sim_p", "sim_q", "sim_r"]
-    + VEST_COLUMNS
-    + [
-        "alt_m",
-        "heading_deg",
-        "pitch_deg",
-        "roll_deg",
-        "nz_g",
-        "rail_m",
-        "collision",
-        "clearance_m",
-    ]
-)
-
-
-def write_outputs(result: RunResult, out_dir: str | Path, run: Run | None = None) -> Path:
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    result.log = log_table(result)
-    write_atomic_chunks(out / "log.csv", csv_chunks(result.log))
-    if result.spec.plan is not None and len(result.recorder):
-        from cosim.report import plot_flight_path
-
-        plot_flight_path(result.recorder, out / "flight_path.png", title=_title(result))
-    if run is not None and run.platform is not None:
-        least, q, colliding, _ = run.platform.min_clearance
-        if q is not None:
-            run.platform.bullet.snapshot(q, out / "least_clearance.png", colliding)
-        run.platform.close()
-    write_atomic(out / "summary.json", json.dumps(summary(result), indent=2) + "\n")
-    return out

@@ -149,6 +149,24 @@ class Scheduler:
     def time_s(self, k: int | None = None) -> float:
         return (self.tick if k is None else k) * self.dt_s
 
+    def task(self, name: str) -> Task:
+        for t in self.tasks:
+            if t.name == name:
+                return t
+        raise KeyError(f"no task '{name}', the tasks: {', '.join(t.name for t in self.tasks)}")
+
+    def insert(self, task: Task, index: int | None = None) -> None:
+        """Add a task (at the end, or at `index` in each tick's order); its rate is checked."""
+        every = ticks_every(self.base_hz, task.rate_hz, task.name)
+        i = len(self.tasks) if index is None else index
+        self.tasks.insert(i, task)
+        self.every.insert(i, every)
+
+    def replace_step(self, name: str, step: Callable[[int], None]) -> None:
+        """The task `name` runs `step` from now on, at its rate and place."""
+        t = self.task(name)
+        self.tasks[self.tasks.index(t)] = Task(t.name, t.rate_hz, step)
+
     def run(
         self,
         n_ticks: int,

@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from cosim.cueing import build_mca, list_presets, load_preset
-from cosim.cueing.filters import DiscreteSS, continuous_response, hp1, hp2, lp2
 from cosim.cueing.threshold import CueLogic
 from cosim.cueing.washout import ClassicalWashout
 from cosim.frames import G0_MPS2
+from cosim.lti import DiscreteSS, continuous_response, hp1, hp2, lp2
 from cosim.perception import SEED1_DOFS, Vestibular, otolith_tf, scc_tf
 from cosim.signals import Cue
 

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from cosim.cueing import load_preset
-from cosim.cueing.filters import continuous_response, hp1, lp2
 from cosim.jobs.omct import OMEGAS_RPS, first_harmonic, measure
+from cosim.lti import continuous_response, hp1, lp2
 from cosim.platforms.config import load_platform
 
 DT = 1 / 120

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from scipy import signal as sps
 
-from cosim.cueing.filters import continuous_response, hp2
 from cosim.jobs.fly import fly
+from cosim.lti import continuous_response, hp2
 from cosim.metrics import CHANNELS, flight_metrics
 from cosim.recorder import read_csv
 from cosim.run import RunSpec

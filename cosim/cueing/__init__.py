@@ -1,4 +1,5 @@
-"""Motion cueing algorithms (MCAs) and their presets (platforms/<platform>/<name>.yaml).
+"""Motion cueing algorithms (MCAs), their registry by kind, and their presets
+(platforms/<platform>/<name>.yaml).
 
 An MCA is a block: `reset(cue) -> MotionCommand` puts it in steady state for the first cue (so
 the platform's neutral pose matches the aircraft's initial state), `step(cue) -> MotionCommand`
@@ -7,20 +8,37 @@ advances one frame.
 
 from __future__ import annotations
 
+import importlib
 from pathlib import Path
+from types import ModuleType
 from typing import Protocol
 
 from cosim import config, resources
 from cosim.config import ConfigError
 from cosim.signals import Cue, MotionCommand
 
+# The MCA kinds, by the `kind:` of their presets: one module each, holding PARAMS (the preset's
+# frozen dataclass, with `name` and `kind`) and MCA (the block, built as MCA(params, dt_s)).
+KINDS = {
+    "washout": "cosim.cueing.washout",
+    "threshold": "cosim.cueing.threshold",
+    "mpc": "cosim.cueing.mpc",
+}
 
-class MCA(Protocol):
+
+class MotionCueing(Protocol):
+    """An MCA block. `saturated` counts the frames it limited its own command."""
+
     saturated: int
 
     def reset(self, cue: Cue) -> MotionCommand: ...
 
     def step(self, cue: Cue) -> MotionCommand: ...
+
+
+def mca_label(mca: str) -> str:
+    """An MCA's name in the outputs: the preset's name, or a preset file's stem."""
+    return Path(mca).stem if resources.is_path(mca) else mca
 
 
 def _preset_folders(platform: str) -> list[Path]:
@@ -58,29 +76,32 @@ def list_presets(platform: str) -> list[str]:
 
 
 def load_preset(platform: str, name: str):
-    """The preset's parameters: a WashoutParams or ThresholdParams (by its `kind`)."""
-    from cosim.cueing.mpc import MPCParams
-    from cosim.cueing.threshold import ThresholdParams
-    from cosim.cueing.washout import WashoutParams
-
+    """The preset's parameters, a dataclass of the MCA kind its `kind:` names."""
     path = preset_path(platform, name)
     data = config.load_yaml(path)
-    kinds = {"washout": WashoutParams, "threshold": ThresholdParams, "mpc": MPCParams}
     kind = data.get("kind") if isinstance(data, dict) else None
-    if not isinstance(kind, str) or kind not in kinds:
+    if not isinstance(kind, str) or kind not in KINDS:
         raise ConfigError(
-            f"{path}: kind: {kind!r} is not allowed, expected one of washout, threshold, mpc"
+            f"{path}: kind: {kind!r} is not allowed, expected one of {', '.join(KINDS)}"
         )
-    return config.build(kinds[kind], data, str(path))
+    return config.build(mca_kind(kind).PARAMS, data, str(path))
 
 
-def build_mca(params, dt_s: float) -> MCA:
-    from cosim.cueing.mpc import MPCCueing, MPCParams
-    from cosim.cueing.threshold import ThresholdCueing, ThresholdParams
-    from cosim.cueing.washout import ClassicalWashout
+def mca_kind(kind: str) -> ModuleType:
+    """The module of an MCA kind: its PARAMS (the preset's dataclass) and MCA (the block)."""
+    return importlib.import_module(KINDS[kind])
 
-    if isinstance(params, MPCParams):
-        return MPCCueing(params, dt_s)
-    if isinstance(params, ThresholdParams):
-        return ThresholdCueing(params, dt_s)
-    return ClassicalWashout(params, dt_s)
+
+def build_mca(params, dt_s: float) -> MotionCueing:
+    """The MCA block for a preset's parameters (what `load_preset` returns, or one built in
+    memory)."""
+    return mca_kind(params.kind).MCA(params, dt_s)
+
+
+def capabilities(params) -> frozenset[str]:
+    """What an MCA kind offers beyond reset/step, asked of its preset (never by its type):
+    `channel_tfs` (linear filters, for Bode plots: `params.channel_tfs()`), `needs_future`
+    (it is given the flight's cues beforehand: `set_future(cues)` on the block), `heavy`
+    (an online optimizer: its runs are started first)."""
+    caps = getattr(params, "capabilities", None)
+    return frozenset(caps()) if callable(caps) else frozenset()

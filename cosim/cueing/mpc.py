@@ -84,6 +84,10 @@ class MPCParams:
     pitch: RotDof = field(default_factory=RotDof)
     yaw: RotDof = field(default_factory=lambda: RotDof(p_deg=10.0, v_dps=20.0, a_dps2=60.0))
 
+    def capabilities(self) -> frozenset[str]:
+        # a QP, no transfer function: its frequency response is `cosim omct`'s
+        return frozenset({"heavy", "needs_future"} if self.future == "known" else {"heavy"})
+
 
 def _ss(tf: ct.TransferFunction) -> tuple[np.ndarray, ...]:
     s = ct.tf2ss(tf)
@@ -419,3 +423,6 @@ class MPCCueing:
         euler = np.array([sr.p(1), sp.p(2), yw.p(0)])
         self.saturated = sum(c.failures for c in self.ch)
         return MotionCommand(pos_I_m=pos, euler_rad=euler, rail_m=rail)
+
+
+PARAMS, MCA = MPCParams, MPCCueing  # this MCA kind (cosim.cueing.KINDS)

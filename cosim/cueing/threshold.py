@@ -110,6 +110,13 @@ class ThresholdParams:
     gate: GateParams = field(default_factory=GateParams)
     washout: WashoutParams = field(default_factory=lambda: WashoutParams(name="washout"))
 
+    def capabilities(self) -> frozenset[str]:
+        return frozenset({"channel_tfs"})
+
+    def channel_tfs(self) -> dict:
+        """The filters it runs behind its gates: its washout's."""
+        return self.washout.channel_tfs()
+
 
 class ThresholdGate:
     """Seed 1's cue detection on a cue stream; holds the degrees of freedom not being cued."""
@@ -199,3 +206,6 @@ def onset_report(events: list[CueEvent]) -> dict[str, np.ndarray]:
         if e.simulated:
             out[e.dof].append(e.t_s)
     return {k: np.array(v) for k, v in out.items()}
+
+
+PARAMS, MCA = ThresholdParams, ThresholdCueing  # this MCA kind (cosim.cueing.KINDS)

@@ -24,7 +24,7 @@ Per frame, from the cue at the eye point (specific force f, angular rate ω, gra
    is cued.
 
 The cockpit attitude is the rotational angle plus the tilt (yaw has no tilt). Every filter is a
-python-control transfer function discretized once (`cosim.cueing.filters`).
+python-control transfer function discretized once (`cosim.lti`).
 """
 
 from __future__ import annotations
@@ -36,8 +36,8 @@ import control as ct
 import numpy as np
 
 from cosim.config import num
-from cosim.cueing.filters import AxisFilters, DiscreteSS, hp1, hp2, integrated, lp2
 from cosim.frames import G0_MPS2
+from cosim.lti import AxisFilters, DiscreteSS, hp1, hp2, integrated, lp2
 from cosim.signals import Cue, MotionCommand
 
 Vec3 = tuple[float, float, float]
@@ -102,6 +102,9 @@ class WashoutParams:
         ):
             if any(not (v > 0) for v in vals):
                 raise ValueError(f"{name}: every value must be > 0, got {list(vals)}")
+
+    def capabilities(self) -> frozenset[str]:
+        return frozenset({"channel_tfs"})
 
     # the seed's transfer functions, as printed: what the MCA runs and the Bode plot shows
     def channel_tfs(self) -> dict[str, list[ct.TransferFunction]]:
@@ -173,3 +176,6 @@ class ClassicalWashout:
         rail = min(max(self.rail_lp.step(pos[0]), -travel), travel)
         euler = np.array([ang[0] + self.tilt[1], ang[1] + self.tilt[0], ang[2]])
         return MotionCommand(pos_I_m=pos, euler_rad=euler, rail_m=rail)
+
+
+PARAMS, MCA = WashoutParams, ClassicalWashout  # this MCA kind (cosim.cueing.KINDS)

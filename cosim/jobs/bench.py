@@ -53,15 +53,16 @@ def _instrumented_run(duration_s: float | None, mca: str = "tuned"):
         )
     )
     p = run.platform
-    timers = {
-        "pilot": ("_step_pilot", run),
-        "aircraft (JSBSim + state + cue)": ("_step_aircraft", run),
-        "recorder": ("_record", run),
+    stages = {
+        "pilot": "pilot",
+        "aircraft (JSBSim + state + cue)": "aircraft",
+        "recorder": "recorder",
     }
     wrapped = {}
-    for label, (attr, obj) in timers.items():
-        wrapped[label] = _Timer(getattr(obj, attr))
-        setattr(obj, attr, wrapped[label])
+    for label, stage in stages.items():
+        wrapped[label] = _Timer(run.stage(stage))
+        run.wrap_stage(stage, lambda _step, timer=wrapped[label]: timer)
+    # inside the motion stage: the blocks' own public steps, timed on this run's instances
     inner = {
         "MCA": (run.mca, "step"),
         "workspace limiter + IK": (p, "reachable"),
@@ -73,16 +74,6 @@ def _instrumented_run(duration_s: float | None, mca: str = "tuned"):
     for label, (obj, attr) in inner.items():
         wrapped[label] = _Timer(getattr(obj, attr))
         setattr(obj, attr, wrapped[label])
-    # the scheduler holds bound methods: rebuild its tasks on the wrapped ones
-    from cosim.scheduler import Task
-
-    names = {
-        "pilot": run._step_pilot,
-        "aircraft": run._step_aircraft,
-        "motion": run._step_motion,
-        "recorder": run._record,
-    }
-    run.scheduler.tasks = [Task(t.name, t.rate_hz, names[t.name]) for t in run.scheduler.tasks]
     t0 = time.perf_counter()
     res = run.execute()
     wall = time.perf_counter() - t0

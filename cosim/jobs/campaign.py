@@ -27,6 +27,7 @@ from typing import Literal
 
 from cosim import config, resources
 from cosim.config import ConfigError, num
+from cosim.cueing import mca_label
 from cosim.recorder import write_atomic
 
 METRICS_COLUMNS = ["flight", "mca", "segment", "channel", "unit", "rmse", "rxy"]
@@ -46,11 +47,6 @@ class FlightSpec:
             return self.name
         base = f"{self.aircraft}-{self.plan}-{self.profile}"
         return base if self.seed == 0 else f"{base}-s{self.seed}"
-
-
-def mca_label(mca: str) -> str:
-    """An MCA's name in the outputs: the preset's name, or a preset file's stem."""
-    return Path(mca).stem if mca.endswith((".yaml", ".yml")) else mca
 
 
 @dataclass(frozen=True)
@@ -164,7 +160,8 @@ def execute_job(
 
 def _fly(job: RunJob, progress, onsets: bool) -> dict:
     from cosim.metrics import flight_metrics
-    from cosim.run import Run, RunSpec, write_outputs
+    from cosim.outputs import write_outputs
+    from cosim.run import Run, RunSpec
 
     t0 = time.perf_counter()
     out = Path(job.out_dir)
@@ -351,7 +348,7 @@ def run_campaign(
             todo.append(j)
     # the heaviest runs first (an MPC solves a QP every few frames), each flight's runs together
     # so its report section can be made while the next flight's runs fly
-    heavy = _mpc_labels(spec)
+    heavy = _heavy_labels(spec)
     flight_order = {f.label: i for i, f in enumerate(spec.flights)}
     todo.sort(key=lambda j: (flight_order[j.flight], j.mca not in heavy))
     report = _EarlyReport(spec, out, jobs, done)
@@ -381,14 +378,13 @@ def run_campaign(
     return CampaignResult(out, results, skipped=len(jobs) - len(todo))
 
 
-def _mpc_labels(spec: CampaignSpec) -> set[str]:
-    from cosim.cueing import load_preset
-    from cosim.cueing.mpc import MPCParams
+def _heavy_labels(spec: CampaignSpec) -> set[str]:
+    from cosim.cueing import capabilities, load_preset
 
     heavy = set()
     for m in spec.mcas:
         try:
-            if isinstance(load_preset(spec.platform, m), MPCParams):
+            if "heavy" in capabilities(load_preset(spec.platform, m)):
                 heavy.add(mca_label(m))
         except (ConfigError, OSError):  # its runs fail and say why; the order does not matter
             pass

@@ -21,11 +21,11 @@ from __future__ import annotations
 
 import json
 import math
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from cosim.pilots.plan import Plan, build_plan
 from cosim.recorder import write_atomic
 
 STANDARDS = {
@@ -46,16 +46,16 @@ STEP_AT_S = 1.0
 _VIOLATIONS: list[int] = []  # the platform's per-frame limit check, over every run of a test
 
 
-def _plan(axis: str, tmp: Path) -> str:
+def _plan(axis: str) -> Plan:
+    """One control step on the axis after STEP_AT_S, no variability."""
     ctl, amp, _, _ = AXES[axis]
-    p = tmp / f"delay-{axis}.yaml"
-    p.write_text(
-        "name: delay\nprofiles:\n  test: {variability: {gain_rel: 0.0, timing_s: 0.0}}\n"
-        "maneuvers:\n"
-        f"  - {{type: step, name: step_{axis}, axis: {ctl}, amplitude: {amp}, "
-        f"delay_s: {STEP_AT_S}, hold_s: 3.0}}\n"
-    )
-    return str(p)
+    step = {"type": "step", "name": f"step_{axis}", "axis": ctl, "amplitude": amp}
+    data = {
+        "name": "delay",
+        "profiles": {"test": {"variability": {"gain_rel": 0.0, "timing_s": 0.0}}},
+        "maneuvers": [{**step, "delay_s": STEP_AT_S, "hold_s": 3.0}],
+    }
+    return build_plan(data, f"the delay test's {axis} plan")
 
 
 def onset(t: np.ndarray, x: np.ndarray, after_s: float) -> float | None:
@@ -78,7 +78,7 @@ def _fly(aircraft, platform, mca, axis, plan, extra_ms, bypass, servo=True):
 
     spec = RunSpec(
         aircraft=aircraft,
-        plan=plan,
+        plan=plan.name,
         profile="test",
         mca=mca,
         platform=platform,
@@ -87,7 +87,7 @@ def _fly(aircraft, platform, mca, axis, plan, extra_ms, bypass, servo=True):
         servo=servo,
         on_collision="continue",
     )
-    run = Run(spec)
+    run = Run(spec, plan=plan)
     res = run.execute()
     run.platform.close()
     _VIOLATIONS.append(run.platform.limit_violations)
@@ -101,8 +101,8 @@ def _edge(cols, axis) -> float:
     return float(cols["t"][i])
 
 
-def measure_axis(aircraft, platform, mca, axis, extra_ms, repeats, rng, tmp, forecast_check):
-    plan = _plan(axis, tmp)
+def measure_axis(aircraft, platform, mca, axis, extra_ms, repeats, rng, forecast_check):
+    plan = _plan(axis)
     _, _, ac_col, sim_col = AXES[axis]
     by, pipeline, dt = _fly(aircraft, platform, mca, axis, plan, extra_ms, bypass=True)
     # the tick that applies the control spans [t_edge − dt, t_edge]: the physical edge came
@@ -174,24 +174,22 @@ def delay_test(
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     results, traces = {}, {}
-    with tempfile.TemporaryDirectory() as tmp:
-        for axis in axes:
-            r, tr = measure_axis(
-                aircraft,
-                platform,
-                mca,
-                axis,
-                extra_latency_ms,
-                repeats,
-                rng,
-                Path(tmp),
-                forecast_check,
-            )
-            worst = max(r["repeats"]) if r["repeats"] else None
-            r["limit_ms"] = limit
-            r["pass"] = bool(worst is not None and worst <= limit)
-            results[axis] = r
-            traces[axis] = tr
+    for axis in axes:
+        r, tr = measure_axis(
+            aircraft,
+            platform,
+            mca,
+            axis,
+            extra_latency_ms,
+            repeats,
+            rng,
+            forecast_check,
+        )
+        worst = max(r["repeats"]) if r["repeats"] else None
+        r["limit_ms"] = limit
+        r["pass"] = bool(worst is not None and worst <= limit)
+        results[axis] = r
+        traces[axis] = tr
     all_pass = bool(all(r["pass"] for r in results.values()))
     doc = {
         "standard": standard,

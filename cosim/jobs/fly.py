@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from cosim.run import Run, RunSpec, write_outputs
+from cosim.outputs import write_outputs
+from cosim.run import Run, RunSpec
 
 
 def fly(spec: RunSpec, out_dir: str | Path) -> Path:

@@ -60,17 +60,15 @@ def first_harmonic(t: np.ndarray, y: np.ndarray, omega: float) -> tuple[float, f
 
 def _system(platform: str, mca: str, dt: float):
     from cosim.cueing import build_mca, load_preset
-    from cosim.delay import DelayLine, frames_for
+    from cosim.delay import DelayLine, transport_pipeline
     from cosim.platforms.config import load_platform
     from cosim.platforms.platform import Platform
 
     spec = load_platform(platform)
     p = Platform(spec, dt, on_collision="continue")
     m = build_mca(load_preset(platform, mca), dt)
-    pipe = spec.pipeline
-    n_cue = frames_for(pipe.host_frame_ms, dt)[0]
-    n_cmd = frames_for(pipe.link_ms, dt)[0] + frames_for(pipe.motion_computer_ms, dt)[0]
-    return p, m, DelayLine(n_cue), DelayLine(n_cmd)
+    tp = transport_pipeline(spec.pipeline, dt)
+    return p, m, DelayLine(tp.cue_frames), DelayLine(tp.command_frames)
 
 
 def measure(

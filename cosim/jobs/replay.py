@@ -17,11 +17,11 @@ from cosim import config
 from cosim.config import ConfigError
 from cosim.cueing import build_mca, load_preset
 from cosim.frames import G0_MPS2
+from cosim.outputs import versions
 from cosim.perception import onset_delays, vestibular_columns
 from cosim.pilot_station import gravity_B
 from cosim.platforms.felt import FeltMotion, cockpit_R
 from cosim.recorder import read_csv, write_atomic
-from cosim.run import versions
 from cosim.signals import Cue
 
 NEEDED = ["t", "ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r", "pitch_deg", "roll_deg"]

@@ -24,7 +24,7 @@ import numpy as np
 
 from cosim.pilots.keyboard import COMMANDS, HELP, KEYMAP, KeyboardPilot, KeyState
 from cosim.recorder import write_atomic
-from cosim.scheduler import FrameStats, RealTimeClock
+from cosim.scheduler import FrameStats, RealTimeClock, Task
 from cosim.signals import MotionCommand
 
 ESCAPES = {b"\x1b[A": "up", b"\x1b[B": "down", b"\x1b[C": "right", b"\x1b[D": "left"}
@@ -144,7 +144,8 @@ def session(
     rate_hz: float = 120.0,
     out=sys.stdout,
 ) -> dict:
-    from cosim.run import Run, RunSpec, summary, write_outputs
+    from cosim.outputs import summary, write_outputs
+    from cosim.run import Run, RunSpec
 
     spec = RunSpec(
         aircraft=aircraft,
@@ -160,7 +161,7 @@ def session(
         _open_gui(run)
     keys_state = KeyState()
     pilot = KeyboardPilot(run.aircraft.trim_controls, 1.0 / rate_hz, keys_state)
-    run.pilot = pilot
+    run.replace_pilot(pilot)
     front = GuiKeys(run.platform.bullet.cid) if gui else TerminalKeys()
     dt = 1.0 / rate_hz
     pipe_frames = sum(s["frames"] or 0 for s in run.pipeline if s["stage"] != "platform_frame")
@@ -189,20 +190,17 @@ def session(
         else:
             keys_state.expire(t_sim)
 
-    step_motion = run._step_motion
+    def measured(step_motion):
+        def motion(k: int) -> None:
+            step_motion(k)
+            for t_read in pending.pop(k, ()):
+                latencies.append(time.perf_counter() - t_read)
 
-    def motion(k: int) -> None:
-        step_motion(k)
-        for t_read in pending.pop(k, ()):
-            latencies.append(time.perf_counter() - t_read)
+        return motion
 
-    from cosim.scheduler import Task
-
+    run.wrap_stage("motion", measured)
+    run.add_task(Task("keys", rate_hz, poll_keys), first=True)
     sched = run.scheduler
-    sched.tasks = [Task("keys", rate_hz, poll_keys)] + [
-        Task(t.name, t.rate_hz, motion if t.name == "motion" else t.step) for t in sched.tasks
-    ]
-    sched.every = [1] + sched.every
     print(HELP, file=out, flush=True)
     stats = FrameStats(dt)
     n_total = int(round(duration_s * rate_hz))

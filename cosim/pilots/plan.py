@@ -115,6 +115,13 @@ def check_plan(plan: Plan, source: str) -> None:
             )
 
 
+def build_plan(data: dict, source: str) -> Plan:
+    """A plan from in-memory data (what a plan YAML holds), checked like a loaded one."""
+    plan = config.build(Plan, data, source)
+    check_plan(plan, source)
+    return plan
+
+
 def load_plan(name_or_path: str | Path) -> tuple[Plan, str]:
     """`fighter` → plans/fighter.yaml along the search path (cosim.resources); a path as given.
     Returns the plan and its file name."""

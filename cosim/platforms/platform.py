@@ -73,7 +73,7 @@ class Platform:
         pipe = spec.pipeline
         self.servo = None
         if pipe.servo_bandwidth_hz > 0:
-            from cosim.cueing.filters import AxisFilters, lp2
+            from cosim.lti import AxisFilters, lp2
 
             wn = 2 * math.pi * pipe.servo_bandwidth_hz
             self.servo = AxisFilters([lp2(pipe.servo_damping, wn)] * 7, dt_s)

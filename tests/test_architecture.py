@@ -1,0 +1,155 @@
+"""The import contract: modules sit on floors, and an import goes down or sideways, never up;
+there is no import circle (deferred imports inside functions count too); no job reaches into a
+private member of another module's object.
+
+Floors, lowest first (DESIGN.md's layout): the core (records, frames, config, data lookup, LTI
+helpers, scheduler, recorder), the blocks (aircraft, pilot station,
+pilots, cueing, perception, platforms, delay lines), the loop (the chain builder), the outputs
+(metrics, summary and log, figures, the campaign's spec, per-run job and report), the jobs, the CLI.
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+from tests.conftest import ROOT
+
+PKG = ROOT / "cosim"
+
+FLOORS = [
+    (
+        "core",
+        r"cosim(\.(config|resources|signals|frames|lti|scheduler|recorder))?",
+    ),
+    (
+        "blocks",
+        r"cosim\.(aircraft|pilot_station|perception|delay|pilots|cueing|platforms)(\..+)?",
+    ),
+    ("loop", r"cosim\.run"),
+    ("outputs", r"cosim\.(metrics|outputs|report|campaign)(\..+)?"),
+    ("jobs", r"cosim\.jobs(\..+)?"),
+    ("cli", r"cosim\.(cli|__main__)"),
+]
+
+
+def _module_name(path: Path) -> str:
+    rel = path.relative_to(ROOT).with_suffix("")
+    parts = list(rel.parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
+
+
+def _modules() -> dict[str, Path]:
+    return {_module_name(p): p for p in PKG.rglob("*.py")}
+
+
+def _imports(name: str, path: Path, known: set[str]) -> set[str]:
+    """Every cosim module this one imports, anywhere in it (top level or deferred)."""
+    tree = ast.parse(path.read_text())
+    is_pkg = path.name == "__init__.py"
+    out = set()
+    for node in ast.walk(tree):
+        targets = []
+        if isinstance(node, ast.Import):
+            targets = [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                pkg = name.split(".") if is_pkg else name.split(".")[:-1]
+                pkg = pkg[: len(pkg) - (node.level - 1)]
+                base = ".".join(pkg + ([base] if base else []))
+            targets = [base] + [f"{base}.{a.name}" for a in node.names]
+        for t in targets:
+            # the deepest cosim module the import names (from cosim import config → cosim.config)
+            while t and t not in known:
+                t = t.rpartition(".")[0]
+            if t.startswith("cosim") and t != name:
+                out.add(t)
+    return out
+
+
+def _floor(name: str) -> int:
+    for i, (_, pattern) in enumerate(FLOORS):
+        if re.fullmatch(pattern, name):
+            return i
+    raise AssertionError(f"{name}: on no floor of the import contract (tests/test_architecture)")
+
+
+def _graph() -> dict[str, set[str]]:
+    mods = _modules()
+    known = set(mods)
+    return {n: _imports(n, p, known) for n, p in mods.items()}
+
+
+def test_every_module_is_on_a_floor():
+    for name in _modules():
+        _floor(name)
+
+
+def test_imports_go_down_or_sideways():
+    graph = _graph()
+    up = [
+        f"{a} ({FLOORS[_floor(a)][0]}) imports {b} ({FLOORS[_floor(b)][0]})"
+        for a, deps in graph.items()
+        for b in deps
+        if b != "cosim" and _floor(b) > _floor(a)
+    ]
+    assert not up, "upward imports:\n" + "\n".join(sorted(up))
+
+
+def test_no_import_circle():
+    graph = _graph()
+    # the package's __init__ imports nothing of its own, so every module may import it
+    graph = {a: {b for b in deps if b != "cosim"} for a, deps in graph.items()}
+    state: dict[str, int] = {}
+    cycles = []
+
+    def visit(n: str, stack: list[str]) -> None:
+        state[n] = 1
+        for m in sorted(graph.get(n, ())):
+            if state.get(m) == 1:
+                cycles.append(" -> ".join(stack[stack.index(m) :] + [m]))
+            elif m not in state:
+                visit(m, stack + [m])
+        state[n] = 2
+
+    for n in sorted(graph):
+        if n not in state:
+            visit(n, [n])
+    assert not cycles, "import circles:\n" + "\n".join(cycles)
+
+
+def test_the_package_init_imports_nothing_of_its_own():
+    assert not _imports("cosim", PKG / "__init__.py", set(_modules()))
+
+
+def test_no_job_touches_another_objects_private_members():
+    """`obj._name` in a job or the CLI, where obj is not self/cls: a job uses the public API
+    and the chain's hooks, never a block's or the loop's privates."""
+    bad = []
+    for path in [*(PKG / "jobs").glob("*.py"), PKG / "cli.py"]:
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if (
+                isinstance(node, ast.Attribute)
+                and node.attr.startswith("_")
+                and not node.attr.startswith("__")
+                and not (isinstance(node.value, ast.Name) and node.value.id in ("self", "cls"))
+            ):
+                bad.append(f"{path.relative_to(ROOT)}:{node.lineno}: .{node.attr}")
+    assert not bad, "private members used by jobs:\n" + "\n".join(bad)
+
+
+def test_the_contract_sees_a_circle_and_an_upward_import(tmp_path):
+    """The checks above can fail: on a made-up package with a circle and an upward import."""
+    known = {"cosim.run", "cosim.config", "cosim.jobs.fly"}
+    up = tmp_path / "config.py"
+    up.write_text("from cosim.run import Run\n")
+    back = tmp_path / "run.py"
+    back.write_text("def f():\n    from cosim import config\n")
+    assert _imports("cosim.config", up, known) == {"cosim.run"}
+    assert _imports("cosim.run", back, known) == {"cosim.config"}
+    assert _floor("cosim.run") > _floor("cosim.config")
