@@ -106,9 +106,7 @@ def write_outputs(result: RunResult, out_dir: str | Path, run: Run | None = None
     if result.spec.plan is not None and len(result.recorder):
         plot_flight_path(result.recorder, out / "flight_path.png", title=_title(result))
     if run is not None and run.platform is not None:
-        least, q, colliding, _ = run.platform.min_clearance
-        if q is not None:
-            run.platform.bullet.snapshot(q, out / "least_clearance.png", colliding)
+        run.platform.snapshot_least_clearance(out / "least_clearance.png")
         run.platform.close()
     write_atomic(out / "summary.json", json.dumps(summary(result), indent=2) + "\n")
     return out

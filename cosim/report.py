@@ -279,23 +279,19 @@ def campaign_report(
     return path
 
 
-WORKSPACE_COLUMNS = [f"q_{n}" for n in ("rail_m_joint", *(f"a{i}_rad" for i in range(1, 7)))]
-
-
-def plot_workspace(c: dict, ch, path: str | Path, run: str) -> Path:
-    """Each joint and the rail of a run against its limits, collision frames ticked."""
-    labels = ["rail [m]", "A1 [deg]", "A2 [deg]", "A3 [deg]", "A4 [deg]", "A5 [deg]", "A6 [deg]"]
-    fig, axes = plt.subplots(7, 1, figsize=(11, 11), sharex=True)
-    for i, (n, lab) in enumerate(zip(WORKSPACE_COLUMNS, labels)):
-        k = 1.0 if i == 0 else 180 / np.pi
-        ax = axes[i]
-        ax.plot(c["t"], c[n] * k, lw=0.8)
-        ax.axhline(ch.lower[i] * k, color="r", lw=0.8)
-        ax.axhline(ch.upper[i] * k, color="r", lw=0.8)
-        ax.set_ylabel(lab, fontsize=8)
+def plot_workspace(c: dict, joints, path: str | Path, run: str) -> Path:
+    """Each joint of a run (the platform's `joint_axes`) against its limits, collision frames
+    ticked."""
+    fig, axes = plt.subplots(len(joints), 1, figsize=(11, 1.57 * len(joints)), sharex=True)
+    for ax, j in zip(axes, joints):
+        k = j.scale
+        ax.plot(c["t"], c[j.column] * k, lw=0.8)
+        ax.axhline(j.lower * k, color="r", lw=0.8)
+        ax.axhline(j.upper * k, color="r", lw=0.8)
+        ax.set_ylabel(j.label, fontsize=8)
         ax.grid(alpha=0.3)
-        if i in (4, 6):  # ±350°: show the used band, not the huge range
-            lo, hi = np.min(c[n] * k), np.max(c[n] * k)
+        if j.band_only:  # e.g. ±350°: show the used band, not the huge range
+            lo, hi = np.min(c[j.column] * k), np.max(c[j.column] * k)
             ax.set_ylim(min(lo, -30) - 10, max(hi, 30) + 10)
     col = np.flatnonzero(np.asarray(c["collision"]) > 0)
     for a in axes:
@@ -434,8 +430,7 @@ def _campaign_figures(spec, out: Path, results, bode_done: bool) -> list[tuple[s
         draw_bode(spec, out)
     figs.append(("Bode plots of the MCA channels (Fig. 9)", "bode/bode.png"))
     # workspace use per run: drawn by the run's worker (in parallel) unless it was not
-    from cosim.platforms.config import load_platform
-    from cosim.platforms.kinematics import Chain
+    from cosim.platforms import joint_axes, load_platform
     from cosim.recorder import read_csv
 
     logs = _ok_logs(out, results)
@@ -448,7 +443,7 @@ def _campaign_figures(spec, out: Path, results, bode_done: bool) -> list[tuple[s
         if src.exists():
             shutil.copyfile(src, out / name)
         else:
-            ch = ch or Chain(load_platform(spec.platform))
+            ch = ch or joint_axes(load_platform(spec.platform))
             plot_workspace(read_csv(logs[r["run"]]), ch, out / name, r["run"])
         figs.append((f"Workspace use, {r['run']}", name))
     return figs

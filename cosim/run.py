@@ -25,6 +25,7 @@ from cosim.config import num
 from cosim.pilot_station import cue_at_eye
 from cosim.pilots import HandsOff, Pilot
 from cosim.pilots.plan import Plan, ScriptedPilot, check_for_aircraft, load_plan
+from cosim.platforms import build_platform, load_platform
 from cosim.platforms.config import PlatformSpec
 from cosim.recorder import Recorder
 from cosim.scheduler import Clock, FastClock, FrameStats, Scheduler, Task
@@ -83,18 +84,10 @@ class Frame:
     plat: object | None = None  # PlatformFrame
 
 
-def _item(path: str, i: int):
-    """A getter for element i of a frame's vector attribute, e.g. _item("plat.q", 0)."""
-    first, attr = path.split(".")
-
-    def get(f):
-        return getattr(getattr(f, first), attr)[i]
-
-    return get
-
-
-def log_columns(motion: bool = False) -> list[tuple[str, object]]:
-    """The log.csv columns recorded each frame, with their getters (vest_* come after the run)."""
+def log_columns(platform=None) -> list[tuple[str, object]]:
+    """The log.csv columns recorded each frame, with their getters (vest_* come after the run);
+    with a platform, its columns too (the rail, its joints: `joint_axes`)."""
+    motion = platform is not None
     cols: list[tuple[str, object]] = [("t", lambda f: f.t_s), ("segment", lambda f: f.segment)]
     # vectors a whole at a time (one getter, its values as Python floats)
     cols += [(("ac_fx", "ac_fy", "ac_fz"), lambda f: f.cue.f_P_B_mps2.tolist())]
@@ -111,7 +104,7 @@ def log_columns(motion: bool = False) -> list[tuple[str, object]]:
     ]
     if motion:
         cols += [
-            ("rail_m", _item("plat.q", 0)),
+            ("rail_m", lambda f, rail=platform.rail_m: rail(f.plat.q)),
             ("collision", lambda f: int(f.plat.collision)),
             ("clearance_m", lambda f: f.plat.clearance_m),
         ]
@@ -135,11 +128,10 @@ def log_columns(motion: bool = False) -> list[tuple[str, object]]:
             ("saturated", lambda f: int(f.plat.saturated)),
             ("halted", lambda f: int(f.plat.halted)),
         ]
-        cols += [(tuple(f"q_{n}" for n in JOINT_COLUMNS), lambda f: f.plat.q.tolist())]
+        cols += [(tuple(a.column for a in platform.joint_axes), lambda f: f.plat.q.tolist())]
     return cols
 
 
-JOINT_COLUMNS = ("rail_m_joint", "a1_rad", "a2_rad", "a3_rad", "a4_rad", "a5_rad", "a6_rad")
 VEST_COLUMNS = [f"vest_{s}_{a}" for s in ("ac", "sim") for a in ("fx", "fy", "fz", "p", "q", "r")]
 
 
@@ -215,7 +207,7 @@ class Run:
             self._build_motion()
             tasks.append(Task("motion", spec.base_hz, self._step_motion))
         tasks.append(Task("recorder", spec.record_hz, self._record))
-        self.recorder = Recorder(log_columns(motion=self.mca is not None))
+        self.recorder = Recorder(log_columns(self.platform))
         self.scheduler = Scheduler(tasks, base_hz=spec.base_hz)
 
     # ---- hooks: how jobs change a chain (never by reaching into it) ----------------------------
@@ -242,8 +234,6 @@ class Run:
     def _build_motion(self) -> None:
         from cosim.cueing import build_mca, capabilities, load_preset
         from cosim.delay import DelayLine, transport_pipeline
-        from cosim.platforms.config import load_platform
-        from cosim.platforms.platform import Platform
 
         spec = self.spec
         dt = 1.0 / spec.base_hz
@@ -254,7 +244,7 @@ class Run:
             self.platform_spec = dataclasses.replace(self.platform_spec, pipeline=pipe)
         self.mca_params = mca_params or load_preset(spec.platform, spec.mca)
         self.mca = build_mca(self.mca_params, dt)
-        self.platform = Platform(self.platform_spec, dt, on_collision=spec.on_collision)
+        self.platform = build_platform(self.platform_spec, dt, on_collision=spec.on_collision)
         tp = transport_pipeline(self.platform_spec.pipeline, dt, spec.extra_latency_ms)
         self.pipeline = list(tp.budget)
         self.ctl_delay = DelayLine(tp.controls_frames)
@@ -371,24 +361,12 @@ class Run:
         return result
 
     def _platform_summary(self) -> dict:
-        p = self.platform
-        least, q_least, colliding, nearest = p.min_clearance
         info = dict(self.park_info or {})
         info.pop("trajectory", None)
         return {
-            "collisions": p.collision_events,
-            "collision_frames": p.collisions,
-            "min_clearance_m": None if q_least is None else float(least),
-            "min_clearance_q": None if q_least is None else [float(v) for v in q_least],
-            "min_clearance_colliding": bool(colliding),
-            "min_clearance_to": nearest,
-            "workspace_saturation_frames": p.saturations,
+            **self.platform.safety_summary(),
             "mca_saturation_frames": int(getattr(self.mca, "saturated", 0)),
-            "nan_commands": p.nan_commands,
-            "limit_violations": p.limit_violations,
-            "translation_held_frames": p.attitude_kept,
-            "halted": p.halted,
-            "on_collision": p.on_collision,
+            **self.platform.safety_counts(),
             "park_to_neutral": info,
             "pipeline": self.pipeline,
         }
@@ -401,7 +379,6 @@ def run_hash(spec: RunSpec) -> str:
         parts.append(resources.find("plans", spec.plan).read_text())
     if spec.platform is not None:
         from cosim.cueing import preset_path
-        from cosim.platforms.config import load_platform
 
         pspec = load_platform(spec.platform)
         parts += [config.to_plain(pspec), preset_path(spec.platform, spec.mca).read_text()]

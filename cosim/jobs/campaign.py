@@ -196,10 +196,10 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
         }
         result["platform"] = summary.get("platform_detail")
         if job.figures and run.platform is not None and len(cols["t"]) > 1:
-            from cosim.platforms.kinematics import Chain
             from cosim.report import plot_workspace
 
-            plot_workspace(cols, Chain(run.platform_spec), out / "workspace.png", job.name)
+            axes = run.platform.joint_axes
+            plot_workspace(cols, axes, out / "workspace.png", job.name)
         if onsets:
             from cosim.perception import onset_delays
 

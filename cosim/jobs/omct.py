@@ -61,11 +61,10 @@ def first_harmonic(t: np.ndarray, y: np.ndarray, omega: float) -> tuple[float, f
 def _system(platform: str, mca: str, dt: float):
     from cosim.cueing import build_mca, load_preset
     from cosim.delay import DelayLine, transport_pipeline
-    from cosim.platforms.config import load_platform
-    from cosim.platforms.platform import Platform
+    from cosim.platforms import build_platform, load_platform
 
     spec = load_platform(platform)
-    p = Platform(spec, dt, on_collision="continue")
+    p = build_platform(spec, dt, on_collision="continue")
     m = build_mca(load_preset(platform, mca), dt)
     tp = transport_pipeline(spec.pipeline, dt)
     return p, m, DelayLine(tp.cue_frames), DelayLine(tp.command_frames)

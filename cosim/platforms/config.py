@@ -6,8 +6,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
-from cosim import config, resources
-from cosim.config import ConfigError, num
+from cosim import config
+from cosim.config import num
 
 Vec3 = tuple[float, float, float]
 
@@ -91,6 +91,7 @@ class Pipeline:
 @dataclass(frozen=True)
 class PlatformSpec:
     name: str
+    kind: str = "arm_rail"
     description: str = ""
     urdf: str = "platform.urdf"
     arm: ArmGeometry = field(default_factory=ArmGeometry)
@@ -113,10 +114,7 @@ class PlatformSpec:
 
 
 def load_platform(name_or_path: str | Path) -> PlatformSpec:
-    folder = resources.platform_folder(name_or_path)
-    path = folder / "platform.yaml"
-    spec = config.load(PlatformSpec, path)
-    if spec.name != folder.name:
-        raise ConfigError(f"{path}: name: '{spec.name}' must be the folder's name '{folder.name}'")
-    object.__setattr__(spec, "source_dir", str(folder.resolve()))
-    return spec
+    """The arm's spec by platform name or folder (any kind: cosim.platforms.load_platform)."""
+    from cosim.platforms import load_platform as load
+
+    return load(name_or_path)

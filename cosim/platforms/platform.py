@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.platforms import JointAxis
 from cosim.platforms.bullet import BulletPlatform
 from cosim.platforms.config import PlatformSpec
 from cosim.platforms.felt import FeltMotion
@@ -111,6 +112,44 @@ class Platform:
 
     def close(self) -> None:
         self.bullet.close()
+
+    # ---- the MotionPlatform protocol's reporting side ---------------------------------------
+    @property
+    def joint_axes(self) -> tuple[JointAxis, ...]:
+        return joint_axes(self.spec)
+
+    def rail_m(self, q: np.ndarray) -> float:
+        return q[0]
+
+    def safety_summary(self) -> dict:
+        """What the platform did for safety over the run (summary.json's platform_detail)."""
+        least, q_least, colliding, nearest = self.min_clearance
+        return {
+            "collisions": self.collision_events,
+            "collision_frames": self.collisions,
+            "min_clearance_m": None if q_least is None else float(least),
+            "min_clearance_q": None if q_least is None else [float(v) for v in q_least],
+            "min_clearance_colliding": bool(colliding),
+            "min_clearance_to": nearest,
+            "workspace_saturation_frames": self.saturations,
+        }
+
+    def safety_counts(self) -> dict:
+        return {
+            "nan_commands": self.nan_commands,
+            "limit_violations": self.limit_violations,
+            "translation_held_frames": self.attitude_kept,
+            "halted": self.halted,
+            "on_collision": self.on_collision,
+        }
+
+    def snapshot_least_clearance(self, path) -> bool:
+        """A picture of the pose of least clearance (seed 2's Figure 12); False if none."""
+        _, q, colliding, _ = self.min_clearance
+        if q is None:
+            return False
+        self.bullet.snapshot(q, path, colliding)
+        return True
 
     # ---- kinematics of a command ------------------------------------------------------------
     def target_pose(
@@ -358,3 +397,24 @@ def _margins_cached(spec: PlatformSpec, platform: Platform) -> dict[str, float]:
     if key not in _MARGINS:
         _MARGINS[key] = platform.margins()
     return _MARGINS[key]
+
+
+def joint_axes(spec: PlatformSpec) -> tuple[JointAxis, ...]:
+    """The rail and A1–A6 as log columns (m, rad) and as shown (m, deg)."""
+    rail = spec.rail
+    out = [JointAxis("q_rail_m_joint", "rail [m]", 1.0, -rail.travel_m, rail.travel_m)]
+    for i, j in enumerate(spec.joints, start=1):
+        out.append(
+            JointAxis(
+                f"q_a{i}_rad",
+                f"A{i} [deg]",
+                180 / math.pi,
+                math.radians(j.lower_deg),
+                math.radians(j.upper_deg),
+                band_only=(j.upper_deg - j.lower_deg) > 360.0,
+            )
+        )
+    return tuple(out)
+
+
+SPEC, PLATFORM = PlatformSpec, Platform  # this platform kind (cosim.platforms.KINDS)
