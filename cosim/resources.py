@@ -66,18 +66,27 @@ def find(kind: str, name: str | Path, what: str | None = None) -> Path:
     """The YAML file `name` of this kind (e.g. find("plans", "fighter")), or the file `name`
     names. A missing one is a ConfigError naming what is known."""
     what = what or kind.rstrip("s")
+    found = find_yaml(folders(kind), name, what)
+    if found is None:
+        raise ConfigError(
+            f"no such {what} '{name}' in {_where(kind)}, known: {', '.join(known(kind)) or 'none'}"
+        )
+    return found
+
+
+def find_yaml(places: list[Path], name: str | Path, what: str) -> Path | None:
+    """The file `name` names, or `<name>.yaml` in the first of the folders that has it (None
+    if none has)."""
     if is_path(name):
         path = Path(name)
         if not path.is_file():
             raise ConfigError(f"{path}: no such {what} file")
         return path
-    for d in folders(kind):
+    for d in places:
         path = d / f"{name}.yaml"
         if path.is_file():
             return path
-    raise ConfigError(
-        f"no such {what} '{name}' in {_where(kind)}, known: {', '.join(known(kind)) or 'none'}"
-    )
+    return None
 
 
 def find_folder(kind: str, name: str, marker: str, what: str | None = None) -> Path:

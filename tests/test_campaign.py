@@ -122,7 +122,7 @@ def test_short_default_campaign_reproduces_its_stored_metrics(fighter_short):
 def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short):
     """The campaign makes each flight's section (logs read, figures drawn) as soon as its runs
     end, and the Bode figure at the start: the report and figures are those made at the end."""
-    from cosim.jobs.campaign import _mpc_labels, load_spec
+    from cosim.jobs.campaign import _heavy_labels, load_spec
     from cosim.report import campaign_report
 
     spec_path, res = fighter_short
@@ -133,7 +133,7 @@ def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short
     campaign_report(spec, out, res.results)  # no section made before: all of it now
     late = [(out / "report.md").read_text()] + [(out / f).read_bytes() for f in figs]
     assert early == late
-    assert _mpc_labels(spec) == {"mpc"}  # submitted first in its flight: the longest runs
+    assert _heavy_labels(spec) == {"mpc"}  # submitted first in its flight: the longest runs
 
 
 def test_metrics_csv_equals_a_plain_recomputation_from_each_log(fighter_short):

@@ -52,15 +52,13 @@ def _preset_folders(platform: str) -> list[Path]:
 
 
 def preset_path(platform: str, name: str) -> Path:
-    if resources.is_path(name):
-        path = Path(name)
-        if not path.is_file():
-            raise ConfigError(f"{path}: no such MCA preset file")
-        return path
-    for folder in _preset_folders(platform):
-        path = folder / f"{name}.yaml"
-        if path.is_file() and name != "platform":
-            return path
+    found = (
+        None
+        if name == "platform"
+        else resources.find_yaml(_preset_folders(platform), name, "MCA preset")
+    )
+    if found is not None:
+        return found
     known = ", ".join(list_presets(platform))
     raise ConfigError(f"no MCA preset '{name}' for platform {platform}, known: {known}")
 
