@@ -211,10 +211,14 @@ def test_gui_session_opens_responds_to_a_key_and_shows_the_arm(tmp_path):
         time.sleep(2.0)
         w = wid[0].decode()
         subprocess.run(["xdotool", "windowactivate", "--sync", w], env=env, capture_output=True)
-        subprocess.run(["xdotool", "keydown", "Down"], env=env)
-        time.sleep(2.0)  # held long enough for full deflection even on a loaded machine
-        subprocess.run(["xdotool", "keyup", "Down"], env=env)
-        time.sleep(0.5)
+        # held long enough for full deflection, and pressed again: on a loaded machine the
+        # window can show before the session polls its keys
+        for _ in range(3):
+            subprocess.run(["xdotool", "keydown", "Down"], env=env)
+            time.sleep(2.0)
+            subprocess.run(["xdotool", "keyup", "Down"], env=env)
+            time.sleep(0.3)
+        time.sleep(0.2)
         from PIL import ImageGrab
 
         shot = ImageGrab.grab(xdisplay=display)
