@@ -6,6 +6,7 @@ Every user mistake ends in one line on stderr ('cosim: error: ...') and exit sta
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import sys
 
@@ -51,7 +52,10 @@ def _fly(args: argparse.Namespace) -> int:
     out = fly(spec, args.out)
     files = sorted(p.name for p in out.iterdir() if p.suffix in (".csv", ".json", ".png"))
     print(f"wrote {', '.join(files)} in {out}")
-    return 0
+    s = json.loads((out / "summary.json").read_text())
+    if s["status"] != "ok":
+        print(f"status: {s['status']}: {s['status_reason']}")
+    return EXIT_FAILED if s["status"] == "failed" else 0
 
 
 def _bode(args: argparse.Namespace) -> int:
@@ -104,9 +108,12 @@ def _campaign(args: argparse.Namespace) -> int:
     res = run_campaign(args.spec, args.out, **_executor(args, "campaign"))
     n_fail = len(res.failed)
     print(
-        f"{len(res.results)} runs ({res.skipped} already done, {n_fail} failed): "
+        f"{len(res.results)} runs ({res.skipped} already done, {n_fail} failed, "
+        f"{len(res.invalid)} invalid): "
         f"report {res.out / 'report.md'}, metrics {res.out / 'metrics.csv'}"
     )
+    for r in res.invalid:  # their metrics are in metrics.csv and the report, marked invalid
+        print(f"invalid: {r['run']}: {r['status']}: {r.get('status_reason')}")
     return 1 if n_fail else 0
 
 

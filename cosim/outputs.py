@@ -21,7 +21,7 @@ from cosim.perception import vestibular_columns
 from cosim.pilots.stats import segment_stats
 from cosim.recorder import csv_chunks, write_atomic, write_atomic_chunks
 from cosim.report import plot_flight_path
-from cosim.run import VEST_COLUMNS, Run, RunResult, run_hash
+from cosim.run import VEST_COLUMNS, Run, RunResult, run_hash, run_status
 
 
 def versions() -> dict[str, str]:
@@ -38,7 +38,10 @@ def versions() -> dict[str, str]:
 
 def summary(result: RunResult) -> dict:
     spec = result.spec
+    status, reason = run_status(result)
     return {
+        "status": status,
+        "status_reason": reason,
         "aircraft": result.aircraft.name,
         "jsbsim_model": result.aircraft.model,
         "flight": {"plan": spec.plan or "hands-off", "profile": spec.profile},

@@ -18,6 +18,7 @@ from cosim.cueing import capabilities, load_preset  # noqa: E402
 from cosim.lti import DiscreteSS, continuous_response  # noqa: E402
 from cosim.pilots.stats import segment_runs  # noqa: E402
 from cosim.recorder import Recorder, write_atomic  # noqa: E402
+from cosim.run import COMPLETED  # noqa: E402
 
 # seed 2's Figure 3 colours: 180° turn pink, 360° turn blue, loop green, Immelmann orange
 SEGMENT_COLOURS = {
@@ -151,9 +152,18 @@ def figure13_table(flight: str, mcas: list[str], results: list[dict]) -> str:
             for m in r.get("metrics") or []:
                 if m["segment"] not in segments:
                     segments.append(m["segment"])
+    bad = {
+        r["mca"]: r["status"]
+        for r in results
+        if r["flight"] == flight and r.get("status") in COMPLETED[1:]
+    }
     head = (
         "| Pilot vestibular output | Metric | "
-        + " | ".join(f"{s} {m}" for s in segments for m in mcas)
+        + " | ".join(
+            f"{s} {m}" + (f" *invalid: {bad[m]}*" if m in bad else "")
+            for s in segments
+            for m in mcas
+        )
         + " |"
     )
     sep = "|---|---|" + "---|" * (len(segments) * len(mcas))
@@ -190,9 +200,12 @@ def campaign_report(
     if spec.description:
         lines += [spec.description, ""]
     ok = [r for r in results if r.get("status") == "ok"]
+    invalid = [r for r in results if r.get("status") in COMPLETED[1:]]
+    failed = [r for r in results if r.get("status") not in COMPLETED]
     lines += [
         f"{len(results)} runs ({len(flights)} flights × {len(mcas)} MCAs) on platform "
-        f"`{spec.platform}`, {len(ok)} ok, {len(results) - len(ok)} failed. "
+        f"`{spec.platform}`, {len(ok)} ok, {len(invalid)} invalid (collided or halted: their "
+        f"metrics are marked *invalid*), {len(failed)} failed. "
         "Metrics follow seed 2: the error vest_ac − vest_sim is zero within the perception "
         "threshold (0.08 m/s², 3 °/s); RMSE of "
         "that error and zero-lag normalized cross-correlation Rxy of the vestibular outputs. "
@@ -226,7 +239,17 @@ def campaign_report(
         ]
         lines.append(_row(cells + [snap_link]))
     lines.append("")
-    failed = [r for r in results if r.get("status") != "ok"]
+    if invalid:
+        lines += [
+            "## Invalid runs",
+            "",
+            "These runs flew to their end, but the real platform could not have made their "
+            "motion: their metrics are not results.",
+            "",
+        ]
+        for r in invalid:
+            lines.append(f"- `{r['run']}`: {r['status']}: {r.get('status_reason')}")
+        lines.append("")
     if failed:
         lines += ["## Failed runs", ""]
         for r in failed:
@@ -314,7 +337,11 @@ def _ok_logs(out: Path, results: list[dict], flight: str | None = None) -> dict[
     logs = {}
     for r in results:
         p = out / "runs" / r["run"] / "log.csv"
-        if r.get("status") == "ok" and (flight is None or r["flight"] == flight) and p.exists():
+        if (
+            r.get("status") in COMPLETED
+            and (flight is None or r["flight"] == flight)
+            and p.exists()
+        ):
             logs[r["run"]] = p
     return logs
 
@@ -340,11 +367,14 @@ def flight_section(spec, out: Path, fl: str, results: list[dict]) -> dict:
     dt = float(np.median(np.diff(c["t"])))
     keys = ("ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r")
     shares = [high_frequency_share(c[k], dt, 6.0) for k in keys]
-    figures = _flight_figures(spec, out, fl, run, c, logs, read_log) if spec.figures else []
+    status = {r["run"]: r.get("status") for r in results}
+    figures = _flight_figures(spec, out, fl, run, c, logs, read_log, status) if spec.figures else []
     return {"shares": shares, "figures": figures}
 
 
-def _flight_figures(spec, out: Path, fl, run, c, logs, read_log) -> list[tuple[str, str]]:
+def _flight_figures(
+    spec, out: Path, fl, run, c, logs, read_log, status: dict
+) -> list[tuple[str, str]]:
     import shutil
 
     from cosim.cueing import mca_label
@@ -383,7 +413,8 @@ def _flight_figures(spec, out: Path, fl, run, c, logs, read_log) -> list[tuple[s
             if m_i == 0:
                 _shade_segments(ax, cm["t"], cm["segment"])
             e = masked_error(cm[ac] * scale, cm[sim] * scale, thr)
-            ax.plot(cm["t"], e, lw=0.7, label=mca, color=f"C{m_i}")
+            label = mca if status.get(rname) == "ok" else f"{mca} (invalid: {status.get(rname)})"
+            ax.plot(cm["t"], e, lw=0.7, label=label, color=f"C{m_i}")
             ax.set_ylabel(f"{CHANNEL_LABELS[ch]} [{unit}]", fontsize=8)
             ax.grid(alpha=0.3)
     axes[0, 0].legend(fontsize=8)

@@ -149,6 +149,28 @@ class RunResult:
     log: dict[str, np.ndarray] | None = None  # log.csv's columns, once write_outputs wrote it
 
 
+# statuses of a run that flew to its end; only "ok" is a valid result (the real platform could
+# make the motion), the others' metrics are shown marked invalid
+COMPLETED = ("ok", "collided", "halted")
+
+
+def run_status(result: RunResult) -> tuple[str, str | None]:
+    """`failed` (an error ended the run), `halted` (the platform's protection stopped it),
+    `collided` (a collision was recorded and the run went on), else `ok`; with the reason."""
+    if result.error:
+        return "failed", result.error
+    p = result.platform
+    if p is None:
+        return "ok", None
+    where = f"least clearance {p['min_clearance_m']:.3f} m ({p['min_clearance_to']})"
+    hits = f"{p['collisions']} collision(s), {p['collision_frames']} frames in contact"
+    if p["halted"]:
+        return "halted", f"the platform halted on a collision: {hits}, {where}"
+    if p["collision_frames"]:
+        return "collided", f"{hits}, {where}: the real platform could not make this motion"
+    return "ok", None
+
+
 class Run:
     """The assembled chain for one spec; `execute()` steps it to the end."""
 

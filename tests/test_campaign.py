@@ -314,6 +314,12 @@ def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(
         detail = summ["platform_detail"]
         assert summ["collisions"] == 0 and detail["collision_frames"] == 0, detail
         assert detail["limit_violations"] == 0, detail
+    # the aggressive washout runs collide (the arm's wrist and workspace, seen on this campaign):
+    # they are invalid, never "ok"; every other run is ok
+    status = {r["run"]: r["status"] for r in res.results}
+    collided = {"f16-fighter-aggressive__baseline", "f16-fighter-aggressive__tuned"}
+    assert {n for n, s in status.items() if s != "ok"} == collided, status
+    assert all(status[n] == "collided" for n in collided)
 
 
 def test_a_campaign_with_the_mpc_writes_its_report_and_figures(tmp_path):

@@ -29,6 +29,7 @@ from cosim import config, resources
 from cosim.config import ConfigError, num
 from cosim.cueing import mca_label
 from cosim.recorder import write_atomic
+from cosim.run import COMPLETED
 
 METRICS_COLUMNS = ["flight", "mca", "segment", "channel", "unit", "rmse", "rxy"]
 
@@ -204,8 +205,9 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
             from cosim.perception import onset_delays
 
             result["onsets"] = onset_delays(cols, 1.0 / spec.record_hz)
-        result["status"] = "failed" if res.error else "ok"
+        result["status"] = summary["status"]
         result["error"] = res.error
+        result["status_reason"] = summary["status_reason"]
     except Exception as e:  # noqa: BLE001 - a failed run is recorded, the campaign goes on
         result["status"] = "failed"
         result["error"] = f"{type(e).__name__}: {e}"
@@ -302,7 +304,7 @@ def _cached(job: RunJob) -> dict | None:
         r = json.loads(p.read_text())
     except (OSError, ValueError):
         return None
-    return r if r.get("hash") == job.hash and r.get("status") == "ok" else None
+    return r if r.get("hash") == job.hash and r.get("status") in COMPLETED else None
 
 
 def _worker(job: RunJob, queue, onsets: bool) -> dict:
@@ -321,7 +323,13 @@ class CampaignResult:
 
     @property
     def failed(self) -> list[dict]:
-        return [r for r in self.results if r.get("status") != "ok"]
+        """Runs that did not fly to their end (an error, a dead worker)."""
+        return [r for r in self.results if r.get("status") not in COMPLETED]
+
+    @property
+    def invalid(self) -> list[dict]:
+        """Runs that flew to their end but are not valid results (collided, halted)."""
+        return [r for r in self.results if r.get("status") in COMPLETED[1:]]
 
 
 def run_campaign(

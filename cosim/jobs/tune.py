@@ -30,6 +30,7 @@ import yaml
 from cosim import config, resources
 from cosim.config import ConfigError, num
 from cosim.recorder import write_atomic
+from cosim.run import COMPLETED
 
 INFEASIBLE = 10.0  # added to the objective of a candidate that collides, saturates or fails
 
@@ -151,7 +152,7 @@ def objective(results: list[dict], base: dict[tuple[str, str], float] | None) ->
     bad = frames = 0
     failed = False
     for r in results:
-        if r.get("status") != "ok":
+        if r.get("status") not in COMPLETED:  # a collision is scored below, not a failure
             failed = True
             continue
         for m in r["metrics"]:
