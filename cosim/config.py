@@ -13,6 +13,7 @@ import json
 import math
 import types
 import typing
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any, Literal, TypeVar
 
@@ -39,6 +40,16 @@ def internal(default: Any) -> Any:
     """A field set after loading (where its file was found), not read from YAML, not part of
     what the file says (left out of to_plain and so of hashes)."""
     return dataclasses.field(default=default, compare=False, metadata={"internal": True})
+
+
+def kind_of(data: Any, path: str | Path, kinds: Iterable[str], default: str | None = None) -> str:
+    """The `kind:` of a YAML mapping that selects its dataclass, one of `kinds`."""
+    kind = data.get("kind", default) if isinstance(data, dict) else None
+    if not isinstance(kind, str) or kind not in kinds:
+        raise ConfigError(
+            f"{path}: kind: {kind!r} is not allowed, expected one of {', '.join(kinds)}"
+        )
+    return kind
 
 
 def load_yaml(path: str | Path) -> Any:

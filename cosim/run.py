@@ -189,7 +189,6 @@ class Run:
         self.spec = spec
         self.ac_cfg = load_config(spec.aircraft)
         self.plan = None
-        self._given = (mca_params, platform_spec)
         if spec.plan is not None:
             if plan is None:
                 self.plan, plan_src = load_plan(spec.plan)
@@ -226,7 +225,7 @@ class Run:
             Task("aircraft", spec.base_hz, self._step_aircraft),
         ]
         if spec.mca is not None:
-            self._build_motion()
+            self._build_motion(mca_params, platform_spec)
             tasks.append(Task("motion", spec.base_hz, self._step_motion))
         tasks.append(Task("recorder", spec.record_hz, self._record))
         self.recorder = Recorder(log_columns(self.platform))
@@ -253,13 +252,12 @@ class Run:
         """Replace a stage's step by `wrap(step)`: a timer, a probe, work after it."""
         self.scheduler.replace_step(name, wrap(self.stage(name)))
 
-    def _build_motion(self) -> None:
+    def _build_motion(self, mca_params, platform_spec: PlatformSpec | None) -> None:
         from cosim.cueing import build_mca, capabilities, load_preset
         from cosim.delay import DelayLine, transport_pipeline
 
         spec = self.spec
         dt = 1.0 / spec.base_hz
-        mca_params, platform_spec = self._given
         self.platform_spec = platform_spec or load_platform(spec.platform)
         if not spec.servo:
             pipe = dataclasses.replace(self.platform_spec.pipeline, servo_bandwidth_hz=0.0)
@@ -388,7 +386,6 @@ class Run:
         return {
             **self.platform.safety_summary(),
             "mca_saturation_frames": int(getattr(self.mca, "saturated", 0)),
-            **self.platform.safety_counts(),
             "park_to_neutral": info,
             "pipeline": self.pipeline,
         }

@@ -14,7 +14,7 @@ import time
 import numpy as np
 
 from cosim.aircraft import Aircraft, load_config
-from cosim.platforms.config import load_platform
+from cosim.platforms import load_platform
 from cosim.platforms.platform import Platform
 from cosim.signals import MotionCommand
 

@@ -15,7 +15,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from cosim.platforms.config import PlatformSpec, load_platform  # noqa: E402
+from cosim.platforms import load_platform  # noqa: E402
+from cosim.platforms.config import PlatformSpec  # noqa: E402
 from cosim.platforms.kinematics import A4_X, A6_X  # noqa: E402
 
 GREY, ORANGE, BLUE, DARK = "0.6 0.6 0.6 1", "1.0 0.45 0.0 1", "0.2 0.3 0.7 1", "0.2 0.2 0.2 1"

@@ -25,7 +25,7 @@ def cue(f=(0.0, 0.0, -G0_MPS2), w=(0.0, 0.0, 0.0)):
 
 @pytest.fixture(scope="module")
 def sivor():
-    from cosim.platforms.config import load_platform
+    from cosim.platforms import load_platform
     from cosim.platforms.platform import Platform
 
     p = Platform(load_platform("sivor"), DT, on_collision="continue")

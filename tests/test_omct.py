@@ -8,7 +8,7 @@ import pytest
 from cosim.cueing import load_preset
 from cosim.jobs.omct import OMEGAS_RPS, first_harmonic, measure
 from cosim.lti import continuous_response, hp1, lp2
-from cosim.platforms.config import load_platform
+from cosim.platforms import load_platform
 
 DT = 1 / 120
 

@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from cosim.frames import G0_MPS2
-from cosim.platforms.config import load_platform
+from cosim.platforms import load_platform
 from cosim.platforms.kinematics import Chain
 from cosim.platforms.limiter import JointLimiter
 from cosim.platforms.platform import Platform

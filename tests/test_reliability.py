@@ -315,7 +315,7 @@ def test_a_jsbsim_run_returning_false_mid_flight_keeps_the_frames_flown(tmp_path
 
 @pytest.fixture(scope="module")
 def platform():
-    from cosim.platforms.config import load_platform
+    from cosim.platforms import load_platform
     from cosim.platforms.platform import Platform
 
     p = Platform(load_platform("sivor"), 1 / 120, on_collision="halt")

@@ -77,11 +77,7 @@ def load_preset(platform: str, name: str):
     """The preset's parameters, a dataclass of the MCA kind its `kind:` names."""
     path = preset_path(platform, name)
     data = config.load_yaml(path)
-    kind = data.get("kind") if isinstance(data, dict) else None
-    if not isinstance(kind, str) or kind not in KINDS:
-        raise ConfigError(
-            f"{path}: kind: {kind!r} is not allowed, expected one of {', '.join(KINDS)}"
-        )
+    kind = config.kind_of(data, path, KINDS)
     return config.build(mca_kind(kind).PARAMS, data, str(path))
 
 

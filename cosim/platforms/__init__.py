@@ -18,7 +18,12 @@ from typing import Protocol
 import numpy as np
 
 from cosim import resources
-from cosim.config import ConfigError, build, load_yaml  # (`config` is a submodule's name here)
+from cosim.config import (  # (`config` is a submodule's name here)
+    ConfigError,
+    build,
+    kind_of,
+    load_yaml,
+)
 from cosim.signals import MotionCommand
 
 KINDS = {
@@ -68,11 +73,7 @@ def load_platform(name_or_path: str | Path):
     folder = resources.platform_folder(name_or_path)
     path = folder / "platform.yaml"
     data = load_yaml(path)
-    kind = data.get("kind", "arm_rail") if isinstance(data, dict) else None
-    if not isinstance(kind, str) or kind not in KINDS:
-        raise ConfigError(
-            f"{path}: kind: {kind!r} is not allowed, expected one of {', '.join(KINDS)}"
-        )
+    kind = kind_of(data, path, KINDS, default="arm_rail")
     spec = build(platform_kind(kind).SPEC, data, str(path))
     if spec.name != folder.name:
         raise ConfigError(f"{path}: name: '{spec.name}' must be the folder's name '{folder.name}'")

@@ -111,10 +111,3 @@ class PlatformSpec:
     @property
     def folder(self) -> Path:
         return Path(self.source_dir)
-
-
-def load_platform(name_or_path: str | Path) -> PlatformSpec:
-    """The arm's spec by platform name or folder (any kind: cosim.platforms.load_platform)."""
-    from cosim.platforms import load_platform as load
-
-    return load(name_or_path)

@@ -132,10 +132,6 @@ class Platform:
             "min_clearance_colliding": bool(colliding),
             "min_clearance_to": nearest,
             "workspace_saturation_frames": self.saturations,
-        }
-
-    def safety_counts(self) -> dict:
-        return {
             "nan_commands": self.nan_commands,
             "limit_violations": self.limit_violations,
             "translation_held_frames": self.attitude_kept,
