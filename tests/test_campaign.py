@@ -122,7 +122,7 @@ def test_short_default_campaign_reproduces_its_stored_metrics(fighter_short):
 def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short):
     """The campaign makes each flight's section (logs read, figures drawn) as soon as its runs
     end, and the Bode figure at the start: the report and figures are those made at the end."""
-    from cosim.jobs.campaign import _heavy_labels, load_spec
+    from cosim.campaign.spec import heavy_labels, load_spec
     from cosim.report import campaign_report
 
     spec_path, res = fighter_short
@@ -133,7 +133,7 @@ def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short
     campaign_report(spec, out, res.results)  # no section made before: all of it now
     late = [(out / "report.md").read_text()] + [(out / f).read_bytes() for f in figs]
     assert early == late
-    assert _heavy_labels(spec) == {"mpc"}  # submitted first in its flight: the longest runs
+    assert heavy_labels(spec) == {"mpc"}  # submitted first in its flight: the longest runs
 
 
 def test_metrics_csv_equals_a_plain_recomputation_from_each_log(fighter_short):
@@ -402,12 +402,12 @@ def test_partial_log_flushed_in_pieces_is_the_recorded_log(tmp_path):
     kill is left out; a completed run leaves no partial log."""
     from types import SimpleNamespace
 
-    from cosim.jobs.campaign import _PartialLog
+    from cosim.campaign.job import PartialLog
     from cosim.recorder import Recorder, read_csv
 
     rec = Recorder([("t", lambda f: f.k / 120), ("x", lambda f: float(np.cos(f.k)))])
     rec.BLOCK = 700
-    partial = _PartialLog(tmp_path, rec)
+    partial = PartialLog(tmp_path, rec)
     for k in range(2500):
         rec.record(SimpleNamespace(k=k))
         if k in (0, 699, 1234, 2400):
@@ -415,7 +415,7 @@ def test_partial_log_flushed_in_pieces_is_the_recorded_log(tmp_path):
     partial.flush()
     with open(tmp_path / "log.partial.bin", "ab") as fh:
         fh.write(b"\x80\x05\x95")  # the start of a piece the kill cut short
-    _PartialLog(tmp_path).to_csv()
+    PartialLog(tmp_path).to_csv()
     text = (tmp_path / "log.partial.csv").read_text()
     assert text.count("t,x") == 1 and text.startswith("t,x\n")
     back, cols = read_csv(tmp_path / "log.partial.csv"), rec.columns()

@@ -90,7 +90,7 @@ def _fly(aircraft, platform, mca, axis, plan, extra_ms, bypass, servo=True):
     run = Run(spec, plan=plan)
     res = run.execute()
     run.platform.close()
-    _VIOLATIONS.append(run.platform.limit_violations)
+    _VIOLATIONS.append(run.platform.safety_summary()["limit_violations"])
     return res.recorder.columns(), run.pipeline, 1.0 / spec.base_hz
 
 

@@ -97,7 +97,7 @@ def measure(
     cmd0 = m.reset(c0)
     cue_delay.reset(c0)
     cmd_delay.reset(cmd0)
-    p.reset(p.reachable(cmd0, p.q_neutral)[0])
+    p.start_at(cmd0)
     t = np.arange(1, n + 1) * dt
     out = np.zeros((n, 6))
     for k in range(n):
@@ -105,7 +105,7 @@ def measure(
         fr = p.step(cmd_delay.step(m.step(cue_delay.step(cue(u)))))
         out[k] = np.r_[fr.f_B_mps2, fr.omega_B_rps]
     p.close()
-    _VIOLATIONS.append(p.limit_violations)
+    _VIOLATIONS.append(p.safety_summary()["limit_violations"])
     sel = t >= settle
     res = []
     for name, okind, oidx in outputs:

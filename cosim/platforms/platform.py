@@ -255,6 +255,11 @@ class Platform:
         blend = 10 * s**3 - 15 * s**4 + 6 * s**5
         return q0[None, :] + blend[:, None] * (q1 - q0)[None, :]
 
+    def start_at(self, cmd: MotionCommand) -> None:
+        """At rest at the command's pose (the nearest reachable one from neutral), no parking
+        trajectory: for tests of the cueing system that start in steady state."""
+        self.reset(self.reachable(cmd, self.q_neutral)[0])
+
     def park_from(self, q: np.ndarray) -> np.ndarray:
         """From rest at q to the park pose; the limiter ends there at rest."""
         traj = self.quintic(np.asarray(q, float), self.q_park)

@@ -1,0 +1,185 @@
+"""One run of a campaign, as a worker flies it: the chain, its folder (log.csv, summary.json,
+figures, result.json with the config hash, status, error and metrics), a partial log that
+survives a killed worker, and the memory handed back afterwards. Never raises: a failure is a
+result with its error."""
+
+from __future__ import annotations
+
+import json
+import time
+import traceback
+from collections.abc import Callable
+from pathlib import Path
+
+from cosim import config
+from cosim.campaign.spec import RunJob
+from cosim.recorder import write_atomic
+from cosim.run import COMPLETED
+
+
+def execute_job(
+    job: RunJob, progress: Callable[[str, float], None] | None = None, onsets: bool = False
+) -> dict:
+    """Fly one run and write its folder; never raises: a failure is a result with an error."""
+    result = _fly(job, progress, onsets)
+    release_memory()  # the run's objects are gone now: the next run starts from a trimmed heap
+    return result
+
+
+def _fly(job: RunJob, progress, onsets: bool) -> dict:
+    from cosim.metrics import flight_metrics
+    from cosim.outputs import write_outputs
+    from cosim.run import Run, RunSpec
+
+    t0 = time.perf_counter()
+    out = Path(job.out_dir)
+    result = {"run": job.name, "flight": job.flight, "mca": job.mca, "hash": job.hash}
+    partial = None
+    try:
+        spec = config.build(RunSpec, job.run_spec, job.name)
+        run = Run(spec)
+        partial = PartialLog(out, run.recorder)
+
+        def on_progress(t: float) -> None:
+            partial.flush()  # a killed worker still leaves the frames flown so far
+            if progress:
+                progress(job.name, t)
+
+        res = run.execute(progress=on_progress)
+        write_outputs(res, out, run)
+        partial.remove()
+        cols = res.log  # what log.csv holds (numbers round-trip exactly), not parsed back
+        result["metrics"] = flight_metrics(cols) if len(cols["t"]) > 2 else []
+        summary = json.loads((out / "summary.json").read_text())
+        result["summary"] = {
+            k: summary.get(k)
+            for k in (
+                "frames",
+                "duration_s",
+                "collisions",
+                "min_clearance_m",
+                "workspace_saturation",
+                "plan_completed",
+            )
+        }
+        result["platform"] = summary.get("platform_detail")
+        if job.figures and run.platform is not None and len(cols["t"]) > 1:
+            from cosim.report import plot_workspace
+
+            axes = run.platform.joint_axes
+            plot_workspace(cols, axes, out / "workspace.png", job.name)
+        if onsets:
+            from cosim.perception import onset_delays
+
+            result["onsets"] = onset_delays(cols, 1.0 / spec.record_hz)
+        result["status"] = summary["status"]
+        result["error"] = res.error
+        result["status_reason"] = summary["status_reason"]
+    except Exception as e:  # noqa: BLE001 - a failed run is recorded, the campaign goes on
+        result["status"] = "failed"
+        result["error"] = f"{type(e).__name__}: {e}"
+        result["traceback"] = traceback.format_exc(limit=5)
+        if partial is not None:
+            partial.to_csv()
+    result["wall_s"] = round(time.perf_counter() - t0, 3)
+    out.mkdir(parents=True, exist_ok=True)
+    write_atomic(out / "result.json", json.dumps(result, indent=1) + "\n")
+    return result
+
+
+def release_memory() -> None:
+    """Give the memory a finished run (or report section) freed back to the system: without it
+    a process that flies runs one after the other peaks higher at each (glibc keeps freed heap
+    pages; a 1-worker campaign peaked at 320-330 MB, with it at 290).
+
+    A Ctrl-C during the collection would be raised inside some object's finalizer, where Python
+    prints and drops it: it is held until the collection is over, then handled as it would
+    have been."""
+    import ctypes
+    import gc
+    import signal
+    import threading
+
+    held: list[int] = []
+    main = threading.current_thread() is threading.main_thread()
+    previous = signal.signal(signal.SIGINT, lambda *_: held.append(1)) if main else None
+    try:
+        gc.collect()
+        try:
+            ctypes.CDLL("libc.so.6").malloc_trim(0)
+        except (OSError, AttributeError):  # not glibc: nothing to trim
+            pass
+    finally:
+        if main:
+            signal.signal(signal.SIGINT, previous)
+    if held:
+        if callable(previous):
+            previous(signal.SIGINT, None)
+        elif previous == signal.SIG_DFL:
+            signal.raise_signal(signal.SIGINT)
+
+
+class PartialLog:
+    """What survives a run that dies: its recorded rows (no vest_* yet), appended as it flies
+    to `log.partial.bin` as pickled column pieces (cheap: formatting them as CSV text as well
+    would cost a run a tenth of its time). A run that fails, or whose worker is killed, gets
+    them as `log.partial.csv` (`to_csv`); a run that completes removes them."""
+
+    def __init__(self, out_dir: Path, recorder=None) -> None:
+        self.bin, self.csv = out_dir / "log.partial.bin", out_dir / "log.partial.csv"
+        self.rec, self.done = recorder, 0
+
+    def flush(self) -> None:
+        import pickle
+
+        cols = self.rec.columns_from(self.done)
+        self.bin.parent.mkdir(parents=True, exist_ok=True)
+        with open(self.bin, "ab" if self.done else "wb") as fh:
+            pickle.dump(cols, fh, protocol=pickle.HIGHEST_PROTOCOL)
+        self.done += len(next(iter(cols.values()))) if cols else 0
+
+    def to_csv(self) -> None:
+        """The pieces flushed so far (up to the last whole one) as log.partial.csv."""
+        import pickle
+
+        import numpy as np
+
+        from cosim.recorder import csv_chunks, write_atomic_chunks
+
+        pieces = []
+        try:
+            with open(self.bin, "rb") as fh:
+                while True:
+                    pieces.append(pickle.load(fh))
+        except FileNotFoundError:
+            return
+        except (EOFError, pickle.UnpicklingError, ValueError):  # the end, or a cut last piece
+            pass
+        if pieces:
+            cols = {n: np.concatenate([p[n] for p in pieces]) for n in pieces[0]}
+            write_atomic_chunks(self.csv, csv_chunks(cols))
+        self.bin.unlink(missing_ok=True)
+
+    def remove(self) -> None:
+        self.bin.unlink(missing_ok=True)
+        self.csv.unlink(missing_ok=True)  # a previous, killed attempt's
+
+
+def cached_result(job: RunJob) -> dict | None:
+    p = Path(job.out_dir) / "result.json"
+    try:
+        r = json.loads(p.read_text())
+    except (OSError, ValueError):
+        return None
+    return r if r.get("hash") == job.hash and r.get("status") in COMPLETED else None
+
+
+def failed_result(j: RunJob, error: str) -> dict:
+    """A run that never returned (its worker died): recorded in its folder like any failure."""
+    r = {"run": j.name, "flight": j.flight, "mca": j.mca, "hash": j.hash, "status": "failed"}
+    r["error"] = error
+    d = Path(j.out_dir)
+    d.mkdir(parents=True, exist_ok=True)
+    PartialLog(d).to_csv()  # the frames it flew, as its worker last flushed them
+    write_atomic(d / "result.json", json.dumps(r, indent=1) + "\n")
+    return r

@@ -1,0 +1,141 @@
+"""A campaign's spec (YAML → `CampaignSpec`: flights × MCAs of one platform), checked before
+anything flies, and the runs it plans (`RunJob`: one (flight, MCA), its folder and config hash)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+from cosim import config, resources
+from cosim.config import ConfigError, num
+from cosim.cueing import mca_label
+
+
+@dataclass(frozen=True)
+class FlightSpec:
+    aircraft: str
+    plan: str
+    profile: str
+    seed: int = num(0, 0, 2**31 - 1)
+    name: str | None = None  # default: <aircraft>-<plan>-<profile>[-s<seed>]
+
+    @property
+    def label(self) -> str:
+        if self.name:
+            return self.name
+        base = f"{self.aircraft}-{self.plan}-{self.profile}"
+        return base if self.seed == 0 else f"{base}-s{self.seed}"
+
+
+@dataclass(frozen=True)
+class CampaignSpec:
+    name: str
+    description: str = ""
+    flights: tuple[FlightSpec, ...] = ()
+    mcas: tuple[str, ...] = ()
+    platform: str = "sivor"
+    base_hz: float = num(120.0, 10.0, 2000.0)
+    on_collision: Literal["halt", "continue"] | None = "continue"
+    duration_s: float | None = num(None, 0.0, 36000.0, open_lo=True)  # cap, for short versions
+    figures: bool = True
+    onsets: bool = False  # seed-1 perception onset delays per degree of freedom in the report
+
+    def __post_init__(self) -> None:
+        if not self.flights:
+            raise ValueError("flights: a campaign needs at least one flight")
+        if not self.mcas:
+            raise ValueError("mcas: a campaign needs at least one MCA")
+        labels = [f.label for f in self.flights]
+        if len(set(labels)) != len(labels):
+            raise ValueError(f"flights: two flights share a name ({labels}); give them `name`s")
+        mca_labels = [mca_label(m) for m in self.mcas]
+        if len(set(mca_labels)) != len(mca_labels):
+            raise ValueError(f"mcas: two MCAs share a name ({mca_labels})")
+        for lab in labels + mca_labels:
+            if not lab or any(c in lab for c in "/\\") or lab.startswith(".") or ".." in lab:
+                raise ValueError(
+                    f"flights/mcas: '{lab}' cannot be used as a folder name inside the output"
+                )
+
+
+def load_spec(path: str | Path) -> CampaignSpec:
+    """A campaign by name (campaigns/<name>.yaml along the search path) or path."""
+    path = resources.find("campaigns", path)
+    spec = config.load(CampaignSpec, path)
+    # validate every name now, so a typo fails before hours of flying
+    from cosim.aircraft import load_config
+    from cosim.cueing import load_preset
+    from cosim.pilots.plan import check_for_aircraft, load_plan
+
+    for i, f in enumerate(spec.flights):
+        try:
+            ac = load_config(f.aircraft)
+            plan, src = load_plan(f.plan)
+            check_for_aircraft(plan, src, ac, f"aircraft/{ac.name}.yaml")
+            if f.profile not in plan.profiles:
+                raise ConfigError(
+                    f"no profile '{f.profile}' in {src}, known: {', '.join(plan.profiles)}"
+                )
+        except ConfigError as e:
+            raise ConfigError(f"{path}: flights[{i}]: {e}") from None
+    for i, m in enumerate(spec.mcas):
+        try:
+            load_preset(spec.platform, m)
+        except ConfigError as e:
+            raise ConfigError(f"{path}: mcas[{i}]: {e}") from None
+    return spec
+
+
+@dataclass(frozen=True)
+class RunJob:
+    flight: str
+    mca: str
+    run_spec: dict
+    out_dir: str
+    hash: str
+    figures: bool = False  # the run's own figure of its workspace use (drawn by its worker)
+
+    @property
+    def name(self) -> str:
+        return f"{self.flight}__{self.mca}"
+
+
+def plan_jobs(spec: CampaignSpec, out: Path) -> list[RunJob]:
+    from cosim.run import RunSpec, run_hash
+
+    jobs = []
+    for f in spec.flights:
+        for m in spec.mcas:
+            rs = RunSpec(
+                aircraft=f.aircraft,
+                plan=f.plan,
+                profile=f.profile,
+                seed=f.seed,
+                mca=m,
+                platform=spec.platform,
+                base_hz=spec.base_hz,
+                pilot_hz=spec.base_hz,
+                record_hz=spec.base_hz,
+                on_collision=spec.on_collision,
+                duration_s=spec.duration_s,
+            )
+            label = mca_label(m)
+            d = out / "runs" / f"{f.label}__{label}"
+            jobs.append(
+                RunJob(f.label, label, config.to_plain(rs), str(d), run_hash(rs), spec.figures)
+            )
+    return jobs
+
+
+def heavy_labels(spec: CampaignSpec) -> set[str]:
+    from cosim.cueing import capabilities, load_preset
+
+    heavy = set()
+    for m in spec.mcas:
+        try:
+            if "heavy" in capabilities(load_preset(spec.platform, m)):
+                heavy.add(mca_label(m))
+        except (ConfigError, OSError):  # its runs fail and say why; the order does not matter
+            pass
+    return heavy
