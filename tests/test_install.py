@@ -126,6 +126,10 @@ def test_user_search_path_comes_first(installed, tmp_path):
 def test_wheel_contents(installed):
     (wheel,) = (installed.parent / "dist").glob("cosim-*.whl")
     names = set(zipfile.ZipFile(wheel).namelist())
+    # every package of the source (pyproject.toml lists them one by one)
+    for init in (ROOT / "cosim").rglob("__init__.py"):
+        rel = init.relative_to(ROOT).as_posix()
+        assert rel in names, f"{rel}: the package is missing from pyproject.toml's packages"
     for rel in (
         "cosim/data/aircraft/f16.yaml",
         "cosim/data/aircraft/models/f16/f16.xml",
