@@ -1,6 +1,9 @@
 """The `cosim` command. Parses, calls a job, prints where the results are.
 
 Every user mistake ends in one line on stderr ('cosim: error: ...') and exit status 2.
+
+Each command imports its job when it runs (the one place imports are deferred): `cosim list` or
+a usage error then costs no JSBSim, PyBullet or matplotlib start-up.
 """
 
 from __future__ import annotations

@@ -14,10 +14,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from cosim.config import ConfigError  # noqa: E402
-from cosim.cueing import capabilities, load_preset  # noqa: E402
+from cosim.cueing import capabilities, load_preset, mca_label  # noqa: E402
 from cosim.lti import DiscreteSS, continuous_response  # noqa: E402
+from cosim.metrics import CHANNELS, high_frequency_share, masked_error
 from cosim.pilots.stats import segment_runs  # noqa: E402
-from cosim.recorder import Recorder, write_atomic  # noqa: E402
+from cosim.platforms import joint_axes, load_platform
+from cosim.recorder import Recorder, read_csv, write_atomic  # noqa: E402
 from cosim.run import COMPLETED  # noqa: E402
 
 # seed 2's Figure 3 colours: 180° turn pink, 360° turn blue, loop green, Immelmann orange
@@ -138,7 +140,6 @@ def _fmt3(x) -> str:
 def figure13_table(flight: str, mcas: list[str], results: list[dict]) -> str:
     """Seed 2's Figure 13 for one flight: RMSE and Rxy per channel, whole flight and each
     maneuver, MCA columns side by side; RMSE below the perception threshold in bold."""
-    from cosim.metrics import CHANNELS
 
     by = {
         (r["mca"], m["segment"], m["channel"]): m
@@ -192,7 +193,6 @@ def campaign_report(
     """report.md. `sections`: each flight's `flight_section`, if already made (as its runs
     ended, while others still flew); `bode_done`: the Bode figure is already drawn."""
     out = Path(out)
-    from cosim.cueing import mca_label
 
     flights = [f.label for f in spec.flights]
     mcas = [mca_label(m) for m in spec.mcas]
@@ -296,7 +296,6 @@ def campaign_report(
         figs += _campaign_figures(spec, out, results, bode_done)
         lines += ["## Figures", ""] + [f"- [{title}]({name})" for title, name in figs] + [""]
     path = out / "report.md"
-    from cosim.recorder import write_atomic
 
     write_atomic(path, "\n".join(lines) + "\n")
     return path
@@ -351,9 +350,6 @@ def flight_section(spec, out: Path, fl: str, results: list[dict]) -> dict:
     its figures. Made as soon as the flight's runs have all ended, while other runs fly."""
     import functools
 
-    from cosim.metrics import CHANNELS, high_frequency_share
-    from cosim.recorder import read_csv
-
     out = Path(out)
     logs = _ok_logs(out, results, fl)
     if not logs:
@@ -376,9 +372,6 @@ def _flight_figures(
     spec, out: Path, fl, run, c, logs, read_log, status: dict
 ) -> list[tuple[str, str]]:
     import shutil
-
-    from cosim.cueing import mca_label
-    from cosim.metrics import CHANNELS, masked_error
 
     mcas = [mca_label(m) for m in spec.mcas]
     figs = []
@@ -461,8 +454,6 @@ def _campaign_figures(spec, out: Path, results, bode_done: bool) -> list[tuple[s
         draw_bode(spec, out)
     figs.append(("Bode plots of the MCA channels (Fig. 9)", "bode/bode.png"))
     # workspace use per run: drawn by the run's worker (in parallel) unless it was not
-    from cosim.platforms import joint_axes, load_platform
-    from cosim.recorder import read_csv
 
     logs = _ok_logs(out, results)
     ch = None

@@ -22,6 +22,8 @@ import cosim
 from cosim import config, resources
 from cosim.aircraft import Aircraft, AircraftConfig, load_config
 from cosim.config import num
+from cosim.cueing import build_mca, capabilities, load_preset, preset_path
+from cosim.delay import DelayLine, transport_pipeline
 from cosim.pilot_station import cue_at_eye
 from cosim.pilots import HandsOff, Pilot
 from cosim.pilots.plan import Plan, ScriptedPilot, check_for_aircraft, load_plan
@@ -104,7 +106,7 @@ def log_columns(platform=None) -> list[tuple[str, object]]:
     ]
     if motion:
         cols += [
-            ("rail_m", lambda f, rail=platform.rail_m: rail(f.plat.q)),
+            *[(name, lambda f, g=g: g(f.plat)) for name, g in platform.extra_columns],
             ("collision", lambda f: int(f.plat.collision)),
             ("clearance_m", lambda f: f.plat.clearance_m),
         ]
@@ -238,6 +240,16 @@ class Run:
         """Fly with another pilot (the keyboard) from the next tick on."""
         self.pilot = pilot
 
+    def restart(self) -> None:
+        """Back to the initial condition mid-run (a session's reset key): the aircraft
+        re-trimmed, the MCA in steady state again; the platform is not moved here, it goes to
+        the MCA's new command within its limits. The pilot is the caller's to reset."""
+        s = self.aircraft.reset()
+        self.frame.state, self.frame.cue = s, cue_at_eye(s)
+        self.cue0 = self.frame.cue
+        if self.mca is not None:
+            self.mca.reset(self.frame.cue)
+
     def add_task(self, task: Task, first: bool = False) -> None:
         """Run one more task on the scheduler, before the chain's stages or after them."""
         self.scheduler.insert(task, 0 if first else None)
@@ -252,9 +264,12 @@ class Run:
         """Replace a stage's step by `wrap(step)`: a timer, a probe, work after it."""
         self.scheduler.replace_step(name, wrap(self.stage(name)))
 
+    def wrap_block(self, name: str, wrap: Callable[[Callable], Callable]) -> None:
+        """Inside the motion stage: call `wrap(step)` in place of the MCA's ("mca") or the
+        platform's ("platform") step (a timer, a probe)."""
+        self._block_steps[name] = wrap(self._block_steps[name])
+
     def _build_motion(self, mca_params, platform_spec: PlatformSpec | None) -> None:
-        from cosim.cueing import build_mca, capabilities, load_preset
-        from cosim.delay import DelayLine, transport_pipeline
 
         spec = self.spec
         dt = 1.0 / spec.base_hz
@@ -276,28 +291,14 @@ class Run:
         if "needs_future" in capabilities(self.mca_params):
             # what the MCA will be given: the reset's cue, the delay line's fill, each frame's
             lead = [self.cue0] * (1 + tp.cue_frames)
-            self.mca.set_future(lead + self.known_cues(tp.controls_frames))
+            if self.plan is None:
+                raise ValueError("future: known needs a scripted flight (a plan)")
+            self.mca.set_future(lead + cues_ahead(self.spec, self.plan, tp.controls_frames))
         cmd0 = self.mca.reset(self.frame.cue)
         self.delay.reset(cmd0)
         self.park_info = self.platform.park_to(cmd0)
         self.frame.cmd = cmd0
-
-    def known_cues(self, input_frames: int) -> list[Cue]:
-        """The flight's cues frame by frame, from a flight of the same spec without motion
-        (the controls delayed as here): the aircraft and its pilot do not depend on the
-        platform, so they are the same."""
-        from cosim.delay import DelayLine
-
-        if self.plan is None:
-            raise ValueError("future: known needs a scripted flight (a plan)")
-        pre = Run(dataclasses.replace(self.spec, mca=None, platform=None), plan=self.plan)
-        pre.ctl_delay = DelayLine(input_frames)
-        pre.ctl_delay.reset(pre.aircraft.trim_controls)
-        pre.cue_sink = []
-        result = pre.execute()
-        if result.error:
-            raise RuntimeError(f"the flight ahead of the run failed: {result.error}")
-        return pre.cue_sink
+        self._block_steps = {"mca": self.mca.step, "platform": self.platform.step}
 
     def _step_pilot(self, k: int) -> None:
         self.frame.controls = self.pilot.step(self.frame.state)
@@ -320,8 +321,8 @@ class Run:
     def _step_motion(self, k: int) -> None:
         f = self.frame
         cue = f.cue if self.spec.bypass_axis is None else self._handshake_cue()
-        f.cmd = self.mca.step(self.cue_delay.step(cue))
-        f.plat = self.platform.step(self.delay.step(f.cmd))
+        f.cmd = self._block_steps["mca"](self.cue_delay.step(cue))
+        f.plat = self._block_steps["platform"](self.delay.step(f.cmd))
 
     HANDSHAKE_RPS = 0.2  # rate cue per unit of control deflection in bypass mode
 
@@ -397,9 +398,23 @@ def run_hash(spec: RunSpec) -> str:
     if spec.plan is not None:
         parts.append(resources.find("plans", spec.plan).read_text())
     if spec.platform is not None:
-        from cosim.cueing import preset_path
-
         pspec = load_platform(spec.platform)
         parts += [config.to_plain(pspec), preset_path(spec.platform, spec.mca).read_text()]
     parts.append(cosim.__version__)
     return config.config_hash(*parts)
+
+
+def cues_ahead(spec: RunSpec, plan: Plan, controls_frames: int) -> list[Cue]:
+    """A scripted flight's cues frame by frame, known before it flies (what an MPC with
+    `future: known` is given): the same aircraft, plan and seed flown without motion, its
+    controls delayed as in the full chain. The aircraft and its pilot never depend on the
+    platform, so these are the cues the full chain will have."""
+
+    pre = Run(dataclasses.replace(spec, mca=None, platform=None), plan=plan)
+    pre.ctl_delay = DelayLine(controls_frames)
+    pre.ctl_delay.reset(pre.aircraft.trim_controls)
+    pre.cue_sink = []
+    result = pre.execute()
+    if result.error:
+        raise RuntimeError(f"the flight ahead of the run failed: {result.error}")
+    return pre.cue_sink

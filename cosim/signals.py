@@ -86,8 +86,9 @@ class Cue:
 class MotionCommand:
     """What an MCA asks of the platform, in the simulator's inertial frame at neutral (x forward,
     y right, z down): the eye point's displacement from neutral (the rail's share included),
-    the cockpit's attitude (roll, pitch, yaw; 3-2-1), and the rail's share of the x travel."""
+    the cockpit's attitude (roll, pitch, yaw; 3-2-1), and the share of the x travel the MCA
+    gives a redundant long axis (a rail), which a platform without one ignores."""
 
     pos_I_m: np.ndarray
     euler_rad: np.ndarray
-    rail_m: float
+    rail_m: float = 0.0

@@ -153,3 +153,56 @@ def test_the_contract_sees_a_circle_and_an_upward_import(tmp_path):
     assert _imports("cosim.config", up, known) == {"cosim.run"}
     assert _imports("cosim.run", back, known) == {"cosim.config"}
     assert _floor("cosim.run") > _floor("cosim.config")
+
+
+def _foreign_writes(tree: ast.AST) -> list[tuple[int, str]]:
+    """Writes into the chain: an attribute of the run (`run.pilot = ...`) or of an object
+    reached through another (`run.mca.step = ...`), and setattr calls. A job's own records
+    (its key state, its frame statistics) are its to write."""
+    out = []
+    for node in ast.walk(tree):
+        targets = []
+        if isinstance(node, (ast.Assign, ast.AugAssign, ast.AnnAssign)):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+        for t in targets:
+            for el in t.elts if isinstance(t, ast.Tuple) else [t]:
+                if isinstance(el, ast.Attribute) and (
+                    isinstance(el.value, ast.Attribute)
+                    or (isinstance(el.value, ast.Name) and el.value.id == "run")
+                ):
+                    out.append((node.lineno, ast.unparse(el)))
+        if isinstance(node, ast.Call) and ast.unparse(node.func) == "setattr":
+            out.append((node.lineno, ast.unparse(node)))
+    return sorted(out)
+
+
+def test_no_job_patches_another_object():
+    """A job changes the chain through its hooks (replace_pilot, add_task, wrap_stage,
+    wrap_block, the platform's wrap_part), never by writing another object's attributes."""
+    bad = [
+        f"{path.relative_to(ROOT)}:{line}: {what}"
+        for path in (PKG / "jobs").glob("*.py")
+        for line, what in _foreign_writes(ast.parse(path.read_text()))
+    ]
+    assert not bad, "jobs writing other objects' attributes:\n" + "\n".join(bad)
+    probe = "run.mca.step = t\nsetattr(p, 'x', 1)\nself.a = 1\nrun.pilot = k\nstats.n += 1\n"
+    assert _foreign_writes(ast.parse(probe)) == [
+        (1, "run.mca.step"),
+        (2, "setattr(p, 'x', 1)"),
+        (4, "run.pilot"),
+    ]
+
+
+def test_deferred_imports_only_in_the_cli():
+    """Imports of cosim sit at the top of each module, where the contract sees the graph; the
+    CLI alone defers its jobs' imports (a usage error or `cosim list` loads no simulator)."""
+    deferred = []
+    for name, path in _modules().items():
+        if name == "cosim.cli":
+            continue
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                for sub in ast.walk(node):
+                    if isinstance(sub, ast.ImportFrom) and (sub.module or "").startswith("cosim"):
+                        deferred.append(f"{path.relative_to(ROOT)}:{sub.lineno}")
+    assert not deferred, "deferred cosim imports:\n" + "\n".join(deferred)

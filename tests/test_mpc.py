@@ -159,13 +159,15 @@ def test_the_known_future_is_exactly_the_cues_the_mca_is_given():
     )
     run = Run(spec)
     given = []
-    step = run.mca.step
 
-    def spy(c):
-        given.append(channel_inputs(c))
-        return step(c)
+    def spy(step):
+        def given_then_step(c):
+            given.append(channel_inputs(c))
+            return step(c)
 
-    run.mca.step = spy
+        return given_then_step
+
+    run.wrap_block("mca", spy)
     res = run.execute()
     assert res.error is None and len(given) == 480
     for i, fut in enumerate(run.mca.future_inputs):

@@ -332,3 +332,44 @@ def test_servo_lags_the_commanded_joints_and_stays_within_limits():
         _check_limits(q, CHAIN.lower, CHAIN.upper, CHAIN.vmax, CHAIN.amax)
     finally:
         p.close()
+
+
+def test_the_arm_implements_every_member_of_the_platform_protocol():
+    """Jobs use only the MotionPlatform protocol: the arm must have all of it (a member a job
+    calls and the arm lacks would fail only at that job's run)."""
+    from cosim.platforms import MotionPlatform
+
+    p = Platform(SPEC, DT, on_collision="continue")
+    try:
+        members = [n for n in vars(MotionPlatform) if not n.startswith("_")]
+        members += list(MotionPlatform.__annotations__)
+        assert {"step", "come_home", "wrap_part", "open_gui", "extra_columns"} <= set(members)
+        for name in members:
+            assert hasattr(p, name), name
+        # every part named can be wrapped, and each is called when the platform steps
+        calls = {name: 0 for name in p.parts}
+
+        def counting(name):
+            def wrap(fn):
+                def counted(*a, **k):
+                    calls[name] += 1
+                    return fn(*a, **k)
+
+                return counted
+
+            return wrap
+
+        for name in p.parts:
+            p.wrap_part(name, counting(name))
+        p.park_to(cmd())
+        calls = dict.fromkeys(calls, 0)
+        fr = p.step(cmd(pos=(0.05, 0.0, 0.0)))
+        assert calls == dict.fromkeys(p.parts, 1)
+        assert [n for n, _ in p.extra_columns] == ["rail_m"]
+        assert dict(p.extra_columns)["rail_m"](fr) == fr.q[0]
+        # home: to rest at neutral, then parked, within the limits
+        home = p.come_home(fr.q)
+        assert home["parked"]
+        assert home["peak_speed_ratio"] <= 1 + 1e-6 and home["peak_accel_ratio"] <= 1 + 1e-6
+    finally:
+        p.close()

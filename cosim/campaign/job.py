@@ -13,8 +13,12 @@ from pathlib import Path
 
 from cosim import config
 from cosim.campaign.spec import RunJob
-from cosim.recorder import write_atomic
-from cosim.run import COMPLETED
+from cosim.metrics import flight_metrics
+from cosim.outputs import write_outputs
+from cosim.perception import onset_delays
+from cosim.recorder import csv_chunks, write_atomic, write_atomic_chunks
+from cosim.report import plot_workspace
+from cosim.run import COMPLETED, Run, RunSpec
 
 
 def execute_job(
@@ -27,9 +31,6 @@ def execute_job(
 
 
 def _fly(job: RunJob, progress, onsets: bool) -> dict:
-    from cosim.metrics import flight_metrics
-    from cosim.outputs import write_outputs
-    from cosim.run import Run, RunSpec
 
     t0 = time.perf_counter()
     out = Path(job.out_dir)
@@ -64,13 +65,9 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
         }
         result["platform"] = summary.get("platform_detail")
         if job.figures and run.platform is not None and len(cols["t"]) > 1:
-            from cosim.report import plot_workspace
-
             axes = run.platform.joint_axes
             plot_workspace(cols, axes, out / "workspace.png", job.name)
         if onsets:
-            from cosim.perception import onset_delays
-
             result["onsets"] = onset_delays(cols, 1.0 / spec.record_hz)
         result["status"] = summary["status"]
         result["error"] = res.error
@@ -143,8 +140,6 @@ class PartialLog:
         import pickle
 
         import numpy as np
-
-        from cosim.recorder import csv_chunks, write_atomic_chunks
 
         pieces = []
         try:

@@ -8,8 +8,11 @@ from pathlib import Path
 from typing import Literal
 
 from cosim import config, resources
+from cosim.aircraft import load_config
 from cosim.config import ConfigError, num
-from cosim.cueing import mca_label
+from cosim.cueing import capabilities, load_preset, mca_label
+from cosim.pilots.plan import check_for_aircraft, load_plan
+from cosim.run import RunSpec, run_hash
 
 
 @dataclass(frozen=True)
@@ -62,11 +65,12 @@ class CampaignSpec:
 def load_spec(path: str | Path) -> CampaignSpec:
     """A campaign by name (campaigns/<name>.yaml along the search path) or path."""
     path = resources.find("campaigns", path)
-    spec = config.load(CampaignSpec, path)
-    # validate every name now, so a typo fails before hours of flying
-    from cosim.aircraft import load_config
-    from cosim.cueing import load_preset
-    from cosim.pilots.plan import check_for_aircraft, load_plan
+    return check_spec(config.load(CampaignSpec, path), str(path))
+
+
+def check_spec(spec: CampaignSpec, path: str) -> CampaignSpec:
+    """Every aircraft, plan, profile and preset the spec names, checked now (so a typo fails
+    before hours of flying); errors name `path`, the file or what built the spec in memory."""
 
     for i, f in enumerate(spec.flights):
         try:
@@ -102,7 +106,6 @@ class RunJob:
 
 
 def plan_jobs(spec: CampaignSpec, out: Path) -> list[RunJob]:
-    from cosim.run import RunSpec, run_hash
 
     jobs = []
     for f in spec.flights:
@@ -129,7 +132,6 @@ def plan_jobs(spec: CampaignSpec, out: Path) -> list[RunJob]:
 
 
 def heavy_labels(spec: CampaignSpec) -> set[str]:
-    from cosim.cueing import capabilities, load_preset
 
     heavy = set()
     for m in spec.mcas:

@@ -9,6 +9,7 @@ campaign (or its short version). Figures are ratios measured in the same run: ma
 
 from __future__ import annotations
 
+import dataclasses
 import gc
 import json
 import os
@@ -18,10 +19,13 @@ import time
 from pathlib import Path
 
 import numpy as np
-import yaml
 
-from cosim import resources
+from cosim.aircraft import Aircraft, load_config
+from cosim.campaign.spec import load_spec
+from cosim.jobs.campaign import run_campaign
 from cosim.recorder import write_atomic
+from cosim.run import Run, RunSpec
+from cosim.signals import Controls
 
 
 class _Timer:
@@ -40,7 +44,6 @@ class _Timer:
 
 
 def _instrumented_run(duration_s: float | None, mca: str = "tuned"):
-    from cosim.run import Run, RunSpec
 
     run = Run(
         RunSpec(
@@ -62,18 +65,10 @@ def _instrumented_run(duration_s: float | None, mca: str = "tuned"):
     for label, stage in stages.items():
         wrapped[label] = _Timer(run.stage(stage))
         run.wrap_stage(stage, lambda _step, timer=wrapped[label]: timer)
-    # inside the motion stage: the blocks' own public steps, timed on this run's instances
-    inner = {
-        "MCA": (run.mca, "step"),
-        "workspace limiter + IK": (p, "reachable"),
-        "joint limiter": (p.limiter, "step"),
-        "kinematic update (PyBullet)": (p.bullet, "set_joints"),
-        "collision query (PyBullet)": (p.bullet, "contact"),
-        "felt motion": (p.felt, "step"),
-    }
-    for label, (obj, attr) in inner.items():
-        wrapped[label] = _Timer(getattr(obj, attr))
-        setattr(obj, attr, wrapped[label])
+    # inside the motion stage: the MCA's step and the platform's parts, on this run's instances
+    run.wrap_block("mca", lambda step: wrapped.setdefault("MCA", _Timer(step)))
+    for part in p.parts:
+        p.wrap_part(part, lambda fn, label=part: wrapped.setdefault(label, _Timer(fn)))
     t0 = time.perf_counter()
     res = run.execute()
     wall = time.perf_counter() - t0
@@ -82,8 +77,6 @@ def _instrumented_run(duration_s: float | None, mca: str = "tuned"):
 
 
 def _jsbsim_alone(cols) -> float:
-    from cosim.aircraft import Aircraft, load_config
-    from cosim.signals import Controls
 
     ac = Aircraft(load_config("f16"))
     ctl = [
@@ -103,16 +96,13 @@ def _jsbsim_alone(cols) -> float:
 def _throughput(workers: int, duration_s: float | None) -> float:
     """Runs per minute of the default campaign as shipped (figures and report included), on a
     fresh output folder; with duration_s, its short version: flights capped, no figures."""
-    from cosim.jobs.campaign import run_campaign
 
-    spec = yaml.safe_load(resources.find("campaigns", "fighter-washout").read_text())
+    spec = load_spec("fighter-washout")
     if duration_s is not None:
-        spec.update({"duration_s": duration_s, "figures": False})
+        spec = dataclasses.replace(spec, duration_s=duration_s, figures=False)
     with tempfile.TemporaryDirectory() as d:
-        p = Path(d) / "spec.yaml"
-        p.write_text(yaml.safe_dump(spec))
         t0 = time.perf_counter()
-        res = run_campaign(p, Path(d) / "out", workers=workers, show_progress=False)
+        res = run_campaign(spec, Path(d) / "out", workers=workers, show_progress=False)
         wall = time.perf_counter() - t0
     return 60.0 * len(res.results) / wall
 

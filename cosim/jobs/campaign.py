@@ -17,16 +17,26 @@ from __future__ import annotations
 import csv
 import io
 import os
-import shutil
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from cosim import resources
+import yaml
+
+from cosim import config, resources
 from cosim.campaign.job import PartialLog, cached_result, execute_job, failed_result, release_memory
-from cosim.campaign.spec import CampaignSpec, FlightSpec, RunJob, heavy_labels, load_spec, plan_jobs
+from cosim.campaign.spec import (
+    CampaignSpec,
+    FlightSpec,
+    RunJob,
+    check_spec,
+    heavy_labels,
+    load_spec,
+    plan_jobs,
+)
 from cosim.config import ConfigError
 from cosim.recorder import write_atomic
+from cosim.report import campaign_report, draw_bode, flight_section
 from cosim.run import COMPLETED
 
 __all__ = [
@@ -69,15 +79,22 @@ class CampaignResult:
 
 
 def run_campaign(
-    spec_path: str | Path,
+    spec: CampaignSpec | str | Path,
     out_dir: str | Path,
     workers: int | None = None,
     executor: str = "process",
     address: str | None = None,
     show_progress: bool = True,
 ) -> CampaignResult:
-    spec_path = resources.find("campaigns", spec_path)
-    spec = load_spec(spec_path)
+    """Fly a campaign (a spec built in memory, or one by name or path), resuming what an
+    earlier call into the same `out_dir` finished."""
+    if isinstance(spec, CampaignSpec):
+        spec = check_spec(spec, f"campaign '{spec.name}'")
+        spec_text = yaml.safe_dump(config.to_plain(spec), sort_keys=False)
+    else:
+        spec_path = resources.find("campaigns", spec)
+        spec = load_spec(spec_path)
+        spec_text = spec_path.read_text()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     jobs = plan_jobs(spec, out)
@@ -116,9 +133,7 @@ def run_campaign(
     finally:
         bar.close()
     results = [done[j.name] for j in jobs]
-    write_campaign_outputs(
-        spec, out, results, Path(spec_path), report.sections, bode_done=report.bode_done
-    )
+    write_campaign_outputs(spec, out, results, spec_text, report.sections, report.bode_done)
     return CampaignResult(out, results, skipped=len(jobs) - len(todo))
 
 
@@ -137,7 +152,6 @@ class _EarlyReport:
         self.bode_done = False
 
     def start(self) -> None:
-        from cosim.report import draw_bode
 
         if self.spec.figures:
             try:
@@ -147,7 +161,6 @@ class _EarlyReport:
                 pass
 
     def ended(self, name: str, result: dict) -> None:
-        from cosim.report import flight_section
 
         self.results[name] = result
         for fl, names in self.flights.items():
@@ -264,14 +277,12 @@ def write_campaign_outputs(
     spec: CampaignSpec,
     out: Path,
     results: list[dict],
-    spec_path: Path,
+    spec_text: str,
     sections: dict | None = None,
     bode_done: bool = False,
 ) -> None:
-    from cosim.report import campaign_report
+    """metrics.csv, the spec as flown (campaign.yaml) and report.md."""
 
     write_atomic(out / "metrics.csv", metrics_csv(results))
-    shutil.copyfile(spec_path, out / "campaign.yaml") if spec_path.resolve() != (
-        out / "campaign.yaml"
-    ).resolve() else None
+    write_atomic(out / "campaign.yaml", spec_text)
     campaign_report(spec, out, results, sections, bode_done)

@@ -25,8 +25,11 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.perception import onset_delays
 from cosim.pilots.plan import Plan, build_plan
 from cosim.recorder import write_atomic
+from cosim.report import save_figure
+from cosim.run import Run, RunSpec
 
 STANDARDS = {
     "faa-cd": (150.0, "FAA Part 60 airplane Level C/D (transport delay after controller movement)"),
@@ -74,7 +77,6 @@ def onset(t: np.ndarray, x: np.ndarray, after_s: float) -> float | None:
 
 
 def _fly(aircraft, platform, mca, axis, plan, extra_ms, bypass, servo=True):
-    from cosim.run import Run, RunSpec
 
     spec = RunSpec(
         aircraft=aircraft,
@@ -140,10 +142,6 @@ def measure_axis(aircraft, platform, mca, axis, extra_ms, repeats, rng, forecast
 def _forecast(aircraft, platform, axis, plan, extra_ms) -> dict:
     """Seed 1's forecast: perception-onset difference per degree of freedom, simulator minus
     aircraft, with the threshold MCA's forecast on and off."""
-    from cosim.perception import (
-        onset_delays,
-        vestibular_columns,  # noqa: F401 - same log contract
-    )
 
     res = {}
     for label, mca in (
@@ -289,8 +287,6 @@ def _plot(traces, path: Path, doc: dict) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from cosim.report import save_figure
 
     fig, axes = plt.subplots(len(traces), 1, figsize=(10, 3.2 * len(traces)), squeeze=False)
     for ax, (axis, (by, nor, t_tick, t_sim, t_ac, t_sim_n)) in zip(axes[:, 0], traces.items()):

@@ -20,7 +20,13 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.cueing import build_mca, load_preset
+from cosim.delay import DelayLine, transport_pipeline
+from cosim.frames import G0_MPS2
+from cosim.platforms import build_platform, load_platform
 from cosim.recorder import write_atomic
+from cosim.report import save_figure
+from cosim.signals import Cue
 
 OMEGAS_RPS = tuple(round(0.1 * 1.5849**k, 4) for k in range(12))  # 0.1 … 15.85 rad/s
 SETTLE_PERIODS = 2.0
@@ -59,9 +65,6 @@ def first_harmonic(t: np.ndarray, y: np.ndarray, omega: float) -> tuple[float, f
 
 
 def _system(platform: str, mca: str, dt: float):
-    from cosim.cueing import build_mca, load_preset
-    from cosim.delay import DelayLine, transport_pipeline
-    from cosim.platforms import build_platform, load_platform
 
     spec = load_platform(platform)
     p = build_platform(spec, dt, on_collision="continue")
@@ -73,8 +76,6 @@ def _system(platform: str, mca: str, dt: float):
 def measure(
     platform: str, mca: str, axis: str, omega: float, dt: float = 1 / 120
 ) -> list[tuple[str, float, float]]:
-    from cosim.frames import G0_MPS2
-    from cosim.signals import Cue
 
     kind, idx, outputs = INPUTS[axis]
     p, m, cue_delay, cmd_delay = _system(platform, mca, dt)
@@ -143,8 +144,6 @@ def _plot(rows, path: Path, title: str) -> None:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from cosim.report import save_figure
 
     fig, axes = plt.subplots(2, 2, figsize=(13, 8), sharex=True)
     groups = [TESTS[:6], TESTS[6:]]

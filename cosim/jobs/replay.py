@@ -21,7 +21,7 @@ from cosim.outputs import versions
 from cosim.perception import onset_delays, vestibular_columns
 from cosim.pilot_station import gravity_B
 from cosim.platforms.felt import FeltMotion, cockpit_R
-from cosim.recorder import read_csv, write_atomic
+from cosim.recorder import csv_chunks, read_csv, write_atomic
 from cosim.signals import Cue
 
 NEEDED = ["t", "ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r", "pitch_deg", "roll_deg"]
@@ -106,6 +106,5 @@ def replay(log_path: str | Path, platform: str, mca: str, out_dir: str | Path) -
 
 
 def _csv(cols: dict[str, np.ndarray]) -> str:
-    from cosim.recorder import csv_chunks
 
     return "".join(csv_chunks(cols))

@@ -22,10 +22,11 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.outputs import summary, write_outputs
 from cosim.pilots.keyboard import COMMANDS, HELP, KEYMAP, KeyboardPilot, KeyState
 from cosim.recorder import write_atomic
+from cosim.run import Run, RunSpec
 from cosim.scheduler import FrameStats, RealTimeClock, Task
-from cosim.signals import MotionCommand
 
 ESCAPES = {b"\x1b[A": "up", b"\x1b[B": "down", b"\x1b[C": "right", b"\x1b[D": "left"}
 ESCAPES.update({b"\x1bOA": "up", b"\x1bOB": "down", b"\x1bOC": "right", b"\x1bOD": "left"})
@@ -123,14 +124,16 @@ class GuiKeys:
 def _status(run, stats_overruns: int, paused: bool) -> str:
     s = run.frame.state
     plat = run.frame.plat
-    rail = plat.q[0] if plat is not None else 0.0
+    extra = ""
+    if plat is not None:
+        extra = "".join(f"{n} {g(plat):+5.2f}  " for n, g in run.platform.extra_columns)
     clr = plat.clearance_m if plat is not None else float("nan")
-    coll = run.platform.collision_events if run.platform is not None else 0
+    coll = run.platform.safety_summary()["collisions"] if run.platform is not None else 0
     tag = " PAUSED" if paused else ""
     return (
         f"t {run.scheduler.time_s():6.1f}s alt {s.alt_m:7.0f} m  V {s.vt_mps:5.1f} m/s  "
         f"hdg {s.heading_deg:5.1f}  nz {s.nz_g:4.2f} g  bank {np.degrees(s.roll_rad):6.1f}  "
-        f"rail {rail:+5.2f} m  clear {clr:5.2f} m  coll {coll}  overruns {stats_overruns}{tag}"
+        f"{extra}clear {clr:5.2f} m  coll {coll}  overruns {stats_overruns}{tag}"
     )
 
 
@@ -144,8 +147,6 @@ def session(
     rate_hz: float = 120.0,
     out=sys.stdout,
 ) -> dict:
-    from cosim.outputs import summary, write_outputs
-    from cosim.run import Run, RunSpec
 
     spec = RunSpec(
         aircraft=aircraft,
@@ -157,12 +158,10 @@ def session(
         record_hz=rate_hz,
     )
     run = Run(spec)
-    if gui:
-        _open_gui(run)
+    front = GuiKeys(run.platform.open_gui()) if gui else TerminalKeys()
     keys_state = KeyState()
     pilot = KeyboardPilot(run.aircraft.trim_controls, 1.0 / rate_hz, keys_state)
     run.replace_pilot(pilot)
-    front = GuiKeys(run.platform.bullet.cid) if gui else TerminalKeys()
     dt = 1.0 / rate_hz
     pipe_frames = sum(s["frames"] or 0 for s in run.pipeline if s["stage"] != "platform_frame")
     key_log: list[tuple[float, float, str]] = []
@@ -181,7 +180,8 @@ def session(
             elif cmd == "pause":
                 flags["pause"] = True
             elif cmd == "reset":
-                _reset(run, pilot)
+                run.restart()
+                pilot.reset(run.aircraft.trim_controls)
             elif key in KEYMAP:
                 keys_state.press(key, t_sim)
                 pending.setdefault(k + pipe_frames, []).append(now)
@@ -236,7 +236,8 @@ def session(
     finally:
         front.close()
         wall = time.perf_counter() - t_wall0
-        park = _neutral_then_park(run)
+        plat = run.frame.plat
+        park = run.platform.come_home(None if plat is None else plat.q)
         print("", file=out, flush=True)
     result = run.execute_result(stats)
     rt = stats.summary()
@@ -263,55 +264,3 @@ def session(
         f"session ended: {flags['reason']}; platform parked: {park['parked']}", file=out, flush=True
     )
     return info
-
-
-def _reset(run, pilot) -> None:
-    """Back to the initial condition: re-trim, the MCA in steady state again; the platform moves
-    to the new command within its limits."""
-    s = run.aircraft.reset()
-    pilot.reset(run.aircraft.trim_controls)
-    from cosim.pilot_station import cue_at_eye
-
-    run.frame.state, run.frame.cue = s, cue_at_eye(s)
-    run.cue0 = run.frame.cue
-    run.mca.reset(run.frame.cue)
-
-
-def _neutral_then_park(run, max_s: float = 20.0) -> dict:
-    """Bring the platform to rest at neutral, then along a quintic to park, within its limits."""
-    p = run.platform
-    zero = MotionCommand(np.zeros(3), np.zeros(3), 0.0)
-    qs = [run.frame.plat.q.copy() if run.frame.plat is not None else p.limiter.q.copy()]
-    p.halted = False
-    for _ in range(int(max_s / p.dt_s)):
-        fr = p.step(zero)
-        qs.append(fr.q)
-        if np.abs(p.limiter.v).max() < 1e-6 and np.abs(fr.q - p.q_neutral).max() < 1e-6:
-            break
-    traj = p.park_from(p.limiter.q.copy())
-    qs += list(traj)
-    qs = np.array(qs)
-    v = np.diff(qs, axis=0) / p.dt_s
-    a = np.diff(v, axis=0) / p.dt_s
-    ch = p.chain
-    p.bullet.set_joints(qs[-1])
-    return {
-        "parked": bool(np.abs(qs[-1] - p.q_park).max() < 1e-9),
-        "duration_s": len(qs) * p.dt_s,
-        "peak_speed_ratio": float(np.max(np.abs(v) / ch.vmax)) if len(v) else 0.0,
-        "peak_accel_ratio": float(np.max(np.abs(a) / ch.amax)) if len(a) else 0.0,
-    }
-
-
-def _open_gui(run) -> None:
-    """Swap the platform's PyBullet client for a GUI one showing the arm and cockpit."""
-    import pybullet as pb
-
-    from cosim.platforms.bullet import BulletPlatform
-
-    p = run.platform
-    q = p.limiter.q.copy()
-    p.bullet.close()
-    p.bullet = BulletPlatform(p.spec, gui=True)
-    p.bullet.set_joints(q)
-    pb.resetDebugVisualizerCamera(8.0, 50, -20, [1.5, 0, 1.6], physicsClientId=p.bullet.cid)

@@ -29,6 +29,9 @@ import yaml
 
 from cosim import config, resources
 from cosim.config import ConfigError, num
+from cosim.cueing import load_preset, preset_path
+from cosim.jobs.campaign import load_spec, run_campaign
+from cosim.metrics import CHANNELS
 from cosim.recorder import write_atomic
 from cosim.run import COMPLETED
 
@@ -102,8 +105,6 @@ class Tune:
 
 
 def load_tune(path: str | Path) -> Tune:
-    from cosim.cueing import load_preset, preset_path
-    from cosim.jobs.campaign import load_spec
 
     path = resources.find("tunes", path)
     spec = config.load(TuneSpec, path)
@@ -163,7 +164,6 @@ def objective(results: list[dict], base: dict[tuple[str, str], float] | None) ->
         frames += n
         hit = max(p["collision_frames"], p["workspace_saturation_frames"])
         bad += min(n, hit + p["limit_violations"])
-    from cosim.metrics import CHANNELS
 
     ref = base or {k: 1.0 for k in rmse}
     # relative to the start's RMSE, which is taken as at least the perception threshold
@@ -186,8 +186,6 @@ def tune(
     show_progress: bool = True,
 ) -> dict:
     from scipy.optimize import differential_evolution
-
-    from cosim.jobs.campaign import run_campaign
 
     t = load_tune(path)
     out = Path(out_dir)

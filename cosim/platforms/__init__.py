@@ -10,6 +10,7 @@ them).
 from __future__ import annotations
 
 import importlib
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from types import ModuleType
@@ -49,7 +50,10 @@ class MotionPlatform(Protocol):
     clearance_m, saturated, halted)."""
 
     spec: object
-    joint_axes: tuple[JointAxis, ...]
+    joint_axes: tuple[JointAxis, ...]  # the q_* columns of the log, in order of frame.q
+    # columns it adds to log.csv after nz_g (name, value of a frame), e.g. the arm's rail_m
+    extra_columns: tuple[tuple[str, Callable[[object], float]], ...]
+    parts: tuple[str, ...]  # the parts of step() a job may wrap (the bench's timers)
 
     def park_to(self, cmd0: MotionCommand) -> dict: ...
 
@@ -57,11 +61,15 @@ class MotionPlatform(Protocol):
 
     def step(self, cmd: MotionCommand): ...
 
-    def rail_m(self, q: np.ndarray) -> float: ...
+    def come_home(self, q_now: np.ndarray | None = None, max_s: float = 20.0) -> dict: ...
 
     def safety_summary(self) -> dict: ...
 
     def snapshot_least_clearance(self, path: Path) -> bool: ...
+
+    def wrap_part(self, name: str, wrap: Callable[[Callable], Callable]) -> None: ...
+
+    def open_gui(self) -> int: ...
 
     def close(self) -> None: ...
 

@@ -13,10 +13,13 @@ joints through forward kinematics.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.config import config_hash
+from cosim.lti import AxisFilters, lp2
 from cosim.platforms import JointAxis
 from cosim.platforms.bullet import BulletPlatform
 from cosim.platforms.config import PlatformSpec
@@ -24,6 +27,11 @@ from cosim.platforms.felt import FeltMotion
 from cosim.platforms.kinematics import Chain, Pose, sim_command_to_urdf, urdf_to_sim_pose
 from cosim.platforms.limiter import JointLimiter
 from cosim.signals import MotionCommand
+
+
+def _rail_of(frame: PlatformFrame) -> float:
+    return frame.q[0]
+
 
 JOINT_NAMES = ("rail", "a1", "a2", "a3", "a4", "a5", "a6")
 WORKSPACE_FILL = 0.9  # the workspace limiter uses this share of each axis's margin
@@ -74,8 +82,6 @@ class Platform:
         pipe = spec.pipeline
         self.servo = None
         if pipe.servo_bandwidth_hz > 0:
-            from cosim.lti import AxisFilters, lp2
-
             wn = 2 * math.pi * pipe.servo_bandwidth_hz
             self.servo = AxisFilters([lp2(pipe.servo_damping, wn)] * 7, dt_s)
         self.felt = FeltMotion(dt_s)
@@ -118,8 +124,9 @@ class Platform:
     def joint_axes(self) -> tuple[JointAxis, ...]:
         return joint_axes(self.spec)
 
-    def rail_m(self, q: np.ndarray) -> float:
-        return q[0]
+    @property
+    def extra_columns(self) -> tuple[tuple[str, Callable[[PlatformFrame], float]], ...]:
+        return (("rail_m", _rail_of),)
 
     def safety_summary(self) -> dict:
         """What the platform did for safety over the run (summary.json's platform_detail)."""
@@ -146,6 +153,62 @@ class Platform:
             return False
         self.bullet.snapshot(q, path, colliding)
         return True
+
+    # ---- the protocol's hooks for jobs ------------------------------------------------------
+    @property
+    def parts(self) -> tuple[str, ...]:
+        return tuple(self._part_owners())
+
+    def wrap_part(self, name: str, wrap: Callable[[Callable], Callable]) -> None:
+        """Replace one part of step() by `wrap(part)` (the bench's timers)."""
+        owner, attr = self._part_owners()[name]
+        setattr(owner, attr, wrap(getattr(owner, attr)))
+
+    def _part_owners(self) -> dict[str, tuple[object, str]]:
+        return {
+            "workspace limiter + IK": (self, "reachable"),
+            "joint limiter": (self.limiter, "step"),
+            "kinematic update (PyBullet)": (self.bullet, "set_joints"),
+            "collision query (PyBullet)": (self.bullet, "contact"),
+            "felt motion": (self.felt, "step"),
+        }
+
+    def open_gui(self) -> int:
+        """Show the arm and cockpit in a PyBullet GUI window (its client replaces the DIRECT
+        one); returns the GUI's client id, whose keyboard events a session reads."""
+        import pybullet as pb
+
+        q = self.limiter.q.copy()
+        self.bullet.close()
+        self.bullet = BulletPlatform(self.spec, gui=True)
+        self.bullet.set_joints(q)
+        pb.resetDebugVisualizerCamera(8.0, 50, -20, [1.5, 0, 1.6], physicsClientId=self.bullet.cid)
+        return self.bullet.cid
+
+    def come_home(self, q_now: np.ndarray | None = None, max_s: float = 20.0) -> dict:
+        """From wherever the run left it (its last joints, q_now): to rest at neutral, then
+        along a quintic to park, within the joint limits; what it took (parked, duration, peak
+        speed and acceleration as ratios of the limits)."""
+        lim, ch = self.limiter, self.chain
+        zero = MotionCommand(np.zeros(3), np.zeros(3), 0.0)
+        qs = [lim.q.copy() if q_now is None else np.asarray(q_now, float).copy()]
+        self.halted = False
+        for _ in range(int(max_s / self.dt_s)):
+            fr = self.step(zero)
+            qs.append(fr.q)
+            if np.abs(lim.v).max() < 1e-6 and np.abs(fr.q - self.q_neutral).max() < 1e-6:
+                break
+        qs += list(self.park_from(lim.q.copy()))
+        qs = np.array(qs)
+        v = np.diff(qs, axis=0) / self.dt_s
+        a = np.diff(v, axis=0) / self.dt_s
+        self.bullet.set_joints(qs[-1])
+        return {
+            "parked": bool(np.abs(qs[-1] - self.q_park).max() < 1e-9),
+            "duration_s": len(qs) * self.dt_s,
+            "peak_speed_ratio": float(np.max(np.abs(v) / ch.vmax)) if len(v) else 0.0,
+            "peak_accel_ratio": float(np.max(np.abs(a) / ch.amax)) if len(a) else 0.0,
+        }
 
     # ---- kinematics of a command ------------------------------------------------------------
     def target_pose(
@@ -392,9 +455,7 @@ _MARGINS: dict[str, dict[str, float]] = {}
 
 def _margins_cached(spec: PlatformSpec, platform: Platform) -> dict[str, float]:
     """Margins of a platform spec, computed once per process (they depend on the spec only)."""
-    from cosim import config
-
-    key = config.config_hash(spec)
+    key = config_hash(spec)
     if key not in _MARGINS:
         _MARGINS[key] = platform.margins()
     return _MARGINS[key]
