@@ -20,6 +20,7 @@ from cosim.scheduler import SchedulerError
 
 EXIT_USAGE = 2
 EXIT_FAILED = 1
+EXIT_INVALID = 3  # finished, but a run collided or halted: its results are not results
 
 
 class UsageError(Exception):
@@ -58,7 +59,7 @@ def _fly(args: argparse.Namespace) -> int:
     s = json.loads((out / "summary.json").read_text())
     if s["status"] != "ok":
         print(f"status: {s['status']}: {s['status_reason']}")
-    return EXIT_FAILED if s["status"] == "failed" else 0
+    return {"ok": 0, "failed": EXIT_FAILED}.get(s["status"], EXIT_INVALID)
 
 
 def _bode(args: argparse.Namespace) -> int:
@@ -117,7 +118,7 @@ def _campaign(args: argparse.Namespace) -> int:
     )
     for r in res.invalid:  # their metrics are in metrics.csv and the report, marked invalid
         print(f"invalid: {r['run']}: {r['status']}: {r.get('status_reason')}")
-    return 1 if n_fail else 0
+    return EXIT_FAILED if n_fail else EXIT_INVALID if res.invalid else 0
 
 
 def _tune(args: argparse.Namespace) -> int:

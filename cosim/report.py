@@ -187,6 +187,33 @@ def figure13_table(flight: str, mcas: list[str], results: list[dict]) -> str:
     return "\n".join(lines)
 
 
+def ideal_vs_real_table(flight: str, mcas: list[str], results: list[dict]) -> str:
+    """Per channel, whole flight: ideal / real RMSE (+ the platform's cost), Rxy, per MCA."""
+    runs = {r["mca"]: r for r in results if r["flight"] == flight}
+
+    def whole(metrics) -> dict:
+        return {m["channel"]: m for m in metrics or [] if m["segment"] == "whole"}
+
+    head = ["Pilot vestibular output", *mcas]
+    lines = [_row(head), _row(["---"] * len(head))]
+    for ch, label in CHANNEL_LABELS.items():
+        cells = [f"{label} [{CHANNELS[ch][2]}]"]
+        for m in mcas:
+            r = runs.get(m) or {}
+            ideal = whole(r.get("ideal_metrics")).get(ch)
+            real = whole(r.get("metrics")).get(ch)
+            if ideal is None or real is None:
+                cells.append("—")
+                continue
+            cost = real["rmse"] - ideal["rmse"]
+            cells.append(
+                f"{_fmt3(ideal['rmse'])} / {_fmt3(real['rmse'])} ({cost:+.3f}) "
+                f"[{_fmt3(ideal['rxy'])} / {_fmt3(real['rxy'])}]"
+            )
+        lines.append(_row(cells))
+    return "\n".join(lines)
+
+
 def campaign_report(
     spec, out: Path, results: list[dict], sections: dict | None = None, bode_done: bool = False
 ) -> Path:
@@ -216,6 +243,17 @@ def campaign_report(
     ]
     for fl in flights:
         lines += [f"## Flight `{fl}`", "", figure13_table(fl, mcas, results), ""]
+    if any(r.get("ideal_metrics") for r in results):
+        lines += [
+            "## Ideal platform beside the real one",
+            "",
+            "Whole-flight RMSE per channel: the same MCA on the same aircraft cues, on an ideal "
+            "platform (its commanded pose itself: no envelope, no joint limits, no delay) / on "
+            "this platform, and what the platform cost (real − ideal). Rxy in brackets.",
+            "",
+        ]
+        for fl in flights:
+            lines += [f"### Flight `{fl}`", "", ideal_vs_real_table(fl, mcas, results), ""]
     lines += [
         "## Collision review",
         "",
@@ -224,7 +262,8 @@ def campaign_report(
         "",
     ]
     head = ["run", "status", "collisions (events / frames)", "least clearance [m]", "nearest"]
-    head += ["workspace saturation [frames]", "MCA saturation [frames]", "snapshot"]
+    head += ["workspace saturation [frames]", "envelope projected [frames]"]
+    head += ["off track [frames]", "MCA saturation [frames]", "snapshot"]
     lines += [_row(head), _row(["---"] * len(head))]
     for r in results:
         p = r.get("platform") or {}
@@ -235,6 +274,8 @@ def campaign_report(
         cells += [_fmt3(p.get("min_clearance_m")), str(p.get("min_clearance_to", "—"))]
         cells += [
             str(p.get("workspace_saturation_frames", "—")),
+            str(p.get("envelope_projected_frames", "—")),
+            str(p.get("tracking_frames", "—")),
             str(p.get("mca_saturation_frames", "—")),
         ]
         lines.append(_row(cells + [snap_link]))

@@ -86,6 +86,11 @@ class Frame:
     plat: object | None = None  # PlatformFrame
 
 
+_AXES = ("x_m", "y_m", "z_m", "roll_rad", "pitch_rad", "yaw_rad")
+LIM_COLUMNS = tuple(f"lim_{a}" for a in _AXES) + ("lim_rail_m",)
+POSE_COLUMNS = tuple(f"pose_{a}" for a in _AXES)
+
+
 def log_columns(platform=None) -> list[tuple[str, object]]:
     """The log.csv columns recorded each frame, with their getters (vest_* come after the run);
     with a platform, its columns too (the rail, its joints: `joint_axes`)."""
@@ -131,6 +136,14 @@ def log_columns(platform=None) -> list[tuple[str, object]]:
             ("halted", lambda f: int(f.plat.halted)),
         ]
         cols += [(tuple(a.column for a in platform.joint_axes), lambda f: f.plat.q.tolist())]
+        # the command after the envelope, and the eye's pose the joints give (forward kinematics)
+        cols += [
+            (
+                LIM_COLUMNS,
+                lambda f: [*f.plat.lim.pos_I_m, *f.plat.lim.euler_rad, f.plat.lim.rail_m],
+            ),
+            (POSE_COLUMNS, lambda f: list(f.plat.pose)),
+        ]
     return cols
 
 
@@ -167,6 +180,11 @@ def run_status(result: RunResult) -> tuple[str, str | None]:
     where = f"least clearance {p['min_clearance_m']:.3f} m ({p['min_clearance_to']})"
     hits = f"{p['collisions']} collision(s), {p['collision_frames']} frames in contact"
     if p["halted"]:
+        if not p["collision_frames"]:
+            return "halted", (
+                f"the platform's protection halted it before contact "
+                f"(margin {p['protection_margin_m']:.2f} m): {where}"
+            )
         return "halted", f"the platform halted on a collision: {hits}, {where}"
     if p["collision_frames"]:
         return "collided", f"{hits}, {where}: the real platform could not make this motion"

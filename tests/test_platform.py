@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from cosim.frames import G0_MPS2
 from cosim.platforms import load_platform
+from cosim.platforms.felt import cockpit_R
 from cosim.platforms.kinematics import Chain
 from cosim.platforms.limiter import JointLimiter
 from cosim.platforms.platform import Platform
@@ -206,10 +207,15 @@ def test_neutral_pose_is_clear_by_its_documented_margin(platform):
     np.testing.assert_allclose(eye.R, np.eye(3), atol=1e-12)  # upright
 
 
+def _without_protection(spec):
+    return dataclasses.replace(spec, safety=dataclasses.replace(spec.safety, protection_margin_m=0))
+
+
 def test_halt_on_collision_brakes_within_limits_and_stays():
-    p = Platform(SPEC, DT, on_collision="halt", limit_workspace=False)
+    """Without the protection margin the halt comes at contact: that frame's move undone."""
+    p = Platform(_without_protection(SPEC), DT, on_collision="halt", limit_workspace=False)
     try:
-        out = _hold(p, cmd(pos=(0.0, 0.0, 1.4)), 8.0)  # down into the rail bed
+        out = _hold(p, cmd(pos=(0.0, 0.0, 3.0)), 8.0)  # down into the rail bed
         first = next(i for i, f in enumerate(out) if f.collision)
         assert out[first].halted
         q = np.array([f.q for f in out])
@@ -364,7 +370,10 @@ def test_the_arm_implements_every_member_of_the_platform_protocol():
         p.park_to(cmd())
         calls = dict.fromkeys(calls, 0)
         fr = p.step(cmd(pos=(0.05, 0.0, 0.0)))
-        assert calls == dict.fromkeys(p.parts, 1)
+        # each once; PyBullet's twice more at least (where the target is and where braking
+        # from here would end are queried when the clearance bound cannot clear them)
+        assert set(calls) == set(p.parts) and all(n >= 1 for n in calls.values())
+        assert calls["workspace limiter + IK"] == 1 and calls["felt motion"] == 1
         assert [n for n, _ in p.extra_columns] == ["rail_m"]
         assert dict(p.extra_columns)["rail_m"](fr) == fr.q[0]
         # home: to rest at neutral, then parked, within the limits
@@ -373,3 +382,73 @@ def test_the_arm_implements_every_member_of_the_platform_protocol():
         assert home["peak_speed_ratio"] <= 1 + 1e-6 and home["peak_accel_ratio"] <= 1 + 1e-6
     finally:
         p.close()
+
+
+@pytest.mark.parametrize(
+    "toward",
+    [
+        cmd(pos=(0.0, 0.0, 3.0)),  # down into the rail bed
+        cmd(pos=(0.0, 0.0, 2.0), euler=(0.0, math.radians(30.0), 0.0)),
+        cmd(pos=(0.0, 2.0, 2.0)),  # sideways and down
+        cmd(pos=(0.0, 0.0, 1.4), euler=(0.0, math.radians(-60.0), 0.0)),
+    ],
+)
+def test_protection_stops_the_cockpit_before_contact(toward):
+    """Unclipped commands into an obstacle, the joints at the speeds that gives: the
+    protection halts once braking would end inside its margin, and the cockpit comes to rest
+    without touching (the same commands collide without it: the halt test above)."""
+    p = Platform(SPEC, DT, on_collision="halt", limit_workspace=False)
+    try:
+        out = _hold(p, toward, 8.0)
+        assert p.protection_halts == 1 and out[-1].halted
+        assert not any(f.collision for f in out)
+        assert min(f.clearance_m for f in out) >= 0.0
+        q = np.array([f.q for f in out])
+        assert np.allclose(q[-1], q[-2])  # at rest
+        assert p.limit_violations == 0
+        # it was moving fast when it had to stop: the case protection is for
+        v = np.abs(np.diff(q, axis=0)) / DT
+        assert (v / CHAIN.vmax).max() > 0.3
+    finally:
+        p.close()
+    free = Platform(_without_protection(SPEC), DT, on_collision="continue", limit_workspace=False)
+    try:
+        assert any(f.collision for f in _hold(free, toward, 8.0))
+    finally:
+        free.close()
+
+
+def test_the_pose_follows_the_limited_command_and_off_track_frames_are_counted(platform):
+    platform.reset(platform.q_neutral)
+    assert platform.step(cmd()).pose == pytest.approx((0.0,) * 6, abs=1e-9)
+    before = platform.tracking_frames
+    target = cmd(pos=(0.2, 0.0, 0.0), euler=(0.0, math.radians(5.0), 0.0))
+    out = [platform.step(target) for _ in range(int(4.0 / DT))]
+    lagging = platform.tracking_frames - before
+    assert 0 < lagging < len(out)  # the joints take a while to get there, then they are
+    last = out[-1]
+    lim = [*last.lim.pos_I_m, *last.lim.euler_rad]
+    assert last.pose == pytest.approx(lim, abs=1e-6)
+    assert last.lim.pos_I_m[0] == pytest.approx(0.2, abs=1e-9)
+
+
+def test_no_joint_chases_another_copy_of_the_wrist_near_its_singularity(platform):
+    """A pitch sweep that takes the wrist (A5) toward 0, with some yaw and roll: the target
+    stays on the joints' own configuration (never a copy ~180° away), so no joint sweeps
+    more than 180° in any 5 s and the cockpit stays within 30° of the limited command."""
+    platform.reset(platform.q_neutral)
+    n = int(20.0 / DT)
+    out = []
+    for k in range(n):
+        s = math.sin(math.pi * k / n)
+        c = cmd(euler=(math.radians(10.0) * s, math.radians(-45.0) * s, math.radians(20.0) * s))
+        out.append(platform.step(c))
+    q = np.array([f.q for f in out])
+    w = int(5.0 / DT)
+    sweep = max(np.abs(q[k + w, 1:] - q[k, 1:]).max() for k in range(0, n - w, 30))
+    assert math.degrees(sweep) < 180.0
+    for f in out:
+        Rc = cockpit_R(f.lim.euler_rad)
+        Rp = cockpit_R(np.array(f.pose[3:]))
+        angle = math.degrees(math.acos(max(-1.0, min(1.0, (np.trace(Rc.T @ Rp) - 1) / 2))))
+        assert angle < 30.0

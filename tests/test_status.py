@@ -30,14 +30,14 @@ def low_platform(tmp_path):
 def test_a_halted_run_says_so(low_platform, cosim_cli):
     args = ["--path", str(low_platform), "fly", "--duration", "2", "--mca", "baseline"]
     code, out, err = cosim_cli(*args, "--platform", "low", "--out", "o")
-    assert code == 0, err
+    assert code == 3, err  # finished, but invalid
     assert "status: halted: the platform halted on a collision" in out
     summary = json.loads((low_platform.parent / "o" / "summary.json").read_text())
     assert summary["status"] == "halted" and summary["platform_detail"]["halted"]
     assert summary["min_clearance_m"] < 0
 
 
-def test_a_colliding_campaign_run_is_invalid_not_ok(low_platform, tmp_path, monkeypatch):
+def test_a_colliding_campaign_run_is_invalid_not_ok(low_platform, tmp_path, monkeypatch, cosim_cli):
     monkeypatch.setenv("COSIM_PATH", str(low_platform))
     spec = {
         "name": "low",
@@ -62,3 +62,7 @@ def test_a_colliding_campaign_run_is_invalid_not_ok(low_platform, tmp_path, monk
     # a finished, invalid run is a result: a rerun keeps it instead of flying it again
     again = run_campaign(path, tmp_path / "out", workers=1, show_progress=False)
     assert again.skipped == 1 and again.results[0]["status"] == "collided"
+    # and the command's exit status says the campaign holds an invalid run (3; 1 is failed)
+    code, out, err = cosim_cli("campaign", str(path), "--out", str(tmp_path / "out"), "--quiet")
+    assert code == 3, err
+    assert f"invalid: {r['run']}: collided" in out

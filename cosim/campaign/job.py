@@ -13,6 +13,7 @@ from pathlib import Path
 
 from cosim import config
 from cosim.campaign.spec import RunJob
+from cosim.ideal import ideal_platform
 from cosim.metrics import flight_metrics
 from cosim.outputs import write_outputs
 from cosim.perception import onset_delays
@@ -51,6 +52,9 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
         partial.remove()
         cols = res.log  # what log.csv holds (numbers round-trip exactly), not parsed back
         result["metrics"] = flight_metrics(cols) if len(cols["t"]) > 2 else []
+        if job.figures and run.mca_params is not None and len(cols["t"]) > 2:
+            # the same MCA on an ideal platform: what this platform cost (the report's table)
+            result["ideal_metrics"] = flight_metrics(ideal_platform(cols, run.mca_params)[0])
         summary = json.loads((out / "summary.json").read_text())
         result["summary"] = {
             k: summary.get(k)

@@ -15,14 +15,11 @@ import numpy as np
 
 from cosim import config
 from cosim.config import ConfigError
-from cosim.cueing import build_mca, load_preset
-from cosim.frames import G0_MPS2
+from cosim.cueing import load_preset
+from cosim.ideal import ideal_platform
 from cosim.outputs import versions
-from cosim.perception import onset_delays, vestibular_columns
-from cosim.pilot_station import gravity_B
-from cosim.platforms.felt import FeltMotion, cockpit_R
+from cosim.perception import onset_delays
 from cosim.recorder import csv_chunks, read_csv, write_atomic
-from cosim.signals import Cue
 
 NEEDED = ["t", "ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r", "pitch_deg", "roll_deg"]
 
@@ -47,44 +44,12 @@ def read_log(path: str | Path) -> dict[str, np.ndarray]:
     return cols
 
 
-def cues_from_log(cols: dict[str, np.ndarray]) -> tuple[list[Cue], float]:
-    t = cols["t"]
-    dt = float(np.median(np.diff(t)))
-    f = np.stack([cols[f"ac_f{a}"] for a in "xyz"], axis=1)
-    w = np.stack([cols[f"ac_{a}"] for a in "pqr"], axis=1)
-    wd = np.gradient(w, dt, axis=0)
-    roll, pitch = np.radians(cols["roll_deg"]), np.radians(cols["pitch_deg"])
-    cues = [Cue(f[i], w[i], wd[i], gravity_B(roll[i], pitch[i], G0_MPS2)) for i in range(len(t))]
-    return cues, dt
-
-
 def replay(log_path: str | Path, platform: str, mca: str, out_dir: str | Path) -> Path:
     cols = read_log(log_path)
     params = load_preset(platform, mca)
-    cues, dt = cues_from_log(cols)
-    m = build_mca(params, dt)
-    felt = FeltMotion(dt)
-    cmd = m.reset(cues[0])
-    felt.reset(cmd.pos_I_m, cockpit_R(cmd.euler_rad))
-    n = len(cues)
-    sim = np.zeros((n, 6))
-    cmds = np.zeros((n, 7))
-    for i, c in enumerate(cues):
-        cmd = m.step(c)
-        f, w = felt.step(cmd.pos_I_m, cockpit_R(cmd.euler_rad))
-        sim[i] = np.r_[f, w]
-        cmds[i] = np.r_[cmd.pos_I_m, cmd.euler_rad, cmd.rail_m]
-    out_cols = dict(cols)
-    for j, name in enumerate(("sim_fx", "sim_fy", "sim_fz", "sim_p", "sim_q", "sim_r")):
-        out_cols[name] = sim[:, j]
-    for j, name in enumerate(
-        ("cmd_x_m", "cmd_y_m", "cmd_z_m", "cmd_roll_rad", "cmd_pitch_rad", "cmd_yaw_rad", "rail_m")
-    ):
-        out_cols[name] = cmds[:, j]
-    vest = vestibular_columns(out_cols, dt)
-    for side in ("ac", "sim"):
-        for a in ("fx", "fy", "fz", "p", "q", "r"):
-            out_cols[f"vest_{side}_{a}"] = vest[f"vest_{side}_{a}"]
+    out_cols, m = ideal_platform(cols, params)
+    dt = float(np.median(np.diff(cols["t"])))
+    n = len(cols["t"])
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "log.csv", _csv(out_cols))

@@ -83,6 +83,14 @@ class BulletPlatform:
             self.robot, self.joint_ids, [[float(v)] for v in q], physicsClientId=self.cid
         )
 
+    def self_colliding(self) -> bool:
+        """Whether two links of the arm (the cockpit left out) touch, in the pose last set."""
+        pb.performCollisionDetection(physicsClientId=self.cid)
+        return any(
+            self.cockpit not in (p[3], p[4])
+            for p in pb.getContactPoints(self.robot, self.robot, physicsClientId=self.cid)
+        )
+
     def contact(self) -> Contact:
         """Collision and clearance of the pose last set (collision detection run first)."""
         c = self.cid

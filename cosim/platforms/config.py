@@ -68,6 +68,13 @@ class Safety:
     on_collision: Literal["halt", "continue"] = "halt"
     clearance_query_m: float = num(1.0, 0.01, 10.0)
     park_to_neutral_s: float = num(8.0, 0.5, 120.0)
+    # protection: halt (brake at the acceleration limits) once braking from now would end
+    # closer than this to an obstacle (0: no protection, the halt comes at contact)
+    protection_margin_m: float = num(0.10, 0.0, 1.0)
+    # the motion envelope: a target pose must clear every obstacle by this much ...
+    envelope_clearance_m: float = num(0.20, 0.0, 1.0)
+    # ... and keep the wrist (A5) this far from its singularity at 0
+    wrist_margin_deg: float = num(15.0, 0.0, 60.0)
 
 
 @dataclass(frozen=True)

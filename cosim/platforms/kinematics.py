@@ -124,6 +124,21 @@ class Chain:
         R6 = R3 @ rot_x(-q[4]) @ rot_y(q[5]) @ rot_x(-q[6])
         return Pose(pw + R6 @ (np.array([self.wf, 0.0, 0.0]) + self.flange_to_eye), R6)
 
+    def levers_m(self) -> np.ndarray:
+        """Per joint, a bound on how far any point of the cockpit or of the links after the
+        joint moves per unit of that joint's motion (m/m for the rail, m/rad for A1–A6), in any
+        configuration: the distance from the joint to the farthest such point, through the
+        chain's lengths. Σ levers·|Δq| bounds a clearance's change between two poses."""
+        c = self.spec.cockpit
+        lx, wy, hz = c.size_m
+        back = c.back_to_flange_m
+        cockpit = math.sqrt((back + lx) ** 2 + (wy / 2) ** 2 + (hz / 2) ** 2)
+        r5 = self.wf + cockpit  # A4 and A5 (the wrist centre), and A6 within it
+        r3 = float(np.linalg.norm(self.wrist_in_3)) + r5
+        r2 = self.L2 + r3
+        r1 = self.off + r2
+        return np.array([1.0, r1, r2, r3, r5, r5, cockpit])
+
     # ---- inverse --------------------------------------------------------------------------
     def ik_all(
         self,
@@ -198,13 +213,24 @@ class Chain:
         return _sgn(r), _sgn(math.sin(phi)), _sgn(q[5])
 
     def ik(
-        self, eye: Pose, rail_m: float, q_prev: np.ndarray, keep_branch: bool = False
+        self,
+        eye: Pose,
+        rail_m: float,
+        q_prev: np.ndarray,
+        keep_branch: bool = False,
+        wrist_min_rad: float = 0.0,
+        max_step_rad: float = math.inf,
     ) -> np.ndarray | None:
         """The solution within limits nearest the previous joints (A4, A6 wrapped), or None.
 
         With `keep_branch`, only solutions in the previous joints' configuration count (see
         `branch`; either side of a singularity is allowed): frame to frame the arm stays on its
-        branch instead of flipping to one far away in joint space when its own hits a limit."""
+        branch instead of flipping to one far away in joint space when its own hits a limit.
+        With `wrist_min_rad`, a solution with |A5| below it does not count: near A5 = 0, A4 and
+        A6 line up and a small turn of the cockpit needs a large, fast turn of both. With
+        `max_step_rad`, a solution with a joint (A1–A6) further than it from the previous
+        joints does not count: the arm never jumps to another copy of its configuration (the
+        wrist flipped through A4 ± 180°) but stops at the edge of the one it is in."""
         best, best_d = None, math.inf
         w = (1.0, 1.0, 1.0, 1.0, 0.5, 1.0, 0.5)
         lo, hi = self._lower, self._upper
@@ -218,6 +244,12 @@ class Chain:
                 if q[i] < lo[i]:
                     q[i] += TWO_PI
             if any(q[i] < lo[i] - 1e-12 or q[i] > hi[i] + 1e-12 for i in range(7)):
+                continue
+            if abs(q[5]) < wrist_min_rad:
+                continue
+            if max_step_rad < math.inf and any(
+                abs(q[i] - prev[i]) > max_step_rad for i in range(1, 7)
+            ):
                 continue
             if keep_branch and not _same_branch(self.branch(q), prev_branch):
                 continue

@@ -23,7 +23,7 @@ from cosim.lti import AxisFilters, lp2
 from cosim.platforms import JointAxis
 from cosim.platforms.bullet import BulletPlatform
 from cosim.platforms.config import PlatformSpec
-from cosim.platforms.felt import FeltMotion
+from cosim.platforms.felt import FeltMotion, cockpit_R
 from cosim.platforms.kinematics import Chain, Pose, sim_command_to_urdf, urdf_to_sim_pose
 from cosim.platforms.limiter import JointLimiter
 from cosim.signals import MotionCommand
@@ -31,6 +31,48 @@ from cosim.signals import MotionCommand
 
 def _rail_of(frame: PlatformFrame) -> float:
     return frame.q[0]
+
+
+# a target's joints are at most this far from the joints' own position: it never runs far
+# ahead of them (the joints then move together along a short segment, not each its own way
+# across the workspace), and another copy of the configuration (~180° away) is never chosen
+MAX_TARGET_STEP_RAD = math.radians(3.0)
+A3_SELF_MARGIN_RAD = math.radians(8.0)
+PROJECTION_STEPS = 8  # bisection steps onto the envelope's boundary: 1/256 of a frame's step
+TRACK_M, TRACK_RAD = 0.02, math.radians(2.0)  # a pose off its command by more is counted
+
+
+def _blend(a: MotionCommand, b: MotionCommand, s: float) -> MotionCommand:
+    """The command a fraction s of the way from a to b (axis by axis)."""
+    return MotionCommand(
+        np.asarray(a.pos_I_m) + s * (np.asarray(b.pos_I_m) - np.asarray(a.pos_I_m)),
+        np.asarray(a.euler_rad) + s * (np.asarray(b.euler_rad) - np.asarray(a.euler_rad)),
+        a.rail_m + s * (b.rail_m - a.rail_m),
+    )
+
+
+def _euler_321(R: np.ndarray) -> tuple[float, float, float]:
+    """Roll, pitch, yaw (3-2-1) of a body-to-inertial rotation (frames.R_nb's inverse)."""
+    r = R.tolist()
+    return (
+        math.atan2(r[2][1], r[2][2]),
+        math.asin(max(-1.0, min(1.0, -r[2][0]))),
+        math.atan2(r[1][0], r[0][0]),
+    )
+
+
+def _as_command(p_sim: np.ndarray, R_sim: np.ndarray, rail_m: float) -> MotionCommand:
+    return MotionCommand(np.asarray(p_sim, float).copy(), np.array(_euler_321(R_sim)), rail_m)
+
+
+def _off_track(cmd: MotionCommand, p_sim: np.ndarray, R_sim: np.ndarray) -> bool:
+    """The pose differs from the command by more than TRACK_M on an axis or TRACK_RAD in
+    attitude (the angle of the rotation between them)."""
+    if max(abs(a - b) for a, b in zip(p_sim.tolist(), cmd.pos_I_m)) > TRACK_M:
+        return True
+    Rc = cockpit_R(cmd.euler_rad)
+    cos_angle = 0.5 * (float(np.einsum("ij,ij->", Rc, R_sim)) - 1.0)
+    return cos_angle < math.cos(TRACK_RAD)
 
 
 JOINT_NAMES = ("rail", "a1", "a2", "a3", "a4", "a5", "a6")
@@ -61,6 +103,8 @@ class PlatformFrame:
     clearance_m: float
     saturated: bool
     halted: bool
+    lim: MotionCommand  # the command after the envelope: what the joints were sent toward
+    pose: tuple[float, ...]  # the eye's pose from the joints (x, y, z m; roll, pitch, yaw rad)
 
 
 class Platform:
@@ -87,7 +131,13 @@ class Platform:
         self.felt = FeltMotion(dt_s)
         self.bullet = BulletPlatform(spec, gui=gui)
         self.on_collision = on_collision or spec.safety.on_collision
-        self.limit_workspace = limit_workspace  # False: commands go to the IK unclipped
+        # False: commands go to the IK unclipped and unchecked (tests that drive into things)
+        self.limit_workspace = limit_workspace
+        saf = spec.safety
+        self.protection_m = saf.protection_margin_m
+        self.envelope_m = saf.envelope_clearance_m
+        self.wrist_min = math.radians(saf.wrist_margin_deg)
+        self.levers = self.chain.levers_m().tolist()
         self.neutral_eye = np.array(spec.neutral.eye_m, float)
         self._neutral = list(spec.neutral.eye_m)
         park = spec.park
@@ -95,17 +145,29 @@ class Platform:
         self.q_neutral = self.solve(MotionCommand(np.zeros(3), np.zeros(3), 0.0), self.q_park)
         if self.q_neutral is None:
             raise ValueError(f"{spec.name}: the neutral pose {spec.neutral.eye_m} is not reachable")
+        self._target_step = (ch.vmax * dt_s * (1.0 + 1e-9)).tolist()
+        self.a3_range = self._a3_free_range()
+        # the limiter keeps A3 inside that range as it keeps every joint inside its limits
+        # (its braking envelope: no overshoot past it, whatever the targets do)
+        lower, upper = ch.lower.copy(), ch.upper.copy()
+        lower[3], upper[3] = self.a3_range
+        self.limiter = JointLimiter(lower, upper, ch.vmax, ch.amax, dt_s)
         self.box = _margins_cached(spec, self)
         self.halted = False
         self.saturations = 0
         self.collisions = 0  # frames in collision
         self.collision_events = 0  # collisions that began (rising edges)
         self.limit_violations = 0  # frames where a joint broke a limit (must stay 0)
-        self.attitude_kept = 0  # saturated frames that kept the attitude, translation held
-        self._last_reach: tuple[np.ndarray, float] | None = None
         self._q_hist = None
         self._was_colliding = False
         self.nan_commands = 0
+        self.tracking_frames = 0  # frames where the pose is off the limited command (> 2 cm/2°)
+        self.projected_frames = 0  # frames the envelope projected (a combination out of it)
+        self.target_queries = 0  # PyBullet queries of a target or stop pose the bound left open
+        self.margin_frames = 0  # frames closer to an obstacle than the protection margin
+        self.protection_halts = 0  # halts made by the protection before any contact
+        self._actual = (self.q_neutral.tolist(), 0.0)  # last frame's joints and clearance
+        self._last_ok: MotionCommand | None = None  # the last command inside the envelope
         self.min_clearance = (math.inf, None, False, "")  # (clearance, q, colliding, nearest)
         self.q_last_target = self.q_neutral.copy()
         ch, lim = self.chain, self.limiter
@@ -141,7 +203,12 @@ class Platform:
             "workspace_saturation_frames": self.saturations,
             "nan_commands": self.nan_commands,
             "limit_violations": self.limit_violations,
-            "translation_held_frames": self.attitude_kept,
+            "envelope_projected_frames": self.projected_frames,
+            "tracking_frames": self.tracking_frames,
+            "margin_frames": self.margin_frames,
+            "protection_margin_m": self.protection_m,
+            "protection_halts": self.protection_halts,
+            "bound_queries": self.target_queries,
             "halted": self.halted,
             "on_collision": self.on_collision,
         }
@@ -225,7 +292,7 @@ class Platform:
         self, cmd: MotionCommand, q_prev: np.ndarray, pos_scale: float = 1.0, ang_scale: float = 1.0
     ) -> np.ndarray | None:
         pose, rail = self.target_pose(cmd, pos_scale, ang_scale)
-        return self.chain.ik(pose, rail, q_prev)
+        return self.chain.ik(pose, rail, q_prev, keep_branch=True, wrist_min_rad=self.wrist_min)
 
     def limit_command(self, cmd: MotionCommand) -> tuple[MotionCommand, bool]:
         """The workspace limiter: each axis of the command (displacement, attitude, rail)
@@ -252,33 +319,130 @@ class Platform:
         )
         return MotionCommand(np.array(pos), np.array(ang), rail), changed
 
-    def reachable(self, cmd: MotionCommand, q_prev: np.ndarray) -> tuple[np.ndarray, bool]:
-        """Joints for the (workspace-limited) command. When that combination of axes is out of
-        reach, the attitude is kept and the translation held where it last was reachable (the
-        attitude carries the sustained cues, and a held position adds no jitter); only if even
-        that fails is the last reachable target held (the limiter brings the platform to rest
-        there smoothly). The flag says whether the command was saturated."""
+    def reachable(
+        self, cmd: MotionCommand, q_prev: np.ndarray
+    ) -> tuple[np.ndarray, MotionCommand, bool]:
+        """Joints for the command inside the motion envelope, the command they realize, and
+        whether it was changed (saturated). The envelope: each axis within its margin (the soft
+        clip of `limit_command`), then the whole pose on the arm's branch, the wrist clear of
+        its singularity and every obstacle cleared by `envelope_clearance_m`. A combination
+        outside it is projected onto its boundary: the farthest point on the way from the last
+        command inside it (bisection), so the target moves continuously with the command."""
         limited, changed = self.limit_command(cmd) if self.limit_workspace else (cmd, False)
-        pose, rail = self.target_pose(limited)
-        q = self.chain.ik(pose, rail, q_prev, keep_branch=True)
-        if q is not None:
-            self._last_reach = (np.asarray(limited.pos_I_m, float).copy(), rail)
-            return q, changed
-        if self._last_reach is not None:
-            pos, rail0 = self._last_reach
-            held = MotionCommand(pos, limited.euler_rad, rail0)
-            pose, rail = self.target_pose(held)
-            q = self.chain.ik(pose, rail, q_prev, keep_branch=True)
-            if q is not None:
-                self.attitude_kept += 1
-                return q, True
-        return np.array(q_prev, float).copy(), True
+        q = self._inside(limited, q_prev)
+        if q is not None or self._last_ok is None:
+            if q is None:  # nothing inside yet to project from: hold the last target
+                return self.q_last_target.copy(), limited, True
+            self._last_ok = limited
+            return q, limited, changed
+        self.projected_frames += 1
+        last, best, best_cmd = self._last_ok, None, self._last_ok
+        lo, hi = 0.0, 1.0
+        # unclipped (raw), a command far from the last one may be inside only a tiny step from
+        # it: bisect further while nothing is found, up to 2 × PROJECTION_STEPS
+        steps = PROJECTION_STEPS if self.limit_workspace else 2 * PROJECTION_STEPS
+        for k in range(steps):
+            if k >= PROJECTION_STEPS and best is not None:
+                break
+            mid = 0.5 * (lo + hi)
+            c = _blend(last, limited, mid)
+            qm = self._inside(c, q_prev)
+            if qm is None:
+                hi = mid
+            else:
+                lo, best, best_cmd = mid, qm, c
+        self._last_ok = best_cmd
+        # nothing on the way is inside (the joints lag far behind the last target): hold that
+        # target (not the joints' position, which the limiter would take for a moving target)
+        return (self.q_last_target.copy() if best is None else best), best_cmd, True
+
+    def _inside(self, cmd: MotionCommand, q_prev: np.ndarray) -> np.ndarray | None:
+        """The command's joints if its pose is inside the envelope (see `reachable`), else
+        None. The clearance is queried only when the bound from the last frame's clearance
+        (Σ levers·|Δq|) cannot show it is enough."""
+        pose, rail = self.target_pose(cmd)
+        q = self.chain.ik(
+            pose,
+            rail,
+            q_prev,
+            keep_branch=True,
+            wrist_min_rad=self.wrist_min,
+            max_step_rad=MAX_TARGET_STEP_RAD,
+        )
+        if q is None:
+            return None
+        # a target path every joint can follow: no joint asked to move faster than its speed
+        # limit from the last target, so a command too fast for one joint slows them all
+        # along the same path (coordinated, like a robot controller's path override)
+        step = self._target_step
+        if any(abs(a - b) > m for a, b, m in zip(q.tolist(), self.q_last_target.tolist(), step)):
+            return None
+        if not self.limit_workspace:  # raw: joint limits and continuity only
+            return q
+        if not (self.a3_range[0] <= q[3] <= self.a3_range[1]):
+            return None
+        if self.envelope_m <= 0.0:
+            return q
+        if not self._clear_by_bound(q.tolist(), self.envelope_m):
+            self.target_queries += 1
+            self.bullet.set_joints(q)
+            c = self.bullet.contact()
+            if c.colliding or c.clearance_m < self.envelope_m:
+                return None
+        return q
+
+    def _a3_free_range(self) -> tuple[float, float]:
+        """A3's range without the arm touching itself (the upper arm against the forearm when
+        the elbow folds; it depends on A3 alone), followed from neutral in steps of 0.5°,
+        less A3_SELF_MARGIN_RAD: the clearance bound covers the cockpit, not link against link."""
+        out = []
+        lo, hi = self.chain.lower[3], self.chain.upper[3]
+        for sign, end in ((-1.0, lo), (1.0, hi)):
+            q = self.q_neutral.copy()
+            edge = end
+            while (q[3] - end) * sign < 0:
+                q[3] = q[3] + sign * math.radians(0.5)
+                self.bullet.set_joints(q)
+                if self.bullet.self_colliding():
+                    edge = q[3] - sign * A3_SELF_MARGIN_RAD
+                    break
+            out.append(edge)
+        self.bullet.set_joints(self.q_neutral)
+        return out[0], out[1]
+
+    def _clear_by_bound(self, q: list[float], margin: float) -> bool:
+        """True if q is certainly at least `margin` from every obstacle: the last frame's
+        clearance less the most any point can have moved between its joints and q."""
+        q_act, clear = self._actual
+        move = sum(r * abs(a - b) for r, a, b in zip(self.levers, q, q_act))
+        return clear - move >= margin
+
+    def _must_stop(self, q: np.ndarray, clearance_m: float) -> bool:
+        """Protection: True once braking from now (each joint decelerating at its limit from
+        the limiter's speed; the servo settles on the limiter's stop without overshoot) would
+        end closer than the protection margin to an obstacle."""
+        if clearance_m < self.protection_m:
+            return True
+        lim, dt = self.limiter, self.dt_s
+        amax = self.chain.amax.tolist()
+        stop = [
+            x + v * abs(v) / (2.0 * a) + abs(v) * dt * (1 if v >= 0 else -1)
+            for x, v, a in zip(lim.q.tolist(), lim.v.tolist(), amax)
+        ]
+        self._actual = (q.tolist(), clearance_m)
+        if self._clear_by_bound(stop, self.protection_m):
+            return False
+        self.target_queries += 1
+        self.bullet.set_joints(np.array(stop))
+        c = self.bullet.contact()
+        self.bullet.set_joints(q)
+        return c.colliding or c.clearance_m < self.protection_m
 
     # ---- run ------------------------------------------------------------------------------------
     def park_to(self, cmd0: MotionCommand) -> dict:
         """Move from park to the first command's pose on a quintic in joint space, slow enough
         for every limit; returns its duration, peak speed ratio and collisions on the way."""
-        q1, _ = self.reachable(cmd0, self.q_neutral)
+        q1 = self.reachable(cmd0, self.q_neutral)[0]
         q0 = self.q_park
         traj = self.quintic(q0, q1)
         ch = self.chain
@@ -332,7 +496,6 @@ class Platform:
         return traj
 
     def reset(self, q: np.ndarray) -> None:
-        self._last_reach = None
         self._q_hist = (np.asarray(q, float).tolist(), [0.0] * 7)
         self.limiter.reset(q)
         if self.servo is not None:
@@ -340,8 +503,12 @@ class Platform:
         eye = self.chain.eye(q)
         p_sim, R_sim = urdf_to_sim_pose(self.neutral_eye, eye)
         self.felt.reset(p_sim, R_sim)
+        self._last_ok = _as_command(p_sim, R_sim, float(q[0]))  # the pose it rests in
         self.q_last_target = q.copy()
         self.halted = False
+        self.bullet.set_joints(q)
+        self._actual = (np.asarray(q, float).tolist(), self.bullet.contact().clearance_m)
+        self._lim = None
 
     def step(self, cmd: MotionCommand) -> PlatformFrame:
         lim = self.limiter
@@ -354,7 +521,9 @@ class Platform:
             q = lim.brake()
         else:
             if finite:
-                target, saturated = self.reachable(cmd, self.q_last_target)
+                # the IK's reference is where the joints are, so a target never runs ahead of
+                # them: between the two, the joints move along a short segment
+                target, self._lim, saturated = self.reachable(cmd, lim.q)
                 self.q_last_target = target
             else:  # a NaN command never reaches the joints
                 self.nan_commands += 1
@@ -368,6 +537,7 @@ class Platform:
         if contact.colliding and not self._was_colliding:
             self.collision_events += 1
         self._was_colliding = contact.colliding
+        self.margin_frames += int(contact.clearance_m < self.protection_m)
         if contact.colliding:
             self.collisions += 1
             if self.on_collision == "halt" and not self.halted:
@@ -378,15 +548,36 @@ class Platform:
                     self.servo.x = servo_state
                 q = self._servo(lim.brake())
                 self.bullet.set_joints(q)
+        elif self.on_collision == "halt" and not self.halted and self.protection_m > 0.0:
+            if self._must_stop(q, contact.clearance_m):
+                self.halted = True
+                self.protection_halts += 1
+        self._actual = (q.tolist(), contact.clearance_m)
         if contact.clearance_m < self.min_clearance[0]:
             self.min_clearance = (contact.clearance_m, q.copy(), contact.colliding, contact.nearest)
         self._check_invariants(q)
         eye = self.chain.eye(q)
         p_sim, R_sim = urdf_to_sim_pose(self.neutral_eye, eye)
         f, w = self.felt.step(p_sim, R_sim)
+        if self._lim is None:
+            self._lim = _as_command(p_sim, R_sim, self.rail_m_of(q))
+        pose = (*p_sim.tolist(), *_euler_321(R_sim))
+        self.tracking_frames += int(_off_track(self._lim, p_sim, R_sim))
         return PlatformFrame(
-            f, w, q.copy(), contact.colliding, contact.clearance_m, saturated, self.halted
+            f,
+            w,
+            q.copy(),
+            contact.colliding,
+            contact.clearance_m,
+            saturated,
+            self.halted,
+            self._lim,
+            pose,
         )
+
+    @staticmethod
+    def rail_m_of(q: np.ndarray) -> float:
+        return float(q[0])
 
     def _check_invariants(self, q: np.ndarray) -> None:
         """Every frame: the joints as they are within position, speed and acceleration limits
@@ -420,31 +611,43 @@ class Platform:
 
     def margins(self, check_collisions: bool = True) -> dict[str, float]:
         """From neutral, with the rail at 0, how far the eye can move (m) or the cockpit tilt (deg)
-        in each direction, reachable within joint limits and without collision."""
+        in each direction inside the envelope, followed continuously from neutral (steps of
+        1 cm or 0.5°, each pose's joints from the last's, the first step out ends the axis):
+        within joint limits, on the neutral's branch, the wrist off its singularity, every
+        obstacle cleared by `envelope_clearance_m`."""
         out = {}
         probes = {
-            "x": (0, 1.0),
-            "y": (1, 1.0),
-            "z": (2, 1.0),
-            "roll": (3, math.radians(1)),
-            "pitch": (4, math.radians(1)),
-            "yaw": (5, math.radians(1)),
+            "x": (0, 0.01, 3.0),
+            "y": (1, 0.01, 3.0),
+            "z": (2, 0.01, 3.0),
+            "roll": (3, 0.5, 180.0),
+            "pitch": (4, 0.5, 180.0),
+            "yaw": (5, 0.5, 180.0),
         }
-        for name, (i, unit) in probes.items():
+        for name, (i, step, top) in probes.items():
+            unit = 1.0 if i < 3 else math.radians(1)
             for sign, label in ((1, "+"), (-1, "-")):
-                lo, hi = 0.0, 3.0 if i < 3 else 180.0
-                for _ in range(20):
-                    mid = 0.5 * (lo + hi)
+                q_prev, reached = self.q_neutral, 0.0
+                for k in range(1, int(round(top / step)) + 1):
                     v = np.zeros(6)
-                    v[i] = sign * mid * unit
-                    cmd = MotionCommand(v[:3], v[3:], 0.0)
-                    q = self.solve(cmd, self.q_neutral)
-                    ok = q is not None
-                    if ok and check_collisions:
+                    v[i] = sign * k * step * unit
+                    pose, rail = self.target_pose(MotionCommand(v[:3], v[3:], 0.0))
+                    q = self.chain.ik(
+                        pose,
+                        rail,
+                        q_prev,
+                        keep_branch=True,
+                        wrist_min_rad=self.wrist_min,
+                        max_step_rad=MAX_TARGET_STEP_RAD,
+                    )
+                    if q is not None and check_collisions:
                         self.bullet.set_joints(q)
-                        ok = not self.bullet.contact().colliding
-                    lo, hi = (mid, hi) if ok else (lo, mid)
-                out[f"{label}{name}"] = round(lo, 3)
+                        c = self.bullet.contact()
+                        q = None if c.colliding or c.clearance_m < self.envelope_m else q
+                    if q is None:
+                        break
+                    q_prev, reached = q, k * step
+                out[f"{label}{name}"] = round(reached, 3)
         self.bullet.set_joints(self.q_neutral)
         out["clearance_m"] = round(self.bullet.contact().clearance_m, 3)
         return out

@@ -40,6 +40,9 @@ safety:
   on_collision: halt          # halt (freeze, as SIVOR's protection) | continue (record only)
   clearance_query_m: 1.0      # distances beyond this are reported as this
   park_to_neutral_s: 8.0
+  protection_margin_m: 0.10   # halt once braking from now would end closer (0: at contact)
+  envelope_clearance_m: 0.20  # every target pose clears every obstacle by this much
+  wrist_margin_deg: 0.0       # and keeps A5 this far from its singularity (0: no margin)
 pipeline:                     # transport-delay stages, pilot's control -> felt motion
   input_sampling_ms: 8.333    # the host reads the controls once a frame (120 Hz)
   host_frame_ms: 8.333        # and outputs the frame's result one frame later

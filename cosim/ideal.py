@@ -1,0 +1,60 @@
+"""The ideal platform: what a motion cueing algorithm's own commands would make the pilot feel
+on a platform with no limits and no delay (the commanded pose itself), from a recorded flight's
+aircraft cues. `cosim replay` writes it out; each campaign run is set beside it, so the report
+can say what the real platform cost.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+from cosim.cueing import build_mca, capabilities
+from cosim.frames import G0_MPS2
+from cosim.perception import vestibular_columns
+from cosim.pilot_station import gravity_B
+from cosim.platforms.felt import FeltMotion, cockpit_R
+from cosim.signals import Cue
+
+SIM = ("sim_fx", "sim_fy", "sim_fz", "sim_p", "sim_q", "sim_r")
+CMD = ("cmd_x_m", "cmd_y_m", "cmd_z_m", "cmd_roll_rad", "cmd_pitch_rad", "cmd_yaw_rad", "rail_m")
+
+
+def cues_from_log(cols: Mapping[str, np.ndarray]) -> tuple[list[Cue], float]:
+    """The aircraft's cues of a log (ac_f*, ac_p/q/r, pitch_deg, roll_deg) and its time step."""
+    t = cols["t"]
+    dt = float(np.median(np.diff(t)))
+    f = np.stack([cols[f"ac_f{a}"] for a in "xyz"], axis=1)
+    w = np.stack([cols[f"ac_{a}"] for a in "pqr"], axis=1)
+    wd = np.gradient(w, dt, axis=0)
+    roll, pitch = np.radians(cols["roll_deg"]), np.radians(cols["pitch_deg"])
+    cues = [Cue(f[i], w[i], wd[i], gravity_B(roll[i], pitch[i], G0_MPS2)) for i in range(len(t))]
+    return cues, dt
+
+
+def ideal_platform(cols: Mapping[str, np.ndarray], params) -> tuple[dict[str, np.ndarray], object]:
+    """The log's columns with sim_*, cmd_* and vest_* of the MCA `params` on the ideal
+    platform, and the MCA block (its saturation count, its cue events)."""
+    cues, dt = cues_from_log(cols)
+    m = build_mca(params, dt)
+    if "needs_future" in capabilities(params):
+        m.set_future([cues[0]] + cues)  # the reset's cue, then each frame's: no delay here
+    felt = FeltMotion(dt)
+    cmd = m.reset(cues[0])
+    felt.reset(cmd.pos_I_m, cockpit_R(cmd.euler_rad))
+    n = len(cues)
+    sim = np.zeros((n, 6))
+    cmds = np.zeros((n, 7))
+    for i, c in enumerate(cues):
+        cmd = m.step(c)
+        f, w = felt.step(cmd.pos_I_m, cockpit_R(cmd.euler_rad))
+        sim[i] = np.r_[f, w]
+        cmds[i] = np.r_[cmd.pos_I_m, cmd.euler_rad, cmd.rail_m]
+    out = dict(cols)
+    for j, name in enumerate(SIM):
+        out[name] = sim[:, j]
+    for j, name in enumerate(CMD):
+        out[name] = cmds[:, j]
+    out.update(vestibular_columns(out, dt))
+    return out, m
