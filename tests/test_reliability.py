@@ -238,10 +238,12 @@ def test_killed_workers_fail_their_runs_keep_partial_logs_and_rerun_resumes(tmp_
     assert (out / "metrics.csv").read_bytes() == reference
 
 
-def test_ctrl_c_keeps_finished_runs_and_rerun_gives_the_same_metrics(tmp_path, reference):
+@pytest.mark.parametrize("workers", [1, 2])
+def test_ctrl_c_keeps_finished_runs_and_rerun_gives_the_same_metrics(tmp_path, reference, workers):
+    """On 1 worker and on 2 (what `make campaign` uses): exit 130, no traceback."""
     spec = _short_spec(tmp_path)
     out = tmp_path / "out"
-    proc = _start(spec, out, workers=1)
+    proc = _start(spec, out, workers=workers)
     deadline = time.time() + 180
     while time.time() < deadline and not list(out.glob("runs/*/result.json")):
         time.sleep(0.1)

@@ -216,8 +216,11 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, starte
                         ", ".join(f"{n} t={t:.0f}s" for n, t in sorted(latest.items()))
                     )
         except KeyboardInterrupt:
+            # the workers, taken before shutdown (which forgets them), are stopped now: a run
+            # in flight is lost, its finished neighbours are kept
+            procs = list((getattr(pool, "_processes", None) or {}).values())
             pool.shutdown(wait=False, cancel_futures=True)
-            for proc in list(getattr(pool, "_processes", {}).values()):
+            for proc in procs:
                 proc.terminate()
             raise
         finally:
