@@ -360,15 +360,7 @@ class Platform:
         """The command's joints if its pose is inside the envelope (see `reachable`), else
         None. The clearance is queried only when the bound from the last frame's clearance
         (Σ levers·|Δq|) cannot show it is enough."""
-        pose, rail = self.target_pose(cmd)
-        q = self.chain.ik(
-            pose,
-            rail,
-            q_prev,
-            keep_branch=True,
-            wrist_min_rad=self.wrist_min,
-            max_step_rad=MAX_TARGET_STEP_RAD,
-        )
+        q = self._ik_near(cmd, q_prev)
         if q is None:
             return None
         # a target path every joint can follow: no joint asked to move faster than its speed
@@ -409,6 +401,19 @@ class Platform:
             out.append(edge)
         self.bullet.set_joints(self.q_neutral)
         return out[0], out[1]
+
+    def _ik_near(self, cmd: MotionCommand, q_prev: np.ndarray) -> np.ndarray | None:
+        """The command's joints on q_prev's configuration, near it (MAX_TARGET_STEP_RAD), the
+        wrist off its singularity by the margin; None if there are none."""
+        pose, rail = self.target_pose(cmd)
+        return self.chain.ik(
+            pose,
+            rail,
+            q_prev,
+            keep_branch=True,
+            wrist_min_rad=self.wrist_min,
+            max_step_rad=MAX_TARGET_STEP_RAD,
+        )
 
     def _clear_by_bound(self, q: list[float], margin: float) -> bool:
         """True if q is certainly at least `margin` from every obstacle: the last frame's
@@ -631,15 +636,7 @@ class Platform:
                 for k in range(1, int(round(top / step)) + 1):
                     v = np.zeros(6)
                     v[i] = sign * k * step * unit
-                    pose, rail = self.target_pose(MotionCommand(v[:3], v[3:], 0.0))
-                    q = self.chain.ik(
-                        pose,
-                        rail,
-                        q_prev,
-                        keep_branch=True,
-                        wrist_min_rad=self.wrist_min,
-                        max_step_rad=MAX_TARGET_STEP_RAD,
-                    )
+                    q = self._ik_near(MotionCommand(v[:3], v[3:], 0.0), q_prev)
                     if q is not None and check_collisions:
                         self.bullet.set_joints(q)
                         c = self.bullet.contact()
