@@ -452,3 +452,44 @@ def test_no_joint_chases_another_copy_of_the_wrist_near_its_singularity(platform
         Rp = cockpit_R(np.array(f.pose[3:]))
         angle = math.degrees(math.acos(max(-1.0, min(1.0, (np.trace(Rc.T @ Rp) - 1) / 2))))
         assert angle < 30.0
+
+
+_NUM = st.one_of(st.floats(-4, 4), st.just(float("nan")))
+
+
+@pytest.fixture(scope="module")
+def protected():
+    """The shipped SIVOR (servo included), halting by its protection margin."""
+    p = Platform(SPEC_SERVO, DT, on_collision="halt")
+    yield p
+    p.close()
+
+
+@settings(
+    max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(
+    st.lists(
+        st.tuples(
+            st.lists(_NUM, min_size=3, max_size=3),  # m, far outside the envelope too
+            st.lists(st.one_of(st.floats(-2, 2), st.just(float("nan"))), min_size=3, max_size=3),
+            _NUM,
+            st.integers(10, 120),  # frames the command is held
+        ),
+        min_size=1,
+        max_size=6,
+    )
+)
+def test_random_commands_never_touch_and_never_break_a_limit(protected, seq):
+    """Commands inside and far outside the envelope, NaN included: no frame in contact, the
+    cockpit never closer to an obstacle than zero, no joint past a limit (the invariants
+    counted every frame), whether or not the protection had to halt."""
+    p = protected
+    p.reset(p.q_neutral)
+    violations, out = p.limit_violations, []
+    for pos, eul, rail, frames in seq:
+        c = cmd(pos, eul, rail)
+        out += [p.step(c) for _ in range(frames)]
+    assert not any(f.collision for f in out)
+    assert min(f.clearance_m for f in out) >= 0.0
+    assert p.limit_violations == violations
