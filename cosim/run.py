@@ -52,9 +52,6 @@ class RunSpec:
     platform: str | None = None
     on_collision: Literal["halt", "continue"] | None = None  # None: the platform's own setting
     extra_latency_ms: float = num(0.0, 0.0, 10000.0)  # added to the host → motion link
-    # the delay test's handshake: the cue is the control step itself on this axis (the
-    # aircraft's own response bypassed, as the standards allow), not JSBSim's response
-    bypass_axis: Literal["pitch", "roll", "yaw"] | None = None
     servo: bool = True  # False: ideal joints (the delay test's servo share)
 
     def __post_init__(self) -> None:
@@ -232,7 +229,8 @@ class Run:
         self.pilot: Pilot = pilot or HandsOff(self.aircraft.trim_controls)
         self.frame = Frame(state=self.aircraft.state, cue=cue_at_eye(self.aircraft.state))
         self.frame.controls = self.aircraft.trim_controls
-        self.sampled_controls = self.aircraft.trim_controls
+        self.sampled_controls = self.aircraft.trim_controls  # as the aircraft got them last
+        self._cue_source: Callable[[], Cue] | None = None
         self._lat0, self._lon0 = self.aircraft.state.lat_deg, self.aircraft.state.lon_deg
         self._cos_lat0 = math.cos(math.radians(self._lat0))
         self.mca = self.platform = self.mca_params = None
@@ -267,6 +265,11 @@ class Run:
         self.cue0 = self.frame.cue
         if self.mca is not None:
             self.mca.reset(self.frame.cue)
+
+    def replace_cue(self, source: Callable[[], Cue]) -> None:
+        """Give the MCA `source()` each frame in place of the aircraft's cue at the eye (the
+        delay test's handshake: the control step carried straight to the MCA)."""
+        self._cue_source = source
 
     def add_task(self, task: Task, first: bool = False) -> None:
         """Run one more task on the scheduler, before the chain's stages or after them."""
@@ -338,22 +341,9 @@ class Run:
 
     def _step_motion(self, k: int) -> None:
         f = self.frame
-        cue = f.cue if self.spec.bypass_axis is None else self._handshake_cue()
+        cue = f.cue if self._cue_source is None else self._cue_source()
         f.cmd = self._block_steps["mca"](self.cue_delay.step(cue))
         f.plat = self._block_steps["platform"](self.delay.step(f.cmd))
-
-    HANDSHAKE_RPS = 0.2  # rate cue per unit of control deflection in bypass mode
-
-    def _handshake_cue(self) -> Cue:
-        """The trimmed cue plus a body rate proportional to the sampled control's deflection on
-        the test axis: the control's leading edge carried straight to the MCA."""
-        axis = self.spec.bypass_axis
-        i, ctl = {"pitch": (1, "elevator"), "roll": (0, "aileron"), "yaw": (2, "rudder")}[axis]
-        sign = -1.0 if axis == "pitch" else 1.0  # elevator is negative to pull (nose up)
-        d = getattr(self.sampled_controls, ctl) - getattr(self.aircraft.trim_controls, ctl)
-        w = self.cue0.omega_B_rps.copy()
-        w[i] += sign * self.HANDSHAKE_RPS * d
-        return Cue(self.cue0.f_P_B_mps2, w, self.cue0.omega_dot_B_rps2, self.cue0.g_B_mps2)
 
     def _record(self, k: int) -> None:
         self.recorder.record(self.frame)

@@ -5,7 +5,7 @@ aircraft → host frame → MCA → link → motion computer → joint limiter �
 
 * transport delay: a step on the axis's control; the aircraft's own response is bypassed, as
   the standards allow (a handshake: the sampled control's deflection becomes a body-rate cue,
-  `RunSpec.bypass_axis`); measured from the control's leading edge to the first motion of the
+  `Run.replace_cue`); measured from the control's leading edge to the first motion of the
   gyro at the pilot's eye on the platform (`sim_q`, `sim_p`, `sim_r`).
 * latency: the same step with the aircraft in the loop; from the aircraft's response onset at
   the pilot station (`ac_*`) to the simulator's motion onset (`sim_*`).
@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -30,6 +31,7 @@ from cosim.pilots.plan import Plan, build_plan
 from cosim.recorder import write_atomic
 from cosim.report import save_figure
 from cosim.run import Run, RunSpec
+from cosim.signals import Cue
 
 STANDARDS = {
     "faa-cd": (150.0, "FAA Part 60 airplane Level C/D (transport delay after controller movement)"),
@@ -85,15 +87,36 @@ def _fly(aircraft, platform, mca, axis, plan, extra_ms, bypass, servo=True):
         mca=mca,
         platform=platform,
         extra_latency_ms=extra_ms,
-        bypass_axis=axis if bypass else None,
         servo=servo,
         on_collision="continue",
     )
     run = Run(spec, plan=plan)
+    if bypass:
+        run.replace_cue(_handshake(run, axis))
     res = run.execute()
     run.platform.close()
     _VIOLATIONS.append(run.platform.safety_summary()["limit_violations"])
     return res.recorder.columns(), run.pipeline, 1.0 / spec.base_hz
+
+
+HANDSHAKE_RPS = 0.2  # rate cue per unit of control deflection in bypass mode
+
+
+def _handshake(run: Run, axis: str) -> Callable[[], Cue]:
+    """The trimmed cue plus a body rate proportional to the sampled control's deflection on the
+    test axis (the aircraft's own response bypassed, as the standards allow): the control's
+    leading edge carried straight to the MCA."""
+    i, ctl = {"pitch": (1, "elevator"), "roll": (0, "aileron"), "yaw": (2, "rudder")}[axis]
+    sign = -1.0 if axis == "pitch" else 1.0  # elevator is negative to pull (nose up)
+    trim = getattr(run.aircraft.trim_controls, ctl)
+
+    def cue() -> Cue:
+        c0 = run.cue0
+        w = c0.omega_B_rps.copy()
+        w[i] += sign * HANDSHAKE_RPS * (getattr(run.sampled_controls, ctl) - trim)
+        return Cue(c0.f_P_B_mps2, w, c0.omega_dot_B_rps2, c0.g_B_mps2)
+
+    return cue
 
 
 def _edge(cols, axis) -> float:
