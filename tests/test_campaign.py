@@ -274,6 +274,15 @@ def test_short_transport_threshold_campaign_reports_onsets(tmp_path):
         ),
         ({"mcas": []}, "mcas: a campaign needs at least one MCA"),
         ({"colour": "red"}, "colour: unknown key"),
+        # runs/<flight>__<mca>: flight a__b with MCA c and flight a with MCA b__c would collide
+        (
+            {
+                "flights": [
+                    {"aircraft": "f16", "plan": "fighter", "profile": "smooth", "name": "a__b"}
+                ]
+            },
+            "'a__b': '__' separates the flight from the MCA",
+        ),
     ],
 )
 def test_bad_specs_are_one_line_errors_naming_file_and_key(tmp_path, edit, needle):

@@ -103,3 +103,17 @@ def test_config_hash_changes_with_any_parameter():
     b = build({"name": "x", "inner": {"gain": 1.0000001}})
     assert config.config_hash(a) == config.config_hash(build({"name": "x"}))
     assert config.config_hash(a) != config.config_hash(b)
+
+
+def test_a_key_given_twice_is_refused_with_its_line(tmp_path):
+    """YAML keeps the last of two equal keys silently: a typo'd copy would win unseen."""
+    from cosim.config import load_yaml
+
+    p = tmp_path / "dup.yaml"
+    p.write_text("name: a\nkind: washout\nnested:\n  x: 1\n  x: 2\n")
+    with pytest.raises(
+        ConfigError, match=r"dup.yaml: YAML syntax error at line 5: key 'x' given twice"
+    ):
+        load_yaml(p)
+    p.write_text("name: a\nother: {name: b}\n")  # the same key in two mappings is fine
+    assert load_yaml(p) == {"name": "a", "other": {"name": "b"}}

@@ -60,6 +60,11 @@ class CampaignSpec:
                 raise ValueError(
                     f"flights/mcas: '{lab}' cannot be used as a folder name inside the output"
                 )
+            if "__" in lab:  # runs/<flight>__<mca>: a__b × c and a × b__c would share a folder
+                raise ValueError(
+                    f"flights/mcas: '{lab}': '__' separates the flight from the MCA in run "
+                    "names and cannot be part of either"
+                )
 
 
 def load_spec(path: str | Path) -> CampaignSpec:
