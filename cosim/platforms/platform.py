@@ -565,7 +565,7 @@ class Platform:
         p_sim, R_sim = urdf_to_sim_pose(self.neutral_eye, eye)
         f, w = self.felt.step(p_sim, R_sim)
         if self._lim is None:
-            self._lim = _as_command(p_sim, R_sim, self.rail_m_of(q))
+            self._lim = _as_command(p_sim, R_sim, float(q[0]))
         pose = (*p_sim.tolist(), *_euler_321(R_sim))
         self.tracking_frames += int(_off_track(self._lim, p_sim, R_sim))
         return PlatformFrame(
@@ -579,10 +579,6 @@ class Platform:
             self._lim,
             pose,
         )
-
-    @staticmethod
-    def rail_m_of(q: np.ndarray) -> float:
-        return float(q[0])
 
     def _check_invariants(self, q: np.ndarray) -> None:
         """Every frame: the joints as they are within position, speed and acceleration limits
