@@ -147,6 +147,10 @@ class AxisFilters:
             f.reset(float(v))
         self.x = np.concatenate([f.x for f in self.f]) if self.f else np.zeros(0)
 
+    def output(self, u: Sequence[float]) -> np.ndarray:
+        """What `step(u)` would return, without stepping the state."""
+        return self.C @ self.x + self.D * np.asarray(u, float)
+
     def step(self, u: Sequence[float]) -> np.ndarray:
         u = np.asarray(u, float)
         y = self.C @ self.x + self.D * u

@@ -19,6 +19,7 @@ from cosim.lti import DiscreteSS, continuous_response  # noqa: E402
 from cosim.metrics import CHANNELS, high_frequency_share, masked_error
 from cosim.pilots.stats import segment_runs  # noqa: E402
 from cosim.platforms import joint_axes, load_platform
+from cosim.published import side_by_side_section, study_section  # noqa: E402
 from cosim.recorder import Recorder, read_csv, write_atomic  # noqa: E402
 from cosim.run import COMPLETED  # noqa: E402
 
@@ -254,6 +255,7 @@ def campaign_report(
         ]
         for fl in flights:
             lines += [f"### Flight `{fl}`", "", ideal_vs_real_table(fl, mcas, results), ""]
+    lines += side_by_side_section(spec, results, CHANNEL_LABELS)
     lines += [
         "## Collision review",
         "",
@@ -332,6 +334,7 @@ def campaign_report(
         if shares is not None:
             lines.append(f"| {fl} | " + " | ".join(f"{100 * s:.3f} %" for s in shares) + " |")
     lines.append("")
+    lines += study_section(spec, results, CHANNEL_LABELS)
     if spec.figures:
         figs = [f for fl in flights for f in sections[fl]["figures"]]
         figs += _campaign_figures(spec, out, results, bode_done)
@@ -559,10 +562,18 @@ def write_bode(
     w.writerow(["mca", "channel", "axis", "omega_rps", "mag_db", "phase_deg"])
     w.writerows([(r[0], r[1], r[2], repr(r[3]), repr(r[4]), repr(r[5])) for r in rows])
     write_atomic(out / "bode.csv", buf.getvalue())
-    shown = list(dict.fromkeys(r[0] for r in rows))
-    skipped = [m for m in mcas if m not in shown]
+    curves: dict[str, list] = {}
+    for r in rows:
+        curves.setdefault(r[0], []).append(r[1:])
+    # an MCA whose filters are another's (a tilt-rate-limited variant) is named, not redrawn
+    same = {m: next(o for o in curves if curves[o] == c) for m, c in curves.items()}
+    shown = [m for m in curves if same[m] == m]
+    skipped = [m for m in mcas if m not in curves]
     title = f"{platform}: {', '.join(shown)}"
+    twins = [f"{m} = {o}" for m, o in same.items() if m != o]
+    if twins:
+        title += f" ({', '.join(twins)}: the same filters)"
     if skipped:  # say so: the figure's legend would otherwise just lack them
         title += f" ({', '.join(skipped)}: an MPC, no transfer function; see cosim omct)"
-    plot_bode(rows, out / "bode.png", title=title)
+    plot_bode([r for r in rows if r[0] in shown], out / "bode.png", title=title)
     return out

@@ -2,7 +2,8 @@
 
 Kinds of data, each a folder: `aircraft` (one YAML per aircraft, JSBSim model copies in
 `models/`), `platforms` (one folder per platform: platform.yaml, URDF, MCA presets), `plans`
-(flight plans), `campaigns` and `tunes` (job specs).
+(flight plans), `campaigns` and `tunes` (job specs), `references` (published results that reports
+set beside cosim's).
 
 The search path is `--path DIR` (the CLI puts it in front of COSIM_PATH, so worker processes
 see it too) and then the folders of the COSIM_PATH environment variable (separated by
@@ -24,7 +25,7 @@ from pathlib import Path
 
 from cosim.config import ConfigError
 
-KINDS = ("aircraft", "platforms", "plans", "campaigns", "tunes")
+KINDS = ("aircraft", "platforms", "plans", "campaigns", "tunes", "references")
 ENV_VAR = "COSIM_PATH"
 _CHECKOUT = Path(__file__).resolve().parent.parent  # the repository, in a source checkout
 _TOP_LEVEL = {"aircraft", "platforms"}  # kinds that sit at the repository's top level

@@ -28,7 +28,7 @@ FLOORS = [
         r"cosim\.(aircraft|pilot_station|perception|delay|pilots|cueing|platforms)(\..+)?",
     ),
     ("loop", r"cosim\.run"),
-    ("outputs", r"cosim\.(metrics|ideal|outputs|report|campaign)(\..+)?"),
+    ("outputs", r"cosim\.(metrics|ideal|published|outputs|report|campaign)(\..+)?"),
     ("jobs", r"cosim\.jobs(\..+)?"),
     ("cli", r"cosim\.(cli|__main__)"),
 ]

@@ -88,7 +88,13 @@ def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short)
     assert lines[0] == "flight,mca,segment,channel,unit,rmse,rxy"
     rows = [ln.split(",") for ln in lines[1:]]
     assert {r[0] for r in rows} == {"f16-fighter-smooth", "f16-fighter-aggressive"}
-    assert {r[1] for r in rows} == {"baseline", "tuned", "mpc"}
+    assert {r[1] for r in rows} == {
+        "baseline",
+        "tuned",
+        "baseline-tiltlimit",
+        "tuned-tiltlimit",
+        "mpc",
+    }
     assert {r[3] for r in rows} == {
         "otolith_x",
         "otolith_y",
@@ -100,8 +106,8 @@ def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short)
     assert {r[2] for r in rows} == {"whole", "turn180"}  # 25 s: level, then into the first turn
     report = (out / "report.md").read_text()
     assert (
-        "| Pilot vestibular output | Metric | whole baseline | whole tuned | whole mpc | "
-        "turn180 baseline" in report
+        "| Pilot vestibular output | Metric | whole baseline | whole tuned | "
+        "whole baseline-tiltlimit | whole tuned-tiltlimit | whole mpc | turn180 baseline" in report
     )
     assert "## Collision review" in report and "f16-fighter-aggressive__tuned" in report
     # each run beside the same MCA on an ideal platform, whole flight, every channel
@@ -117,6 +123,38 @@ def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short)
         "workspace_f16-fighter-smooth__tuned.png",
     ):
         assert (out / fig).read_bytes()[:4] == b"\x89PNG", fig
+
+
+def test_short_campaign_sets_the_published_table_beside_each_reading(fighter_short):
+    """side_by_side.csv: every whole-flight cell of the paper's Figure 13 for MCA1 and MCA2,
+    beside the same cell of metrics.csv for each reading flown (printed, 3 °/s), with the floor
+    and the ideal platform; the report shows the section and the signal-definition appendix."""
+    from cosim.published import SIDE_BY_SIDE_FIELDS, load_reference
+
+    _, res = fighter_short
+    ref = load_reference()
+    rows = list(csv.DictReader((res.out / "side_by_side.csv").open()))
+    assert tuple(rows[0]) == SIDE_BY_SIDE_FIELDS
+    ours = {
+        (r["flight"], r["mca"], r["segment"], r["channel"]): r
+        for r in csv.DictReader((res.out / "metrics.csv").open())
+    }
+    whole = [r for r in rows if r["segment"] == "whole"]
+    # 2 flights × 6 channels × 2 metrics × 2 published MCAs × 2 readings
+    assert len(whole) == 2 * 6 * 2 * 2 * 2
+    for r in whole:
+        profile = r["flight"].rsplit("-", 1)[1]
+        pub = ref.value(profile, r["channel"], r["metric"], "whole", r["published_mca"])
+        assert float(r["published"]) == pub
+        assert r["mca"] == ref.readings[r["reading"]][r["published_mca"]]
+        mine = ours[(r["flight"], r["mca"], "whole", r["channel"])][r["metric"]]
+        assert float(r["cosim"]) == float(mine)
+        assert r["floor"] != "" and r["ideal"] != ""
+        if r["metric"] == "rmse":
+            assert float(r["ratio"]) == pytest.approx(float(mine) / pub, rel=1e-12)
+    report = (res.out / "report.md").read_text()
+    assert "## Beside the published results" in report
+    assert "## Appendix: signal definitions" in report
 
 
 def test_short_default_campaign_reproduces_its_stored_metrics(fighter_short):
@@ -201,7 +239,7 @@ def test_same_metrics_with_one_worker_and_resume_skips_every_run(fighter_short, 
     one = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
     assert (one.out / "metrics.csv").read_bytes() == (res.out / "metrics.csv").read_bytes()
     again = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
-    assert again.skipped == 6  # 2 flights × 3 MCAs
+    assert again.skipped == 10  # 2 flights × 5 MCAs
     assert (again.out / "metrics.csv").read_bytes() == (res.out / "metrics.csv").read_bytes()
 
 
@@ -241,7 +279,7 @@ def test_a_failing_run_is_recorded_and_the_others_complete(tmp_path, monkeypatch
     # fixed, the rerun resumes: only the failed runs fly again
     monkeypatch.setattr(washout.ClassicalWashout, "step", real)
     again = run_campaign(spec, tmp_path / "out", workers=1, show_progress=False)
-    assert not again.failed and again.skipped == 4
+    assert not again.failed and again.skipped == 8
 
 
 def test_short_transport_threshold_campaign_reports_onsets(tmp_path):
@@ -311,8 +349,8 @@ def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(
     res = run_campaign(CAMPAIGNS / "fighter-washout.yaml", tmp_path / "out", show_progress=False)
     assert_golden(res.out / "metrics.csv", "fighter-washout.metrics.csv")
     rows = list(csv.DictReader((res.out / "metrics.csv").open()))
-    # 2 flights × 3 MCAs × (whole + 4 maneuvers) × 6 channels
-    assert len(rows) == 2 * 3 * 5 * 6
+    # 2 flights × 5 MCAs × (whole + 4 maneuvers) × 6 channels
+    assert len(rows) == 2 * 5 * 5 * 6
     assert np.all(np.isfinite([float(r["rmse"]) for r in rows]))
     whole = {(r["flight"], r["mca"], r["channel"]): float(r["rmse"]) for r in rows}
     for flight in ("f16-fighter-smooth", "f16-fighter-aggressive"):

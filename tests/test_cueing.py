@@ -1,13 +1,15 @@
 """Perception models and MCAs against the seeds' formulas and analytic responses."""
 
+import dataclasses
 import math
 
 import numpy as np
 import pytest
 
+from cosim.config import ConfigError, build
 from cosim.cueing import build_mca, list_presets, load_preset
 from cosim.cueing.threshold import CueLogic
-from cosim.cueing.washout import ClassicalWashout
+from cosim.cueing.washout import ClassicalWashout, WashoutParams
 from cosim.frames import G0_MPS2
 from cosim.lti import DiscreteSS, continuous_response, hp1, hp2, lp2
 from cosim.perception import SEED1_DOFS, Vestibular, otolith_tf, scc_tf
@@ -207,10 +209,16 @@ def test_tilt_is_bounded_when_the_longitudinal_force_exceeds_g():
     assert m.saturated > 0
 
 
+def _with(p, **translational):
+    return dataclasses.replace(
+        p, translational=dataclasses.replace(p.translational, **translational)
+    )
+
+
 @pytest.mark.parametrize("preset", ["baseline", "tuned"])
 @pytest.mark.parametrize("axis", [0, 1, 2])
-def test_acceleration_step_washes_out_to_rest_at_a_over_wn_squared(preset, axis):
-    p = load_preset("sivor", preset)
+def test_body_form_acceleration_step_washes_out_to_rest_at_a_over_wn_squared(preset, axis):
+    p = _with(load_preset("sivor", preset), frame="body")
     m = ClassicalWashout(p, DT)
     m.reset(cue())
     a = 0.5
@@ -221,6 +229,46 @@ def test_acceleration_step_washes_out_to_rest_at_a_over_wn_squared(preset, axis)
     wn = p.translational.wn_rps[axis]
     assert pos[-1] == pytest.approx(a / wn**2, rel=1e-4)
     assert abs(pos[-1] - pos[-2]) / DT < 1e-6  # velocity washed out
+
+
+@pytest.mark.parametrize("preset", ["baseline", "tuned"])
+@pytest.mark.parametrize("axis", [0, 1, 2])
+def test_inertial_form_leaves_to_translation_only_what_the_tilt_does_not_make(preset, axis):
+    """Classical form: a_I = R_IS·f + g. A sustained f_x (f_y) tilts the cockpit to
+    sin θ = a/g, so the channel sees a·cos θ − g·sin θ = a·(cos θ − 1) and rests at that over
+    ωn²; heave (no tilt) rests at a/ωn² as in the body form."""
+    p = load_preset("sivor", preset)
+    assert p.translational.frame == "inertial"  # the default, and the shipped presets'
+    m = ClassicalWashout(p, DT)
+    m.reset(cue())
+    a = 0.5
+    f = np.array([0.0, 0.0, -G0_MPS2])
+    f[axis] += a
+    out = _settle(m, cue(f=f))
+    pos = np.array([o.pos_I_m[axis] for o in out])
+    wn = p.translational.wn_rps[axis]
+    tilt = math.asin(a / G0_MPS2)
+    want = a / wn**2 if axis == 2 else a * (math.cos(tilt) - 1.0) / wn**2
+    assert pos[-1] == pytest.approx(want, rel=1e-3)
+    assert abs(pos[-1] - pos[-2]) / DT < 1e-6
+
+
+@pytest.mark.parametrize("frame", ["inertial", "body"])
+def test_third_order_break_returns_a_sustained_heave_to_neutral(frame):
+    p = _with(load_preset("sivor", "baseline"), frame=frame, wb_rps=(0.5, 0.5, 0.5))
+    m = ClassicalWashout(p, DT)
+    m.reset(cue())
+    out = _settle(m, cue(f=(0.0, 0.0, -G0_MPS2 - 2.0)), seconds=60)
+    z = np.array([o.pos_I_m[2] for o in out])
+    assert abs(z).max() > 0.02  # it moved: the onset is cued
+    assert abs(z[-1]) < 1e-6  # and it came back, where eq. (3) alone rests at a/ωn²
+
+
+def test_translational_frame_and_break_are_checked():
+    with pytest.raises(ConfigError, match="translational.frame"):
+        build(WashoutParams, {"name": "x", "translational": {"frame": "ned"}}, "x.yaml")
+    with pytest.raises(ConfigError, match="wb_rps"):
+        build(WashoutParams, {"name": "x", "translational": {"wb_rps": [0, -1, 0]}}, "x.yaml")
 
 
 @pytest.mark.parametrize("preset", ["baseline", "tuned"])
@@ -240,7 +288,8 @@ def test_rate_step_washes_out_and_the_angle_settles_at_rate_over_wn(preset, axis
 
 
 def test_rail_takes_the_low_frequency_travel_within_its_limit():
-    p = load_preset("sivor", "tuned")
+    # the body form holds a sustained travel: the rail's share of it is what is checked
+    p = _with(load_preset("sivor", "tuned"), frame="body")
     m = ClassicalWashout(p, DT)
     m.reset(cue())
     out = _settle(m, cue(f=(0.5, 0.0, -G0_MPS2)), seconds=300)

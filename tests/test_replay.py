@@ -74,9 +74,11 @@ def test_metrics_recomputed_with_plain_numpy(replayed):
 
 def test_washout_cues_the_fighter_forward_force_in_phase(replayed):
     # seed 2 and the reference study: whole-flight Rxy on otolith x is high and positive; a
-    # negative value would be a sign error in tilt or in the frame change
+    # negative value would be a sign error in tilt or in the frame change. (0.69 for the tuned
+    # preset in the classical form, 0.85 in the body form: the classical form's surge, which
+    # the rotational channel's pitch in a pull asks for, is not in phase with f_x.)
     rows = {(r["segment"], r["channel"]): r for r in flight_metrics(replayed)}
-    assert rows[("whole", "otolith_x")]["rxy"] > 0.7
+    assert rows[("whole", "otolith_x")]["rxy"] > 0.6
     assert set(r[0] for r in rows) == {"whole", "turn180", "turn360", "loop", "immelmann"}
 
 
@@ -106,3 +108,46 @@ def test_bode_csv_matches_the_seed_formula(tmp_path):
     want = 20 * np.log10(np.abs(continuous_response(hp2(1.0, 0.782), w)))
     np.testing.assert_allclose(mag, want, atol=1e-9)
     assert (out / "bode.png").stat().st_size > 20_000
+
+
+# ---- the translational channel's two forms, in a steady coordinated turn -------------------
+
+
+@pytest.fixture(scope="module")
+def turn60(tmp_path_factory):
+    """The F-16 into the smooth plan's first turn: 60° bank (2 g level), 38 s steady."""
+    d = tmp_path_factory.mktemp("turn")
+    fly(RunSpec("f16", plan="fighter", profile="smooth", duration_s=50.0), d)
+    return read_csv(d / "log.csv")
+
+
+@pytest.mark.parametrize("preset", ["baseline", "tuned"])
+def test_classical_form_gives_no_sustained_sway_in_a_coordinated_turn(turn60, preset):
+    """In a steady coordinated turn f_y ≈ 0. The body form's input a_y = f_y + g·sin φ holds the
+    cockpit at g·sin φ/ωn² (0.53 m on the baseline's ωn = 4 rad/s); the classical form's sway
+    comes back to neutral once the roll-in has washed out, and its false lateral force at
+    roll-in (simulator − aircraft) is no larger."""
+    import dataclasses
+
+    from cosim.cueing import load_preset
+    from cosim.ideal import ideal_platform
+
+    t, roll = turn60["t"], turn60["roll_deg"]
+    t_in = t[np.argmax(np.asarray(turn60["segment"]) == "turn180")]
+    t_banked = t[np.argmax(roll > 59.0)]
+    steady = t > t_banked + 10.0
+    assert abs(np.mean(roll[steady]) - 60.0) < 2.5 and np.ptp(turn60["ac_fy"][steady]) < 1.0
+    roll_in = (t >= t_in) & (t < t_banked + 2.0)
+    p = load_preset("sivor", preset)
+    runs = {}
+    for frame in ("body", "inertial"):
+        tr = dataclasses.replace(p.translational, frame=frame)
+        runs[frame], _ = ideal_platform(turn60, dataclasses.replace(p, translational=tr))
+    wn_y = p.translational.wn_rps[1]
+    phi = np.radians(roll[steady])
+    body_sway = runs["body"]["cmd_y_m"][steady]
+    want = (turn60["ac_fy"][steady] + 9.80665 * np.sin(phi)) / wn_y**2
+    assert np.abs(body_sway - want).max() < 0.1 * np.abs(want).mean()
+    assert np.abs(runs["inertial"]["cmd_y_m"][steady]).max() < 0.05
+    false = {k: np.abs(r["sim_fy"] - r["ac_fy"])[roll_in].max() for k, r in runs.items()}
+    assert false["inertial"] < false["body"]

@@ -17,6 +17,7 @@ from cosim.ideal import ideal_platform
 from cosim.metrics import flight_metrics
 from cosim.outputs import write_outputs
 from cosim.perception import onset_delays
+from cosim.published import motionless_platform, signal_study
 from cosim.recorder import csv_chunks, write_atomic, write_atomic_chunks
 from cosim.report import plot_workspace
 from cosim.run import COMPLETED, Run, RunSpec
@@ -55,6 +56,9 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
         if job.figures and run.mca_params is not None and len(cols["t"]) > 2:
             # the same MCA on an ideal platform: what this platform cost (the report's table)
             result["ideal_metrics"] = flight_metrics(ideal_platform(cols, run.mca_params)[0])
+            # and a motionless cockpit: the error no platform avoids without moving
+            result["floor_metrics"] = flight_metrics(motionless_platform(cols))
+            result["signal_study"] = signal_study(cols)
         summary = json.loads((out / "summary.json").read_text())
         result["summary"] = {
             k: summary.get(k)

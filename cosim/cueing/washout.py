@@ -1,12 +1,23 @@
 """SIVOR classical washout (seed 2, section 2.4, Figure 6), a block: parameters + state + step.
 
-Per frame, from the cue at the eye point (specific force f, angular rate ω, gravity g in body axes):
+Per frame, from the cue at the eye point (specific force f_B, angular rate ω_B, the aircraft's
+gravity g_B, all in the aircraft's body axes: x forward, y right, z down):
 
 1. Scaling and limiting of each input (gain, then a hard limit), per axis.
-2. Translational channel, x/y/z: the eye point's acceleration a = f + g (the part of the specific
-   force that is not gravity) through eq. (3), s²/(s² + 2ζωn s + ωn²), integrated twice to a
-   cockpit displacement: 1/(s² + 2ζωn s + ωn²). A sustained acceleration a leaves the cockpit at
-   a/ωn² with zero velocity.
+2. Translational channel, x/y/z of the platform's inertial frame I (NED-aligned, z down), in one
+   of two forms (`translational.frame`):
+   - `inertial` (the classical form, Reid & Nahon; the default): the specific force rotated
+     into I by the *simulator cockpit's* commanded attitude of this frame (steps 3-4, which do not
+     depend on translation), gravity added there: a_I = R_IS·f_B + (0, 0, g). A cockpit tilted
+     to make a sustained f_x feels it through gravity, so the translational channel sees only
+     a·(cos θ − 1); a coordinated turn (f_y ≈ 0) gives no sway, and the roll the rotational
+     channel makes is partly compensated by the sway its own false lateral force asks for.
+   - `body` (the form seed 2's text suggests): a = f_B + g_B, the aircraft's acceleration in its
+     own body axes, used as if it were the cockpit's: in a steady 60° turn a_y = g·sin 60°.
+   Then eq. (3), s²/(s² + 2ζωn s + ωn²), optionally times s/(s + ωb) (`wb_rps` > 0: Reid &
+   Nahon's third-order washout), integrated twice to a cockpit displacement. A sustained
+   acceleration a leaves the cockpit at a/ωn² with zero velocity (second order, as seed 2
+   prints it) or returns it to neutral (third order).
 3. Rotational channel, roll/pitch/yaw: ω through eq. (4), s/(s + ωn), integrated once to an angle:
    1/(s + ωn). A sustained rate Ω leaves the cockpit at Ω/ωn (small angles: the integrated body
    rate is taken as the Euler angle).
@@ -31,12 +42,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Literal
 
 import control as ct
 import numpy as np
 
 from cosim.config import num
-from cosim.frames import G0_MPS2
+from cosim.frames import G0_MPS2, R_nb
 from cosim.lti import AxisFilters, DiscreteSS, hp1, hp2, integrated, lp2
 from cosim.signals import Cue, MotionCommand
 
@@ -57,6 +69,8 @@ class Scaling:
 class Translational:
     zeta: Vec3 = (1.0, 1.0, 1.0)
     wn_rps: Vec3 = (2.5, 4.0, 4.0)
+    wb_rps: Vec3 = (0.0, 0.0, 0.0)  # third-order break; 0 = none (seed 2's eq. 3 alone)
+    frame: Literal["inertial", "body"] = "inertial"
 
 
 @dataclass(frozen=True)
@@ -102,6 +116,9 @@ class WashoutParams:
         ):
             if any(not (v > 0) for v in vals):
                 raise ValueError(f"{name}: every value must be > 0, got {list(vals)}")
+        if any(not (v >= 0) for v in self.translational.wb_rps):
+            wb = list(self.translational.wb_rps)
+            raise ValueError(f"translational.wb_rps: every value must be >= 0, got {wb}")
 
     def capabilities(self) -> frozenset[str]:
         return frozenset({"channel_tfs"})
@@ -110,7 +127,10 @@ class WashoutParams:
     def channel_tfs(self) -> dict[str, list[ct.TransferFunction]]:
         tr, ro, ti, ra = self.translational, self.rotational, self.tilt, self.rail
         return {
-            "translational": [hp2(z, w) for z, w in zip(tr.zeta, tr.wn_rps)],
+            "translational": [
+                hp2(z, w) * hp1(b) if b > 0 else hp2(z, w)
+                for z, w, b in zip(tr.zeta, tr.wn_rps, tr.wb_rps)
+            ],
             "rotational": [hp1(w) for w in ro.wn_rps],
             "tilt": [lp2(z, w) for z, w in zip(ti.zeta, ti.wn_rps)],
             "rail": [lp2(ra.zeta, ra.wn_rps)],
@@ -134,15 +154,24 @@ class ClassicalWashout:
         self.sin_max = math.sin(math.radians(p.tilt.max_tilt_deg))
         self.tilt_step = math.radians(p.tilt.rate_limit_dps) * dt_s
         self.tilt = np.zeros(2)  # (pitch tilt θ, roll tilt φ), explicit state for the rate limit
+        self.inertial = p.translational.frame == "inertial"
         self.saturated = 0  # frames where an input limit or the tilt bound clipped
 
-    def _inputs(self, cue: Cue) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    def _inputs(self, cue: Cue) -> tuple[np.ndarray, np.ndarray]:
         # np.clip's definition, without its wrapper's microseconds a call
         mn, mx, fl, wl = np.minimum, np.maximum, self.f_lim, self.w_lim
         f = mn(mx(self.f_gain * cue.f_P_B_mps2, -fl), fl)
-        a = mn(mx(self.f_gain * (cue.f_P_B_mps2 + cue.g_B_mps2), -fl), fl)
         w = mn(mx(self.w_gain * cue.omega_B_rps, -wl), wl)
-        return f, a, w
+        return f, w
+
+    def _acceleration(self, cue: Cue, euler: np.ndarray) -> np.ndarray:
+        """The translational channel's input, scaled and limited (see the module's step 2)."""
+        if self.inertial:
+            R = R_nb(float(euler[0]), float(euler[1]), float(euler[2]))
+            a = R @ cue.f_P_B_mps2 + np.array([0.0, 0.0, G0_MPS2])
+        else:
+            a = cue.f_P_B_mps2 + cue.g_B_mps2
+        return np.minimum(np.maximum(self.f_gain * a, -self.f_lim), self.f_lim)
 
     def _tilt_target(self, lp_xy: np.ndarray) -> np.ndarray:
         r = lp_xy / G0_MPS2
@@ -151,20 +180,23 @@ class ClassicalWashout:
         r = np.minimum(np.maximum(r, -self.sin_max), self.sin_max)
         return np.array([math.asin(r[0]), -math.asin(r[1])])
 
+    def _euler(self, ang: np.ndarray) -> np.ndarray:
+        return np.array([ang[0] + self.tilt[1], ang[1] + self.tilt[0], ang[2]])
+
     def reset(self, cue: Cue) -> MotionCommand:
-        f, a, w = self._inputs(cue)
-        self.pos.reset(a)
+        f, w = self._inputs(cue)
         self.ang.reset(w)
         self.tilt_lp.reset((f[0], f[1]))
         self.tilt = self._tilt_target(f[:2])
+        a = self._acceleration(cue, self._euler(self.ang.output(w)))
+        self.pos.reset(a)
         x0 = self.pos.f[0]
         self.rail_lp.reset(float(x0.C @ x0.x) + x0.D * a[0])
         self.saturated = 0
         return self.step(cue)
 
     def step(self, cue: Cue) -> MotionCommand:
-        f, a, w = self._inputs(cue)
-        pos = self.pos.step(a)
+        f, w = self._inputs(cue)
         ang = self.ang.step(w)
         lp = self.tilt_lp.step((f[0], f[1]))
         target = self._tilt_target(lp[:2])
@@ -172,9 +204,10 @@ class ClassicalWashout:
             step = self.tilt_step  # np.clip's definition, without its wrapper
             target = self.tilt + np.minimum(np.maximum(target - self.tilt, -step), step)
         self.tilt = target
+        euler = self._euler(ang)
+        pos = self.pos.step(self._acceleration(cue, euler))
         travel = self.p.rail.travel_m
         rail = min(max(self.rail_lp.step(pos[0]), -travel), travel)
-        euler = np.array([ang[0] + self.tilt[1], ang[1] + self.tilt[0], ang[2]])
         return MotionCommand(pos_I_m=pos, euler_rad=euler, rail_m=rail)
 
 

@@ -35,6 +35,7 @@ from cosim.campaign.spec import (
     plan_jobs,
 )
 from cosim.config import ConfigError
+from cosim.published import SIDE_BY_SIDE_FIELDS, side_by_side_rows
 from cosim.recorder import write_atomic
 from cosim.report import campaign_report, draw_bode, flight_section
 from cosim.run import COMPLETED
@@ -276,6 +277,21 @@ def metrics_csv(results: list[dict]) -> str:
     return buf.getvalue()
 
 
+def rows_csv(rows: list[dict], fields: tuple[str, ...]) -> str:
+    """CSV of dict rows; floats as repr (they round-trip), None as empty."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(fields)
+    for r in rows:
+        w.writerow(
+            [
+                "" if r[k] is None else repr(r[k]) if isinstance(r[k], float) else r[k]
+                for k in fields
+            ]
+        )
+    return buf.getvalue()
+
+
 def write_campaign_outputs(
     spec: CampaignSpec,
     out: Path,
@@ -284,8 +300,12 @@ def write_campaign_outputs(
     sections: dict | None = None,
     bode_done: bool = False,
 ) -> None:
-    """metrics.csv, the spec as flown (campaign.yaml) and report.md."""
+    """metrics.csv, side_by_side.csv (beside the published table, for a campaign that flies
+    its plan), the spec as flown (campaign.yaml) and report.md."""
 
     write_atomic(out / "metrics.csv", metrics_csv(results))
+    side = side_by_side_rows(spec, results)
+    if side:
+        write_atomic(out / "side_by_side.csv", rows_csv(side, SIDE_BY_SIDE_FIELDS))
     write_atomic(out / "campaign.yaml", spec_text)
     campaign_report(spec, out, results, sections, bode_done)

@@ -4,6 +4,7 @@ name: tuned
 kind: washout
 description: SIVOR classical washout, tuned for fighter maneuvers (seed 2, MCA2)
 translational:
+  frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: seed text)
   zeta: [1.0, 1.0, 1.0]
   wn_rps: [0.782, 1.723, 1.723]
 rotational:
