@@ -53,6 +53,54 @@ class AircraftLimits:
     bank_max_deg: float = num(30.0, 0.0, 180.0)
 
 
+class EnvelopeWatch:
+    """Ends a scripted flight that leaves its aircraft's envelope: the ground reached (height
+    above the terrain at or below zero), or nz or alpha beyond `limits` by more than a margin
+    for longer than a grace time (a pull's overshoot is not a departure). `check` raises
+    AircraftError naming the limit, its file and the time."""
+
+    MARGIN_G = 0.5
+    MARGIN_ALPHA_DEG = 5.0
+    GRACE_S = 0.5
+
+    def __init__(self, cfg: AircraftConfig, terrain_m: float, dt_s: float, source: str) -> None:
+        lim = cfg.limits
+        self.name, self.source, self.terrain_m = cfg.name, source, terrain_m
+        self.nz_lo, self.nz_hi = lim.nz_min_g - self.MARGIN_G, lim.nz_max_g + self.MARGIN_G
+        self.alpha_hi_rad = math.radians(lim.alpha_max_deg + self.MARGIN_ALPHA_DEG)
+        self.lim = lim
+        self.grace_frames = max(1, int(round(self.GRACE_S / dt_s)))
+        self.outside = 0  # consecutive frames beyond the envelope
+
+    def check(self, s: AircraftState) -> None:
+        if s.alt_m - self.terrain_m <= 0.0:
+            raise AircraftError(
+                f"{self.name}: reached the ground at t={s.t_s:.2f} s "
+                f"(altitude {s.alt_m:.1f} m, terrain {self.terrain_m:.1f} m)"
+            )
+        nz, alpha = s.nz_g, s.alpha_rad
+        if self.nz_lo <= nz <= self.nz_hi and alpha <= self.alpha_hi_rad:
+            self.outside = 0
+            return
+        self.outside += 1
+        if self.outside < self.grace_frames:
+            return
+        lim, what = self.lim, ""
+        if nz > self.nz_hi:
+            what = f"nz {nz:.2f} g above limits.nz_max_g {lim.nz_max_g:g} + {self.MARGIN_G:g}"
+        elif nz < self.nz_lo:
+            what = f"nz {nz:.2f} g below limits.nz_min_g {lim.nz_min_g:g} - {self.MARGIN_G:g}"
+        else:
+            what = (
+                f"alpha {math.degrees(alpha):.1f} deg above limits.alpha_max_deg "
+                f"{lim.alpha_max_deg:g} + {self.MARGIN_ALPHA_DEG:g}"
+            )
+        raise AircraftError(
+            f"{self.name}: left its envelope ({self.source}) at t={s.t_s:.2f} s: {what} "
+            f"for {self.GRACE_S:g} s"
+        )
+
+
 @dataclass(frozen=True)
 class AircraftConfig:
     """One aircraft: which JSBSim model, where it starts, what it may fly."""
@@ -93,6 +141,17 @@ def _model_dir(cfg: AircraftConfig) -> Path:
     raise config.ConfigError(
         f"{cfg.name}: model_dir: no '{cfg.model_dir}/{cfg.model}' folder in {where}"
     )
+
+
+def model_files(cfg: AircraftConfig) -> list[Path]:
+    """Every file of the JSBSim model this aircraft flies (its folder, recursively): what a
+    run's result depends on besides the YAML (the stock engines and systems come with JSBSim's
+    version)."""
+    if cfg.model_dir is not None:
+        folder = _model_dir(cfg) / cfg.model
+    else:
+        folder = Path(jsbsim.get_default_root_dir()) / "aircraft" / cfg.model
+    return sorted(p for p in folder.rglob("*") if p.is_file())
 
 
 class _Silenced:

@@ -20,7 +20,7 @@ from cosim.scheduler import SchedulerError
 
 EXIT_USAGE = 2
 EXIT_FAILED = 1
-EXIT_INVALID = 3  # finished, but a run collided or halted: its results are not results
+EXIT_INVALID = 3  # finished, but a run collided, halted or did not complete its plan
 
 
 class UsageError(Exception):
@@ -109,7 +109,7 @@ def _add_executor_args(p: argparse.ArgumentParser) -> None:
 def _campaign(args: argparse.Namespace) -> int:
     from cosim.jobs.campaign import run_campaign
 
-    res = run_campaign(args.spec, args.out, **_executor(args, "campaign"))
+    res = run_campaign(args.spec, args.out, force=args.force, **_executor(args, "campaign"))
     n_fail = len(res.failed)
     print(
         f"{len(res.results)} runs ({res.skipped} already done, {n_fail} failed, "
@@ -332,6 +332,12 @@ def build_parser() -> argparse.ArgumentParser:
         "spec", help="campaign, by name (e.g. fighter-washout; see cosim list) or YAML path"
     )
     c.add_argument("--out", required=True, help="output folder")
+    c.add_argument(
+        "--force",
+        action="store_true",
+        help="write into an --out that holds another campaign (its report and metrics are "
+        "replaced; its runs are kept)",
+    )
     _add_executor_args(c)
     c.set_defaults(func=_campaign)
 

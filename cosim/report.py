@@ -232,8 +232,8 @@ def campaign_report(
     failed = [r for r in results if r.get("status") not in COMPLETED]
     lines += [
         f"{len(results)} runs ({len(flights)} flights × {len(mcas)} MCAs) on platform "
-        f"`{spec.platform}`, {len(ok)} ok, {len(invalid)} invalid (collided or halted: their "
-        f"metrics are marked *invalid*), {len(failed)} failed. "
+        f"`{spec.platform}`, {len(ok)} ok, {len(invalid)} invalid (collided, halted or "
+        f"incomplete: their metrics are marked *invalid*), {len(failed)} failed. "
         "Metrics follow seed 2: the error vest_ac − vest_sim is zero within the perception "
         "threshold (0.08 m/s², 3 °/s); RMSE of "
         "that error and zero-lag normalized cross-correlation Rxy of the vestibular outputs. "

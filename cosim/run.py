@@ -11,19 +11,22 @@ runs over the recorded ac_* and sim_* signals (the vest_* columns).
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from importlib import metadata
 from typing import Literal
 
 import numpy as np
 
 import cosim
 from cosim import config, resources
-from cosim.aircraft import Aircraft, AircraftConfig, load_config
+from cosim.aircraft import Aircraft, AircraftConfig, EnvelopeWatch, load_config, model_files
 from cosim.config import num
 from cosim.cueing import build_mca, capabilities, load_preset, preset_path
 from cosim.delay import DelayLine, transport_pipeline
+from cosim.frames import FT_TO_M
 from cosim.pilot_station import cue_at_eye
 from cosim.pilots import HandsOff, Pilot
 from cosim.pilots.plan import Plan, ScriptedPilot, check_for_aircraft, load_plan
@@ -163,17 +166,18 @@ class RunResult:
 
 # statuses of a run that flew to its end; only "ok" is a valid result (the real platform could
 # make the motion), the others' metrics are shown marked invalid
-COMPLETED = ("ok", "collided", "halted")
+COMPLETED = ("ok", "collided", "halted", "incomplete")
 
 
 def run_status(result: RunResult) -> tuple[str, str | None]:
-    """`failed` (an error ended the run), `halted` (the platform's protection stopped it),
-    `collided` (a collision was recorded and the run went on), else `ok`; with the reason."""
+    """`failed` (an error ended the run, or the aircraft left its envelope), `halted` (the
+    platform's protection stopped it), `collided` (a collision was recorded and the run went
+    on), `incomplete` (its plan had not ended at the run's cap), else `ok`; with the reason."""
     if result.error:
         return "failed", result.error
     p = result.platform
     if p is None:
-        return "ok", None
+        return _plan_status(result)
     where = f"least clearance {p['min_clearance_m']:.3f} m ({p['min_clearance_to']})"
     hits = f"{p['collisions']} collision(s), {p['collision_frames']} frames in contact"
     if p["halted"]:
@@ -185,6 +189,17 @@ def run_status(result: RunResult) -> tuple[str, str | None]:
         return "halted", f"the platform halted on a collision: {hits}, {where}"
     if p["collision_frames"]:
         return "collided", f"{hits}, {where}: the real platform could not make this motion"
+    return _plan_status(result)
+
+
+def _plan_status(result: RunResult) -> tuple[str, str | None]:
+    # a plan flown without a duration cap must end; one still flying at the cap did not
+    if result.spec.plan is not None and result.spec.duration_s is None:
+        if not result.plan_completed:
+            return "incomplete", (
+                f"plan '{result.spec.plan}' had not ended after {result.duration_s:g} s "
+                "(the run's cap): its metrics describe a different flight"
+            )
     return "ok", None
 
 
@@ -227,6 +242,14 @@ class Run:
                 plan_source=plan_src,
             )
         self.pilot: Pilot = pilot or HandsOff(self.aircraft.trim_controls)
+        # a scripted flight ends as failed when it leaves its envelope; a person at the
+        # keyboard has the session's reset key instead
+        self.envelope = None
+        if self.plan is not None:
+            terrain_m = self.aircraft.get_property("position/terrain-elevation-asl-ft") * FT_TO_M
+            self.envelope = EnvelopeWatch(
+                self.ac_cfg, terrain_m, 1.0 / spec.base_hz, f"aircraft/{self.ac_cfg.name}.yaml"
+            )
         self.frame = Frame(state=self.aircraft.state, cue=cue_at_eye(self.aircraft.state))
         self.frame.controls = self.aircraft.trim_controls
         self.sampled_controls = self.aircraft.trim_controls  # as the aircraft got them last
@@ -331,6 +354,8 @@ class Run:
             c = self.ctl_delay.step(c)
         self.sampled_controls = c
         s = self.aircraft.step(c)
+        if self.envelope is not None:
+            self.envelope.check(s)
         f = self.frame
         f.state, f.cue, f.t_s = s, cue_at_eye(s), (k + 1) * self.scheduler.dt_s
         if self.cue_sink is not None:
@@ -400,15 +425,24 @@ class Run:
         }
 
 
+def _file_digest(path, root) -> str:
+    return f"{path.relative_to(root)}:{hashlib.sha256(path.read_bytes()).hexdigest()}"
+
+
 def run_hash(spec: RunSpec) -> str:
-    """Hash of everything that decides a run's result: the spec and every file it reads."""
-    parts: list = [config.to_plain(spec), config.to_plain(load_config(spec.aircraft))]
+    """Hash of everything that decides a run's result: the spec, every file it reads (the
+    aircraft's YAML and JSBSim model files, the plan, platform.yaml, its URDF and the preset)
+    and the versions of cosim, JSBSim and PyBullet."""
+    ac = load_config(spec.aircraft)
+    parts: list = [config.to_plain(spec), config.to_plain(ac)]
+    parts += [_file_digest(p, p.parent.parent) for p in model_files(ac)]
     if spec.plan is not None:
         parts.append(resources.find("plans", spec.plan).read_text())
     if spec.platform is not None:
         pspec = load_platform(spec.platform)
         parts += [config.to_plain(pspec), preset_path(spec.platform, spec.mca).read_text()]
-    parts.append(cosim.__version__)
+        parts.append(_file_digest(pspec.folder / pspec.urdf, pspec.folder))
+    parts += [cosim.__version__, metadata.version("jsbsim"), metadata.version("pybullet")]
     return config.config_hash(*parts)
 
 

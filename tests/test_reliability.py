@@ -399,3 +399,31 @@ def test_limit_invariant_counts_each_kind_of_violation(platform):
     assert 0.5 * ch.vmax[0] / dt > ch.amax[0]
     assert count(q0, q0, sharp) == 1
     assert count(np.full(7, np.nan)) == 1
+
+
+# ---- resume: the run hash covers every file a result depends on ----------------------------
+
+
+def test_run_hash_changes_with_the_jsbsim_model_and_the_urdf(tmp_path, monkeypatch):
+    """A user's copies of the F-16 (YAML and model XML) and of the SIVOR platform (its URDF):
+    editing the model XML or the URDF, not the YAML files, changes the run's hash, so a resume
+    flies the run again instead of calling it done."""
+    import shutil
+
+    from cosim.run import RunSpec, run_hash
+
+    root = Path(__file__).resolve().parent.parent
+    mine = tmp_path / "mine"
+    shutil.copytree(root / "aircraft", mine / "aircraft")
+    shutil.copytree(root / "platforms" / "sivor", mine / "platforms" / "sivor")
+    monkeypatch.setenv("COSIM_PATH", str(mine))
+    spec = RunSpec("f16", plan="fighter", profile="smooth", mca="baseline", platform="sivor")
+    h0 = run_hash(spec)
+    assert run_hash(spec) == h0
+    xml = mine / "aircraft" / "models" / "f16" / "f16.xml"
+    xml.write_text(xml.read_text().replace("</fdm_config>", "<!-- edited -->\n</fdm_config>"))
+    h1 = run_hash(spec)
+    assert h1 != h0
+    urdf = mine / "platforms" / "sivor" / "sivor.urdf"
+    urdf.write_text(urdf.read_text() + "\n<!-- edited -->\n")
+    assert run_hash(spec) not in (h0, h1)

@@ -66,3 +66,87 @@ def test_a_colliding_campaign_run_is_invalid_not_ok(low_platform, tmp_path, monk
     code, out, err = cosim_cli("campaign", str(path), "--out", str(tmp_path / "out"), "--quiet")
     assert code == 3, err
     assert f"invalid: {r['run']}: collided" in out
+
+
+# ---- the aircraft's envelope: a flight into the ground or past its limits is not a result ----
+
+
+def _plan_folder(tmp_path, name: str, maneuvers: list[dict]):
+    data = tmp_path / "mine"
+    (data / "plans").mkdir(parents=True, exist_ok=True)
+    plan = {"name": name, "profiles": {"smooth": {}}, "maneuvers": maneuvers}
+    (data / "plans" / f"{name}.yaml").write_text(yaml.safe_dump(plan))
+    return data
+
+
+def test_a_flight_into_the_ground_fails_where_it_hits(tmp_path, cosim_cli):
+    """The F-16 from 3048 m, told to descend 4000 m at 100 m/s: the run ends as failed when it
+    reaches the terrain (about 2 + 3048/100 s in), not at the plan's cap, and says so; the
+    frames flown are kept."""
+    data = _plan_folder(
+        tmp_path,
+        "dive",
+        [
+            {"type": "level", "duration_s": 2},
+            {"type": "descent", "altitude_change_m": 4000, "vs_mps": 100},
+        ],
+    )
+    args = ["--path", str(data), "fly", "--aircraft", "f16", "--plan", "dive"]
+    code, out, err = cosim_cli(*args, "--profile", "smooth", "--out", "o")
+    assert code == 1, (out, err)
+    summary = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert summary["status"] == "failed"
+    assert "reached the ground" in summary["status_reason"]
+    assert 30.0 < summary["duration_s"] < 45.0
+    rows = (tmp_path / "o" / "log.csv").read_text().splitlines()
+    assert len(rows) - 1 == summary["frames"]
+    last_alt = float(rows[-1].split(",")[rows[0].split(",").index("alt_m")])
+    assert last_alt < 50.0
+
+
+def test_a_pull_past_the_load_limit_fails_naming_the_limit(tmp_path, cosim_cli):
+    """Full aft stick held (an open-loop elevator step) on a user's F-16 whose YAML allows
+    4 g: its flight control system pulls about 6.9 g, past nz_max_g plus the 0.5 g margin for
+    more than 0.5 s. The same stick on the shipped F-16 (7 g) stays inside."""
+    data = _plan_folder(
+        tmp_path,
+        "yank",
+        [
+            {"type": "level", "duration_s": 1},
+            {"type": "step", "axis": "elevator", "amplitude": -1.0, "hold_s": 6.0},
+        ],
+    )
+    shutil.copytree(ROOT / "aircraft", data / "aircraft")
+    text = (data / "aircraft" / "f16.yaml").read_text()
+    assert "name: f16\n" in text and "nz_max_g: 7.0" in text
+    text = text.replace("name: f16\n", "name: f16lim\n").replace("nz_max_g: 7.0", "nz_max_g: 4.0")
+    (data / "aircraft" / "f16lim.yaml").write_text(text)
+    base = ["--path", str(data), "fly", "--plan", "yank", "--profile", "smooth"]
+    code, out, err = cosim_cli(*base, "--aircraft", "f16lim", "--out", "o")
+    assert code == 1, (out, err)
+    summary = json.loads((tmp_path / "o" / "summary.json").read_text())
+    reason = summary["status_reason"]
+    assert "left its envelope (aircraft/f16lim.yaml)" in reason, reason
+    assert "limits.nz_max_g 4" in reason and summary["duration_s"] < 7.0
+    code, out, err = cosim_cli(*base, "--aircraft", "f16", "--out", "o2")
+    assert code == 0, (out, err)
+
+
+def test_a_plan_that_does_not_end_before_the_cap_is_incomplete_not_ok():
+    from cosim.aircraft import load_config
+    from cosim.recorder import Recorder
+    from cosim.run import COMPLETED, RunResult, RunSpec, run_status
+    from cosim.scheduler import FrameStats
+
+    def result(spec, completed):
+        return RunResult(
+            spec, load_config("f16"), Recorder([]), FrameStats(0.01), 10, 3600.0, completed
+        )
+
+    status, reason = run_status(result(RunSpec("f16", plan="fighter", profile="smooth"), False))
+    assert status == "incomplete" and "had not ended after 3600 s" in reason
+    assert status in COMPLETED[1:]  # flown to the end, not a result: the exit code says 3
+    assert run_status(result(RunSpec("f16", plan="fighter", profile="smooth"), True))[0] == "ok"
+    # a duration the user chose cuts the plan on purpose
+    capped = RunSpec("f16", plan="fighter", profile="smooth", duration_s=25.0)
+    assert run_status(result(capped, False))[0] == "ok"

@@ -52,6 +52,7 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
         write_outputs(res, out, run)
         partial.remove()
         cols = res.log  # what log.csv holds (numbers round-trip exactly), not parsed back
+        result["log_rows"] = len(cols["t"])  # a resume checks log.csv is whole
         result["metrics"] = flight_metrics(cols) if len(cols["t"]) > 2 else []
         if job.figures and run.mca_params is not None and len(cols["t"]) > 2:
             # the same MCA on an ideal platform: what this platform cost (the report's table)
@@ -169,12 +170,22 @@ class PartialLog:
 
 
 def cached_result(job: RunJob) -> dict | None:
-    p = Path(job.out_dir) / "result.json"
+    """The finished result of this job in its folder, if it has one for the same hash and its
+    log.csv is whole (a header and one row per frame): what a resume may skip."""
+    folder = Path(job.out_dir)
     try:
-        r = json.loads(p.read_text())
+        r = json.loads((folder / "result.json").read_text())
     except (OSError, ValueError):
         return None
-    return r if r.get("hash") == job.hash and r.get("status") in COMPLETED else None
+    if r.get("hash") != job.hash or r.get("status") not in COMPLETED:
+        return None
+    frames = r.get("log_rows")
+    try:
+        with open(folder / "log.csv", "rb") as f:
+            rows = sum(chunk.count(b"\n") for chunk in iter(lambda: f.read(1 << 20), b""))
+    except OSError:
+        return None
+    return r if frames is not None and rows == frames + 1 else None
 
 
 def failed_result(j: RunJob, error: str) -> dict:

@@ -75,8 +75,25 @@ class CampaignResult:
 
     @property
     def invalid(self) -> list[dict]:
-        """Runs that flew to their end but are not valid results (collided, halted)."""
+        """Runs that flew to their end but are not valid results (collided, halted, incomplete)."""
         return [r for r in self.results if r.get("status") in COMPLETED[1:]]
+
+
+def _check_same_campaign(out: Path, name: str) -> None:
+    """Refuse an output folder that holds another campaign's results (its campaign.yaml)."""
+    held = out / "campaign.yaml"
+    if not held.exists():
+        return
+    try:
+        other = yaml.safe_load(held.read_text()).get("name")
+    except (OSError, ValueError, AttributeError, yaml.YAMLError):
+        other = None
+    if other != name:
+        was = f"campaign '{other}'" if other else "an unreadable campaign.yaml"
+        raise ConfigError(
+            f"--out {out}: holds {was}, not '{name}'; give another --out, or --force to "
+            "write this campaign's results there"
+        )
 
 
 def run_campaign(
@@ -86,9 +103,11 @@ def run_campaign(
     executor: str = "process",
     address: str | None = None,
     show_progress: bool = True,
+    force: bool = False,
 ) -> CampaignResult:
     """Fly a campaign (a spec built in memory, or one by name or path), resuming what an
-    earlier call into the same `out_dir` finished."""
+    earlier call into the same `out_dir` finished. An `out_dir` that holds another campaign
+    is refused unless `force`."""
     if isinstance(spec, CampaignSpec):
         spec = check_spec(spec, f"campaign '{spec.name}'")
         spec_text = yaml.safe_dump(config.to_plain(spec), sort_keys=False)
@@ -97,7 +116,11 @@ def run_campaign(
         spec = load_spec(spec_path)
         spec_text = spec_path.read_text()
     out = Path(out_dir)
+    if not force:
+        _check_same_campaign(out, spec.name)
     out.mkdir(parents=True, exist_ok=True)
+    # said at once, so a folder whose campaign is stopped midway is still recognized
+    write_atomic(out / "campaign.yaml", spec_text)
     jobs = plan_jobs(spec, out)
     workers = workers or os.cpu_count() or 1
     done: dict[str, dict] = {}
