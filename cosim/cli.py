@@ -11,12 +11,14 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import signal
 import sys
+import threading
 
 from cosim import resources
 from cosim.aircraft import AircraftError
 from cosim.config import ConfigError
-from cosim.scheduler import SchedulerError
+from cosim.scheduler import SchedulerError, Terminated
 
 EXIT_USAGE = 2
 EXIT_FAILED = 1
@@ -430,8 +432,14 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _terminate(signum, frame) -> None:
+    raise Terminated()
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
+    if threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, _terminate)
     try:
         args = parser.parse_args(argv)
         if args.path:
@@ -446,6 +454,9 @@ def main(argv: list[str] | None = None) -> int:
     except AircraftError as e:
         print(f"cosim: run failed: {e}", file=sys.stderr)
         return EXIT_FAILED
+    except Terminated:
+        print("cosim: terminated", file=sys.stderr)
+        return 128 + signal.SIGTERM
     except KeyboardInterrupt:
         print("cosim: interrupted", file=sys.stderr)
         return 130

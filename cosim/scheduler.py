@@ -16,6 +16,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, taken as a Ctrl-C (the CLI installs the handler): every loop stops the way it
+    stops on one (finished runs kept, workers stopped, a session's record written), and the
+    exit status says which (143)."""
+
+
 class SchedulerError(ValueError):
     """A rate that does not fit the base rate, or another setup mistake."""
 

@@ -427,3 +427,76 @@ def test_run_hash_changes_with_the_jsbsim_model_and_the_urdf(tmp_path, monkeypat
     urdf = mine / "platforms" / "sivor" / "sivor.urdf"
     urdf.write_text(urdf.read_text() + "\n<!-- edited -->\n")
     assert run_hash(spec) not in (h0, h1)
+
+
+def _group(pgid: int) -> list[int]:
+    """Every live process of a process group (zombies excluded)."""
+    pids = []
+    for d in Path("/proc").iterdir():
+        if d.name.isdigit():
+            try:
+                fields = (d / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[2]) == pgid and fields[0] != "Z":
+                pids.append(int(d.name))
+    return pids
+
+
+def _start_alone(spec, out, workers=2):
+    """The campaign as its own process group, so everything it starts can be found."""
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    cmd = [sys.executable, "-m", "cosim", "campaign", str(spec), "--out", str(out)]
+    return subprocess.Popen(
+        [*cmd, "--workers", str(workers), "--quiet"],
+        env=env,
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        start_new_session=True,
+    )
+
+
+def _gone(pgid: int, timeout: float = 20.0) -> list[int]:
+    deadline = time.time() + timeout
+    while time.time() < deadline and _group(pgid):
+        time.sleep(0.2)
+    return _group(pgid)
+
+
+def test_sigterm_stops_a_campaign_like_ctrl_c_and_leaves_no_process(tmp_path, reference):
+    spec = _short_spec(tmp_path)
+    out = tmp_path / "out"
+    proc = _start_alone(spec, out)
+    deadline = time.time() + 180
+    while time.time() < deadline and not list(out.glob("runs/*/result.json")):
+        time.sleep(0.1)
+    assert len(_group(proc.pid)) >= 3  # the campaign, its workers and the progress manager
+    os.kill(proc.pid, signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 143 and b"terminated" in err and b"Traceback" not in err, err
+    assert _gone(proc.pid) == []
+    done = [json.loads(p.read_text()) for p in out.glob("runs/*/result.json")]
+    assert 1 <= len(done) < RUNS and all(r["status"] == "ok" for r in done)
+    res = run_campaign(spec, out, workers=1, show_progress=False)
+    assert not res.failed and res.skipped == len(done)
+    assert (out / "metrics.csv").read_bytes() == reference
+
+
+def test_workers_die_with_a_killed_campaign_and_write_nothing_after(tmp_path):
+    """SIGKILL to the campaign's process (no handler can run): its workers and its manager are
+    told by the kernel and end; no run folder changes afterwards."""
+    spec = _short_spec(tmp_path)
+    out = tmp_path / "out"
+    proc = _start_alone(spec, out)
+    assert _wait_for_partial_logs(out), "no run started"
+    time.sleep(0.5)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait(timeout=60)  # not communicate(): an orphan would hold the pipes open
+    left = _gone(proc.pid)
+    for pid in left:  # a failed test must not leave them flying
+        os.kill(pid, signal.SIGKILL)
+    assert left == []
+    snapshot = {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file()}
+    time.sleep(3.0)
+    assert {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file()} == snapshot

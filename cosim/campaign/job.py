@@ -98,9 +98,9 @@ def release_memory() -> None:
     a process that flies runs one after the other peaks higher at each (glibc keeps freed heap
     pages; a 1-worker campaign peaked at 320-330 MB, with it at 290).
 
-    A Ctrl-C during the collection would be raised inside some object's finalizer, where Python
-    prints and drops it: it is held until the collection is over, then handled as it would
-    have been."""
+    A Ctrl-C (or SIGTERM) during the collection would be raised inside some object's
+    finalizer, where Python prints and drops it: it is held until the collection is over, then
+    handled as it would have been."""
     import ctypes
     import gc
     import signal
@@ -108,7 +108,8 @@ def release_memory() -> None:
 
     held: list[int] = []
     main = threading.current_thread() is threading.main_thread()
-    previous = signal.signal(signal.SIGINT, lambda *_: held.append(1)) if main else None
+    sigs = (signal.SIGINT, signal.SIGTERM)
+    previous = {s: signal.signal(s, lambda n, _: held.append(n)) for s in sigs} if main else {}
     try:
         gc.collect()
         try:
@@ -116,13 +117,13 @@ def release_memory() -> None:
         except (OSError, AttributeError):  # not glibc: nothing to trim
             pass
     finally:
-        if main:
-            signal.signal(signal.SIGINT, previous)
-    if held:
-        if callable(previous):
-            previous(signal.SIGINT, None)
-        elif previous == signal.SIG_DFL:
-            signal.raise_signal(signal.SIGINT)
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+    for s in dict.fromkeys(held):
+        if callable(previous[s]):
+            previous[s](s, None)
+        elif previous[s] == signal.SIG_DFL:
+            signal.raise_signal(s)
 
 
 class PartialLog:

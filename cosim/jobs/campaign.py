@@ -17,8 +17,10 @@ from __future__ import annotations
 import csv
 import io
 import os
+import signal
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
+from multiprocessing.managers import SyncManager
 from pathlib import Path
 
 import yaml
@@ -203,6 +205,22 @@ def _progress_bar(total: int, initial: int, show: bool):
     return tqdm(total=total, initial=initial, unit="run", disable=not show, dynamic_ncols=True)
 
 
+PR_SET_PDEATHSIG = 1  # linux/prctl.h
+
+
+def die_with_parent() -> None:
+    """In a worker: ask Linux to send SIGTERM when the process that started it dies, so no
+    worker outlives a killed campaign and writes into its folders (elsewhere: a no-op)."""
+    import ctypes
+
+    try:
+        ctypes.CDLL("libc.so.6", use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
+    except (OSError, AttributeError):
+        pass
+    if os.getppid() == 1:  # the parent died before the request was made
+        raise SystemExit(1)
+
+
 def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, started) -> None:
     """Runs on a spawn process pool. A worker that dies (killed, out of memory) fails the runs
     that were on the pool with the error; Ctrl-C cancels what has not started, stops the
@@ -211,9 +229,11 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, starte
     from concurrent.futures.process import BrokenProcessPool
 
     ctx = mp.get_context("spawn")
-    with ctx.Manager() as manager:
+    manager = SyncManager(ctx=ctx)
+    manager.start(die_with_parent)  # the progress queue's server dies with us too
+    with manager:
         queue = manager.Queue()
-        pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx)
+        pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=die_with_parent)
         try:
             futures = {pool.submit(_worker, j, queue, onsets): j for j in todo}
             started()

@@ -26,7 +26,7 @@ from cosim.outputs import summary, write_outputs
 from cosim.pilots.keyboard import COMMANDS, HELP, KEYMAP, KeyboardPilot, KeyState
 from cosim.recorder import write_atomic
 from cosim.run import Run, RunSpec
-from cosim.scheduler import FrameStats, RealTimeClock, Task
+from cosim.scheduler import FrameStats, RealTimeClock, Task, Terminated
 
 ESCAPES = {b"\x1b[A": "up", b"\x1b[B": "down", b"\x1b[C": "right", b"\x1b[D": "left"}
 ESCAPES.update({b"\x1bOA": "up", b"\x1bOB": "down", b"\x1bOC": "right", b"\x1bOD": "left"})
@@ -231,6 +231,8 @@ def session(
                         clock.rebase(sched.tick)
                     elif COMMANDS.get(key) == "quit":
                         flags["quit"], flags["reason"] = True, "quit"
+    except Terminated:
+        flags["reason"] = "terminated (SIGTERM)"
     except KeyboardInterrupt:
         flags["reason"] = "interrupted (Ctrl-C)"
     finally:
@@ -263,4 +265,6 @@ def session(
     print(
         f"session ended: {flags['reason']}; platform parked: {park['parked']}", file=out, flush=True
     )
+    if flags["reason"].startswith("terminated"):
+        raise Terminated()  # recorded and parked: now the exit status says SIGTERM
     return info
