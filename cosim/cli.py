@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import signal
 import sys
@@ -27,6 +28,25 @@ EXIT_INVALID = 3  # finished, but a run collided, halted or did not complete its
 
 class UsageError(Exception):
     pass
+
+
+def number(lo: float, hi: float, *, open_lo: bool = False):
+    """An argparse type: a finite number in [lo, hi] ((lo, hi] when open_lo); anything else is
+    the option's one-line error."""
+    brk = "(" if open_lo else "["
+
+    def parse(text: str) -> float:
+        try:
+            x = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+        if not math.isfinite(x) or x < lo or x > hi or (open_lo and x == lo):
+            raise argparse.ArgumentTypeError(
+                f"{text} is out of range, allowed {brk}{lo:g}, {hi:g}]"
+            )
+        return x
+
+    return parse
 
 
 class _Parser(argparse.ArgumentParser):
@@ -142,8 +162,6 @@ def _delay_test(args: argparse.Namespace) -> int:
 
     if args.repeats < 1:
         raise UsageError(f"cosim delay-test: --repeats must be >= 1, got {args.repeats}")
-    if args.extra_latency_ms < 0:
-        raise UsageError("cosim delay-test: --extra-latency-ms must be >= 0")
     axes = list(AXES) if args.axis == "all" else [args.axis]
     doc, ok = delay_test(
         args.aircraft,
@@ -178,8 +196,6 @@ def _session(args: argparse.Namespace) -> int:
 
     if not args.gui and not sys.stdin.isatty():
         raise UsageError("cosim session: the terminal front end needs a terminal (or use --gui)")
-    if args.duration is not None and args.duration <= 0:
-        raise UsageError("cosim session: --duration must be > 0")
     session(
         aircraft=args.aircraft,
         platform=args.platform,
@@ -305,7 +321,10 @@ def build_parser() -> argparse.ArgumentParser:
         "--discrete", action="store_true", help="the discretized filters, not the continuous ones"
     )
     b.add_argument(
-        "--rate", type=float, default=120.0, help="frame rate for --discrete (default 120)"
+        "--rate",
+        type=number(0.0, 100000.0, open_lo=True),
+        default=120.0,
+        help="frame rate for --discrete (default 120)",
     )
     b.add_argument("--out", required=True, help="output folder")
     b.set_defaults(func=_bode)
@@ -374,7 +393,10 @@ def build_parser() -> argparse.ArgumentParser:
         help="faa-cd 150 ms, faa-ab 300 ms, icao-motion 100 ms, seed 150 ms (default faa-cd)",
     )
     d.add_argument(
-        "--extra-latency-ms", type=float, default=0.0, help="added to the host-to-motion link"
+        "--extra-latency-ms",
+        type=number(0.0, 10000.0),
+        default=0.0,
+        help="added to the host-to-motion link",
     )
     d.add_argument(
         "--repeats", type=int, default=10, help="control edges at random phase in a frame"
@@ -396,7 +418,12 @@ def build_parser() -> argparse.ArgumentParser:
     k.add_argument("--mca", default="tuned")
     k.add_argument("--gui", action="store_true", help="the PyBullet GUI window (needs a display)")
     k.add_argument("--record", default=None, help="write log.csv, summary.json, keys.csv here")
-    k.add_argument("--duration", type=float, default=None, help="seconds (default: until q)")
+    k.add_argument(
+        "--duration",
+        type=number(0.0, 36000.0, open_lo=True),
+        default=None,
+        help="seconds (default: until q)",
+    )
     k.set_defaults(func=_session)
 
     be = sub.add_parser(
@@ -407,10 +434,15 @@ def build_parser() -> argparse.ArgumentParser:
         "minute on 1 worker and on all cores.",
     )
     be.add_argument("--json", default=None, help="also write the figures to this JSON file")
-    be.add_argument("--duration", type=float, default=None, help="cap the bench flight (s)")
+    be.add_argument(
+        "--duration",
+        type=number(0.0, 36000.0, open_lo=True),
+        default=None,
+        help="cap the bench flight (s)",
+    )
     be.add_argument(
         "--campaign-s",
-        type=float,
+        type=number(0.0, 36000.0, open_lo=True),
         default=None,
         help="cap the throughput campaign's flights (s), without figures; default: the whole "
         "default campaign as shipped",

@@ -66,22 +66,47 @@ class _UniqueKeyLoader(yaml.SafeLoader):
             seen.add(key)
         return super().construct_mapping(node, deep=deep)
 
+    def compose_node(self, parent, index):
+        # an alias repeats a node wherever it is named: a few hundred bytes of nested aliases
+        # expand to gigabytes ("billion laughs"); cosim's files need none
+        if self.check_event(yaml.events.AliasEvent):
+            mark = self.peek_event().start_mark
+            raise yaml.composer.ComposerError(
+                None, None, "aliases (*name) are not accepted in cosim's files", mark
+            )
+        return super().compose_node(parent, index)
+
+
+MAX_YAML_BYTES = 1_000_000  # the shipped files are under 10 kB; a spec is never megabytes
+_PROBLEM_CHARS = 200  # an error line stays a line
+
 
 def load_yaml(path: str | Path) -> Any:
-    """Read a YAML file with `safe_load`, a key given twice refused; errors become a
-    ConfigError naming the file (and the line)."""
+    """Read a YAML file with `safe_load`, a key given twice and aliases refused, at most
+    MAX_YAML_BYTES of UTF-8; errors become one ConfigError line naming the file (and the
+    line)."""
     path = Path(path)
     try:
-        text = path.read_text()
+        size = path.stat().st_size
+        if size > MAX_YAML_BYTES:
+            raise ConfigError(
+                f"{path}: {size} bytes, more than a cosim YAML file may hold "
+                f"({MAX_YAML_BYTES} bytes)"
+            )
+        text = path.read_bytes().decode("utf-8")
     except OSError as e:
         raise ConfigError(f"{path}: cannot read: {e.strerror}") from None
+    except UnicodeDecodeError as e:
+        raise ConfigError(f"{path}: not UTF-8 text (byte {e.start})") from None
     try:
         return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark is not None else ""
-        problem = getattr(e, "problem", None) or "invalid YAML"
+        problem = str(getattr(e, "problem", None) or "invalid YAML")[:_PROBLEM_CHARS]
         raise ConfigError(f"{path}: YAML syntax error{where}: {problem}") from None
+    except RecursionError:
+        raise ConfigError(f"{path}: YAML nested too deeply") from None
 
 
 def load(cls: type[T], path: str | Path, overrides: dict | None = None) -> T:

@@ -71,3 +71,26 @@ def test_two_runs_of_the_same_setup_give_identical_bytes(tmp_path):
 def test_python_m_cosim_version(cosim_cli):
     code, out, _ = cosim_cli("--version")
     assert code == 0 and out.startswith("cosim ")
+
+
+@pytest.mark.parametrize(
+    "argv, option",
+    [
+        (["bode", "--discrete", "--rate", "0", "--out", "b"], "--rate"),
+        (["bode", "--discrete", "--rate", "nan", "--out", "b"], "--rate"),
+        (["bode", "--discrete", "--rate", "-120", "--out", "b"], "--rate"),
+        (["delay-test", "--extra-latency-ms", "nan", "--out", "d"], "--extra-latency-ms"),
+        (["delay-test", "--extra-latency-ms", "inf", "--out", "d"], "--extra-latency-ms"),
+        (["delay-test", "--extra-latency-ms", "1e7", "--out", "d"], "--extra-latency-ms"),
+        (["bench", "--duration", "-1"], "--duration"),
+        (["bench", "--duration", "nan"], "--duration"),
+        (["bench", "--campaign-s", "-1"], "--campaign-s"),
+        (["session", "--duration", "nan"], "--duration"),
+        (["fly", "--seed", "-5", "--duration", "1", "--out", "f"], "seed"),
+    ],
+)
+def test_an_option_out_of_its_range_is_one_line_naming_it(cosim_cli, tmp_path, argv, option):
+    code, out, err = cosim_cli(*argv)
+    assert code == 2, err
+    assert err.count("\n") == 1 and option in err and "internal error" not in err, err
+    assert not any(tmp_path.iterdir())  # nothing flown, nothing written

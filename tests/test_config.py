@@ -117,3 +117,35 @@ def test_a_key_given_twice_is_refused_with_its_line(tmp_path):
         load_yaml(p)
     p.write_text("name: a\nother: {name: b}\n")  # the same key in two mappings is fine
     assert load_yaml(p) == {"name": "a", "other": {"name": "b"}}
+
+
+# ---- hostile YAML: one line, quickly, never an internal error -------------------------------
+
+BOMB = "a: &a [x, x, x, x, x, x, x, x, x]\n" + "".join(
+    f"{n}: &{n} [{', '.join([f'*{p}'] * 9)}]\n" for p, n in zip("abcdefgh", "bcdefghi")
+)
+
+
+@pytest.mark.parametrize(
+    "content, needle",
+    [
+        (BOMB.encode(), "aliases (*name) are not accepted"),
+        (b"name: x\nflights: [" + b"[" * 100_000 + b"]" * 100_000 + b"]\n", "nested too deeply"),
+        ("name: caf\xe9\n".encode("latin-1"), "not UTF-8 text (byte 9)"),
+        (b"a: 1\n" * 250_000, "more than a cosim YAML file may hold (1000000 bytes)"),
+        (b"a: [1, 2\n" + b"x" * 5000, "YAML syntax error"),
+    ],
+    ids=["alias-bomb", "deep-nesting", "latin-1", "oversized", "unclosed"],
+)
+def test_hostile_yaml_is_one_short_line(tmp_path, cosim_cli, content, needle):
+    import time
+
+    p = tmp_path / "spec.yaml"
+    p.write_bytes(content)
+    t0 = time.perf_counter()
+    code, out, err = cosim_cli("campaign", str(p), "--out", "o", "--quiet")
+    assert time.perf_counter() - t0 < 30.0
+    assert code == 2, err
+    assert err.count("\n") == 1 and len(err) < 600 and "spec.yaml" in err, err[:600]
+    assert needle in err and "internal error" not in err
+    assert not (tmp_path / "o").exists()

@@ -87,7 +87,7 @@ def _check_same_campaign(out: Path, name: str) -> None:
     if not held.exists():
         return
     try:
-        other = yaml.safe_load(held.read_text()).get("name")
+        other = config.load_yaml(held).get("name")
     except (OSError, ValueError, AttributeError, yaml.YAMLError):
         other = None
     if other != name:
