@@ -154,6 +154,7 @@ SIDE_BY_SIDE_FIELDS = (
     "mca",
     "cosim",
     "ratio",
+    "delta",
     "floor",
     "ideal",
     "status",
@@ -203,7 +204,9 @@ def side_by_side_rows(spec, results: list[dict], ref: Reference | None = None) -
                                 "reading": reading,
                                 "mca": mca,
                                 "cosim": v,
-                                "ratio": v / pub if v is not None and pub else None,
+                                # a ratio of correlations near zero means nothing: Δ
+                                "ratio": v / pub if metric == "rmse" and v is not None else None,
+                                "delta": v - pub if v is not None else None,
                                 "floor": floor.get(k, {}).get(metric),
                                 "ideal": ideal.get(k, {}).get(metric),
                                 "status": run[(fl.label, mca)].get("status"),
@@ -303,7 +306,7 @@ def side_by_side_section(spec, results: list[dict], labels: Mapping[str, str]) -
                         elif r["cosim"] is None:
                             rel = "—"
                         else:
-                            rel = f"{r['cosim'] - r['published']:+.2f}"
+                            rel = f"{r['delta']:+.2f}"
                         cells += [_f(r["cosim"]) + (" *invalid*" if bad else ""), rel]
                     cells += [_f(first["floor"]), _f(first["ideal"]), first["note"]]
                     lines.append(_row(cells))

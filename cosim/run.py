@@ -426,7 +426,10 @@ class Run:
 
 
 def _file_digest(path, root) -> str:
-    return f"{path.relative_to(root)}:{hashlib.sha256(path.read_bytes()).hexdigest()}"
+    """A file's content hash, named by its path under `root` (its name when elsewhere)."""
+    path, root = path.resolve(), root.resolve()
+    name = path.relative_to(root) if path.is_relative_to(root) else path.name
+    return f"{name}:{hashlib.sha256(path.read_bytes()).hexdigest()}"
 
 
 def run_hash(spec: RunSpec) -> str:

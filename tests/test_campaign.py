@@ -150,8 +150,11 @@ def test_short_campaign_sets_the_published_table_beside_each_reading(fighter_sho
         mine = ours[(r["flight"], r["mca"], "whole", r["channel"])][r["metric"]]
         assert float(r["cosim"]) == float(mine)
         assert r["floor"] != "" and r["ideal"] != ""
+        assert float(r["delta"]) == pytest.approx(float(mine) - pub, rel=1e-12, abs=1e-15)
         if r["metric"] == "rmse":
             assert float(r["ratio"]) == pytest.approx(float(mine) / pub, rel=1e-12)
+        else:
+            assert r["ratio"] == ""
     report = (res.out / "report.md").read_text()
     assert "## Beside the published results" in report
     assert "## Appendix: signal definitions" in report

@@ -157,4 +157,13 @@ def test_side_by_side_rows_pair_each_published_cell_with_each_reading_flown():
         == ("whole", "scc_x", "rmse", "MCA2")
     )
     assert r["published"] == 6.662 and r["ratio"] == pytest.approx(2.0 / 6.662)
+    assert r["delta"] == pytest.approx(2.0 - 6.662)
+    rx = next(
+        r
+        for r in rows
+        if (r["segment"], r["channel"], r["metric"], r["published_mca"])
+        == ("whole", "otolith_y", "rxy", "MCA1")
+    )
+    # a ratio to a published correlation of 0.039 would read as "12.8 times": only Δ is given
+    assert rx["ratio"] is None and rx["delta"] == pytest.approx(0.5 - 0.039)
     assert r["floor"] is None and r["ideal"] is None  # not computed for these results

@@ -208,7 +208,7 @@ def _progress_bar(total: int, initial: int, show: bool):
 PR_SET_PDEATHSIG = 1  # linux/prctl.h
 
 
-def die_with_parent() -> None:
+def die_with_parent(parent_pid: int) -> None:
     """In a worker: ask Linux to send SIGTERM when the process that started it dies, so no
     worker outlives a killed campaign and writes into its folders (elsewhere: a no-op)."""
     import ctypes
@@ -217,7 +217,7 @@ def die_with_parent() -> None:
         ctypes.CDLL("libc.so.6", use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
     except (OSError, AttributeError):
         pass
-    if os.getppid() == 1:  # the parent died before the request was made
+    if os.getppid() != parent_pid:  # the parent died before the request was made
         raise SystemExit(1)
 
 
@@ -230,10 +230,15 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, starte
 
     ctx = mp.get_context("spawn")
     manager = SyncManager(ctx=ctx)
-    manager.start(die_with_parent)  # the progress queue's server dies with us too
+    manager.start(die_with_parent, (os.getpid(),))  # the progress queue's server dies with us
     with manager:
         queue = manager.Queue()
-        pool = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=die_with_parent)
+        pool = ProcessPoolExecutor(
+            max_workers=workers,
+            mp_context=ctx,
+            initializer=die_with_parent,
+            initargs=(os.getpid(),),
+        )
         try:
             futures = {pool.submit(_worker, j, queue, onsets): j for j in todo}
             started()
