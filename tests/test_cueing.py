@@ -209,6 +209,15 @@ def test_tilt_is_bounded_when_the_longitudinal_force_exceeds_g():
     assert m.saturated > 0
 
 
+def _settled_after_a_step(p, axis: int, a: float) -> np.ndarray:
+    """The commanded position on `axis` for 120 s after a step of `a` in specific force there."""
+    m = ClassicalWashout(p, DT)
+    m.reset(cue())
+    f = np.array([0.0, 0.0, -G0_MPS2])
+    f[axis] += a
+    return np.array([o.pos_I_m[axis] for o in _settle(m, cue(f=f))])
+
+
 def _with(p, **translational):
     return dataclasses.replace(
         p, translational=dataclasses.replace(p.translational, **translational)
@@ -219,13 +228,8 @@ def _with(p, **translational):
 @pytest.mark.parametrize("axis", [0, 1, 2])
 def test_body_form_acceleration_step_washes_out_to_rest_at_a_over_wn_squared(preset, axis):
     p = _with(load_preset("sivor", preset), frame="body")
-    m = ClassicalWashout(p, DT)
-    m.reset(cue())
     a = 0.5
-    f = np.array([0.0, 0.0, -G0_MPS2])
-    f[axis] += a
-    out = _settle(m, cue(f=f))
-    pos = np.array([o.pos_I_m[axis] for o in out])
+    pos = _settled_after_a_step(p, axis, a)
     wn = p.translational.wn_rps[axis]
     assert pos[-1] == pytest.approx(a / wn**2, rel=1e-4)
     assert abs(pos[-1] - pos[-2]) / DT < 1e-6  # velocity washed out
@@ -239,13 +243,8 @@ def test_inertial_form_leaves_to_translation_only_what_the_tilt_does_not_make(pr
     ωn²; heave (no tilt) rests at a/ωn² as in the body form."""
     p = load_preset("sivor", preset)
     assert p.translational.frame == "inertial"  # the default, and the shipped presets'
-    m = ClassicalWashout(p, DT)
-    m.reset(cue())
     a = 0.5
-    f = np.array([0.0, 0.0, -G0_MPS2])
-    f[axis] += a
-    out = _settle(m, cue(f=f))
-    pos = np.array([o.pos_I_m[axis] for o in out])
+    pos = _settled_after_a_step(p, axis, a)
     wn = p.translational.wn_rps[axis]
     tilt = math.asin(a / G0_MPS2)
     want = a / wn**2 if axis == 2 else a * (math.cos(tilt) - 1.0) / wn**2

@@ -238,6 +238,16 @@ def test_killed_workers_fail_their_runs_keep_partial_logs_and_rerun_resumes(tmp_
     assert (out / "metrics.csv").read_bytes() == reference
 
 
+def _assert_kept_and_resumed(spec, out: Path, reference: bytes) -> None:
+    """A stopped campaign kept only finished, ok runs; resuming flies the rest to the
+    uninterrupted metrics."""
+    done = [json.loads(p.read_text()) for p in out.glob("runs/*/result.json")]
+    assert 1 <= len(done) < RUNS and all(r["status"] == "ok" for r in done)
+    res = run_campaign(spec, out, workers=1, show_progress=False)
+    assert not res.failed and res.skipped == len(done)
+    assert (out / "metrics.csv").read_bytes() == reference
+
+
 @pytest.mark.parametrize("workers", [1, 2])
 def test_ctrl_c_keeps_finished_runs_and_rerun_gives_the_same_metrics(tmp_path, reference, workers):
     """On 1 worker and on 2 (what `make campaign` uses): exit 130, no traceback."""
@@ -250,11 +260,7 @@ def test_ctrl_c_keeps_finished_runs_and_rerun_gives_the_same_metrics(tmp_path, r
     proc.send_signal(signal.SIGINT)
     _, err = proc.communicate(timeout=300)
     assert proc.returncode == 130 and b"interrupted" in err and b"Traceback" not in err
-    done = [json.loads(p.read_text()) for p in out.glob("runs/*/result.json")]
-    assert 1 <= len(done) < RUNS and all(r["status"] == "ok" for r in done)
-    res = run_campaign(spec, out, workers=1, show_progress=False)
-    assert not res.failed and res.skipped == len(done)
-    assert (out / "metrics.csv").read_bytes() == reference
+    _assert_kept_and_resumed(spec, out, reference)
 
 
 def test_a_trim_failure_is_recorded_and_the_other_runs_complete(tmp_path):
@@ -476,11 +482,7 @@ def test_sigterm_stops_a_campaign_like_ctrl_c_and_leaves_no_process(tmp_path, re
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 143 and b"terminated" in err and b"Traceback" not in err, err
     assert _gone(proc.pid) == []
-    done = [json.loads(p.read_text()) for p in out.glob("runs/*/result.json")]
-    assert 1 <= len(done) < RUNS and all(r["status"] == "ok" for r in done)
-    res = run_campaign(spec, out, workers=1, show_progress=False)
-    assert not res.failed and res.skipped == len(done)
-    assert (out / "metrics.csv").read_bytes() == reference
+    _assert_kept_and_resumed(spec, out, reference)
 
 
 def test_workers_die_with_a_killed_campaign_and_write_nothing_after(tmp_path):
