@@ -160,8 +160,6 @@ def _tune(args: argparse.Namespace) -> int:
 def _delay_test(args: argparse.Namespace) -> int:
     from cosim.jobs.delay_test import AXES, delay_test
 
-    if args.repeats < 1:
-        raise UsageError(f"cosim delay-test: --repeats must be >= 1, got {args.repeats}")
     axes = list(AXES) if args.axis == "all" else [args.axis]
     doc, ok = delay_test(
         args.aircraft,
@@ -170,18 +168,18 @@ def _delay_test(args: argparse.Namespace) -> int:
         args.standard,
         args.out,
         extra_latency_ms=args.extra_latency_ms,
-        repeats=args.repeats,
         mca=args.mca,
-        seed=args.seed,
         forecast_check=not args.no_forecast,
     )
     for a in axes:
         r = doc[a]
-        worst = max(r["repeats"]) if r["repeats"] else float("nan")
+        b = r["transport_delay_bound_ms"]
+        span = "not detected" if b is None else f"{b[0]:.1f} to {b[1]:.1f} ms"
+        lat = "not detected" if r["latency_ms"] is None else f"{r['latency_ms']:.1f} ms"
         verdict = "pass" if r["pass"] else "FAIL"
         print(
-            f"{a}: transport delay {r['transport_delay_ms']:.1f} ms (worst {worst:.1f}), latency "
-            f"{r['latency_ms']:.1f} ms, limit {r['limit_ms']:g} ms: {verdict}"
+            f"{a}: transport delay {span} (over the control's phase in its frame), latency "
+            f"{lat}, limit {r['limit_ms']:g} ms: {verdict}"
         )
     if not ok:
         failed = [a for a in axes if not doc[a]["pass"]]
@@ -398,10 +396,6 @@ def build_parser() -> argparse.ArgumentParser:
         default=0.0,
         help="added to the host-to-motion link",
     )
-    d.add_argument(
-        "--repeats", type=int, default=10, help="control edges at random phase in a frame"
-    )
-    d.add_argument("--seed", type=int, default=0, help="seed of the random phases")
     d.add_argument("--no-forecast", action="store_true", help="skip seed 1's forecast comparison")
     d.add_argument("--out", required=True)
     d.set_defaults(func=_delay_test)

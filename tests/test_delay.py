@@ -36,7 +36,7 @@ def test_onset_is_the_first_frame_past_five_percent_of_the_peak():
 @pytest.fixture(scope="module")
 def default(tmp_path_factory):
     out = tmp_path_factory.mktemp("dt")
-    doc, ok = delay_test("f16", "sivor", ["pitch", "roll", "yaw"], "faa-cd", out, repeats=8)
+    doc, ok = delay_test("f16", "sivor", ["pitch", "roll", "yaw"], "faa-cd", out)
     return doc, ok, out
 
 
@@ -47,13 +47,12 @@ def test_measured_delay_is_the_sum_of_the_stages_within_one_frame_and_passes(def
     stages = [s for s in r["pipeline"] if s["stage"] != "servo"]
     configured = sum(s["effective_ms"] for s in stages)
     assert r["servo_share_ms"] > 0  # the servo's share shows in the budget
-    for rep in r["repeats"]:
-        assert (
-            configured + r["servo_share_ms"]
-            <= rep + 1e-9
-            <= configured + r["servo_share_ms"] + DT + 1e-9
-        )
-    assert np.ptp(r["repeats"]) <= DT  # one frame of scatter
+    lo, hi = r["transport_delay_bound_ms"]
+    # the edge seen at its tick: the stages and the servo, plus at most the frame in which the
+    # onset detector sees the motion cross its threshold
+    assert configured + r["servo_share_ms"] - 1e-9 <= lo <= configured + r["servo_share_ms"] + DT
+    # the input sampling cannot see the edge's phase in its frame: exactly one frame more, judged
+    assert hi - lo == pytest.approx(DT, abs=1e-9) and r["transport_delay_ms"] == hi
     assert r["pass"] and r["limit_ms"] == 150.0
     assert doc["platform_limit_violations"] == 0
     assert r["latency_ms"] is not None and r["latency_ms"] > 0
@@ -64,9 +63,13 @@ def test_outputs_are_written(default):
     doc, _, out = default
     data = json.loads((out / "delay.json").read_text())
     for axis in ("pitch", "roll", "yaw"):
-        assert {"transport_delay_ms", "latency_ms", "limit_ms", "pass", "repeats"} <= set(
-            data[axis]
-        )
+        assert {
+            "transport_delay_ms",
+            "transport_delay_bound_ms",
+            "latency_ms",
+            "limit_ms",
+            "pass",
+        } <= set(data[axis])
     report = (out / "report.md").read_text()
     assert "## Budget (per stage)" in report and "servo" in report and "with forecast" in report
     assert (out / "delay.png").read_bytes()[:4] == b"\x89PNG"
@@ -81,11 +84,11 @@ def test_extra_latency_raises_the_delay_by_itself_within_one_frame(default, tmp_
         "faa-cd",
         tmp_path,
         extra_latency_ms=40.0,
-        repeats=8,
         forecast_check=False,
     )
     rise = doc["pitch"]["transport_delay_ms"] - doc0["pitch"]["transport_delay_ms"]
-    assert abs(rise - 40.0) <= DT
+    # 40 ms on the 120 Hz link is five whole frames (41.7 ms), and the run is deterministic
+    assert rise == pytest.approx(5 * DT, abs=1e-6)
 
 
 def test_enough_latency_fails_with_exit_1_naming_the_limit_and_axis(cosim_cli):
@@ -98,8 +101,6 @@ def test_enough_latency_fails_with_exit_1_naming_the_limit_and_axis(cosim_cli):
         "--extra-latency-ms",
         "100",
         "--no-forecast",
-        "--repeats",
-        "3",
         "--out",
         "o",
     )

@@ -12,9 +12,11 @@ aircraft → host frame → MCA → link → motion computer → joint limiter �
 
 Onset: the first frame at which the signal's departure from its pre-step value reaches
 ONSET_FRACTION of its largest departure in the next WINDOW_S, and at least ONSET_FLOOR_DPS.
-The control moves at a random phase within a frame (the input sampling quantizes it), so each
-repeat draws that phase: the run itself is deterministic, the phase is what scatters, by at most
-one frame. Exit status: 0 when every axis passes the standard's limit, 1 when one fails.
+The run is deterministic; what it cannot resolve is where in its frame the pilot moved the
+control. The input sampling reads it once a frame, so a physical edge anywhere in the frame before
+the tick that applies it gives the same run. The transport delay is therefore reported as the
+bound [measured, measured + one frame] over that phase, and its upper end is what is judged
+against the limit. Exit status: 0 when every axis passes the standard's limit, 1 when one fails.
 """
 
 from __future__ import annotations
@@ -126,17 +128,15 @@ def _edge(cols, axis) -> float:
     return float(cols["t"][i])
 
 
-def measure_axis(aircraft, platform, mca, axis, extra_ms, repeats, rng, forecast_check):
+def measure_axis(aircraft, platform, mca, axis, extra_ms, forecast_check):
     plan = _plan(axis)
     _, _, ac_col, sim_col = AXES[axis]
     by, pipeline, dt = _fly(aircraft, platform, mca, axis, plan, extra_ms, bypass=True)
     # the tick that applies the control spans [t_edge − dt, t_edge]: the physical edge came
-    # before its start by the phase φ·dt
+    # before its start by a phase φ·dt, φ in [0, 1), that the input sampling cannot see
     t_tick = _edge(by, axis) - dt
     t_sim = onset(by["t"], by[sim_col], t_tick)
-    nominal = None if t_sim is None else t_sim - t_tick
-    phases = rng.random(repeats)
-    reps = [None if nominal is None else 1e3 * (nominal + ph * dt) for ph in phases]
+    bound = None if t_sim is None else [1e3 * (t_sim - t_tick), 1e3 * (t_sim - t_tick + dt)]
     # the servo's share: the same run with ideal joints
     ideal, _, _ = _fly(aircraft, platform, mca, axis, plan, extra_ms, bypass=True, servo=False)
     t_ideal = onset(ideal["t"], ideal[sim_col], t_tick)
@@ -147,10 +147,10 @@ def measure_axis(aircraft, platform, mca, axis, extra_ms, repeats, rng, forecast
     t_sim_n = onset(nor["t"], nor[sim_col], t_tick)
     latency = None if (t_ac is None or t_sim_n is None) else 1e3 * (t_sim_n - t_ac)
     out = {
-        "transport_delay_ms": None if nominal is None else float(np.median(reps)),
+        "transport_delay_ms": None if bound is None else bound[1],
+        "transport_delay_bound_ms": bound,
+        "input_frame_ms": 1e3 * dt,
         "latency_ms": latency,
-        "repeats": [round(r, 3) for r in reps] if nominal is not None else [],
-        "scatter_ms": None if nominal is None else float(np.ptp(reps)),
         "servo_share_ms": servo_ms,
         "aircraft_response_ms": None if t_ac is None else 1e3 * (t_ac - t_tick),
         "pipeline": pipeline,
@@ -184,13 +184,10 @@ def delay_test(
     standard: str,
     out_dir: str | Path,
     extra_latency_ms: float = 0.0,
-    repeats: int = 10,
     mca: str = "baseline",
-    seed: int = 0,
     forecast_check: bool = True,
 ) -> tuple[dict, bool]:
     limit, std_name = STANDARDS[standard]
-    rng = np.random.default_rng(seed)
     _VIOLATIONS.clear()
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -202,12 +199,10 @@ def delay_test(
             mca,
             axis,
             extra_latency_ms,
-            repeats,
-            rng,
             forecast_check,
         )
-        worst = max(r["repeats"]) if r["repeats"] else None
         r["limit_ms"] = limit
+        worst = r["transport_delay_ms"]
         r["pass"] = bool(worst is not None and worst <= limit)
         results[axis] = r
         traces[axis] = tr
@@ -243,7 +238,7 @@ def _row(cells) -> str:
 
 def _report(doc: dict, axes: list[str]) -> str:
     verdict = "PASS" if doc["pass"] else "FAIL"
-    head = ["axis", "transport delay [ms] (median)", "scatter [ms]", "worst [ms]", "latency [ms]"]
+    head = ["axis", "transport delay [ms] (over the input phase)", "judged [ms]", "latency [ms]"]
     head += ["aircraft response [ms]", "servo share [ms]", "result"]
     lines = [
         f"# Transport-delay test: {doc['aircraft']} on {doc['platform']} ({doc['mca']})",
@@ -258,8 +253,9 @@ def _report(doc: dict, axes: list[str]) -> str:
     ]
     for a in axes:
         r = doc[a]
-        worst = max(r["repeats"]) if r["repeats"] else None
-        cells = [a, _fmt(r["transport_delay_ms"]), _fmt(r["scatter_ms"]), _fmt(worst)]
+        b = r["transport_delay_bound_ms"]
+        span = "—" if b is None else f"{b[0]:.1f} to {b[1]:.1f}"
+        cells = [a, span, _fmt(r["transport_delay_ms"])]
         cells += [_fmt(r["latency_ms"]), _fmt(r["aircraft_response_ms"]), _fmt(r["servo_share_ms"])]
         lines.append(_row(cells + ["pass" if r["pass"] else "FAIL"]))
     a0 = doc[axes[0]]
@@ -277,9 +273,11 @@ def _report(doc: dict, axes: list[str]) -> str:
             lines.append(
                 _row([s["stage"], s["where"], cfg, s["frames"], f"{s['effective_ms']:.1f}"])
             )
-    lines.append(_row(["control phase in its frame", "input", "0 to 1 frame", "—", "repeats"]))
+    frame = f"{a0['input_frame_ms']:.1f}"
+    lines.append(_row(["control phase in its frame", "input", "0 to 1 frame", "—", frame]))
     expected = a0["configured_total_ms"] + (a0["servo_share_ms"] or 0.0)
-    total = f"measured median {_fmt(a0['transport_delay_ms'])}"
+    b0 = a0["transport_delay_bound_ms"]
+    total = "—" if b0 is None else f"measured {b0[0]:.1f} to {b0[1]:.1f}"
     lines.append(_row(["**total**", "", f"stages + servo {expected:.1f} + phase", "", total]))
     if "perception_onsets" in a0:
         lines += [
