@@ -254,6 +254,24 @@ def test_ray_executor_gives_the_same_metrics(fighter_short, tmp_path):
     assert (out.out / "metrics.csv").read_bytes() == (res.out / "metrics.csv").read_bytes()
 
 
+def test_a_local_ray_instance_starts_only_with_token_authentication(
+    cosim_cli, monkeypatch, tmp_path
+):
+    from cosim.jobs.campaign import check_local_ray_auth
+
+    check_local_ray_auth("2.61.0", None)  # Ray's default for a local instance is a token
+    check_local_ray_auth("2.59.0", "token")
+    for version, mode in (("2.58.1", None), ("2.9.3", "token"), ("2.61.0", "disabled")):
+        with pytest.raises(ConfigError, match="--executor ray: .*every interface"):
+            check_local_ray_auth(version, mode)
+    # from the command line: refused before anything is flown or written
+    monkeypatch.setenv("RAY_AUTH_MODE", "disabled")
+    code, out, err = cosim_cli("campaign", "checkout", "--executor", "ray", "--out", "o")
+    assert code == 2 and err.count("\n") == 1, err
+    assert "RAY_AUTH_MODE=disabled" in err and "Traceback" not in err
+    assert not (tmp_path / "o").exists()
+
+
 def test_a_failing_run_is_recorded_and_the_others_complete(tmp_path, monkeypatch):
     from cosim.cueing import washout
 

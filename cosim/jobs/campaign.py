@@ -15,6 +15,7 @@ the number of workers.
 from __future__ import annotations
 
 import csv
+import importlib.metadata
 import io
 import os
 import signal
@@ -117,6 +118,8 @@ def run_campaign(
         spec_path = resources.find("campaigns", spec)
         spec = load_spec(spec_path)
         spec_text = spec_path.read_text()
+    if executor == "ray" and address is None:
+        check_local_ray_auth(_installed_version("ray"), os.environ.get("RAY_AUTH_MODE"))
     out = Path(out_dir)
     if not force:
         _check_same_campaign(out, spec.name)
@@ -274,6 +277,41 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, starte
             raise
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _installed_version(dist: str) -> str:
+    try:
+        return importlib.metadata.version(dist)
+    except importlib.metadata.PackageNotFoundError:
+        raise ConfigError(
+            f"--executor {dist}: {dist} is not installed (pip install 'cosim[{dist}]')"
+        ) from None
+
+
+RAY_TOKEN_AUTH_VERSION = (2, 59)  # the first Ray whose local instances require a token by default
+
+
+def check_local_ray_auth(version: str, auth_mode: str | None) -> None:
+    """Refuse to start a local Ray instance anyone on the network could use.
+
+    Ray's servers listen on every interface, and ray.init turns 127.0.0.1 into the node's own
+    address, so the instance cannot be bound to localhost; its token authentication is what keeps
+    it private (on by default for local instances from Ray 2.59)."""
+    try:
+        major_minor = tuple(int(x) for x in version.split(".")[:2])
+    except ValueError:
+        major_minor = (0, 0)
+    if major_minor < RAY_TOKEN_AUTH_VERSION:
+        raise ConfigError(
+            f"--executor ray: Ray {version} starts a local instance without authentication, "
+            "listening on every interface; install Ray >= 2.59 (pip install 'cosim[ray]')"
+        )
+    if (auth_mode or "token").strip().lower() != "token":
+        raise ConfigError(
+            f"--executor ray: RAY_AUTH_MODE={auth_mode} would start a local Ray instance without "
+            "authentication, listening on every interface; unset it or set it to 'token' "
+            "(or give --address of a cluster you secure yourself)"
+        )
 
 
 def _run_ray(todo: list[RunJob], address: str | None, onsets: bool, ended, started) -> None:
