@@ -9,12 +9,15 @@ a usage error then costs no JSBSim, PyBullet or matplotlib start-up.
 from __future__ import annotations
 
 import argparse
+import errno
 import json
 import math
 import os
 import signal
 import sys
+import tempfile
 import threading
+from pathlib import Path
 
 from cosim import resources
 from cosim.aircraft import AircraftError
@@ -52,6 +55,38 @@ def number(lo: float, hi: float, *, open_lo: bool = False):
 class _Parser(argparse.ArgumentParser):
     def error(self, message: str) -> None:  # one line, not argparse's usage block
         raise UsageError(f"{self.prog}: {message} (see '{self.prog} --help')")
+
+
+OUTPUT_OPTIONS = ("out", "record")  # every option naming a folder a command writes into
+# what a full, read-only or wrongly named place gives: the user's or the machine's, not a bug
+_OS_MISTAKES = {
+    errno.ENOSPC,
+    errno.EDQUOT,
+    errno.EROFS,
+    errno.EACCES,
+    errno.EPERM,
+    errno.ENOTDIR,
+    errno.EISDIR,
+    errno.EEXIST,
+    errno.ENAMETOOLONG,
+}
+
+
+def check_output_folder(path: str, option: str) -> None:
+    """Before anything runs: `path` is a folder, or can be made one, and can be written in."""
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise UsageError(f"{option} {path}: exists and is not a folder")
+    here = p
+    while not here.exists():
+        here = here.parent
+    if not here.is_dir():
+        raise UsageError(f"{option} {path}: {here} is a file, not a folder")
+    try:
+        with tempfile.NamedTemporaryFile(dir=here, prefix=".cosim-probe-"):
+            pass
+    except OSError as e:
+        raise UsageError(f"{option} {path}: cannot write in {here} ({e.strerror})") from None
 
 
 def _fly(args: argparse.Namespace) -> int:
@@ -473,6 +508,9 @@ def main(argv: list[str] | None = None) -> int:
         if not getattr(args, "func", None):
             parser.print_help()
             return EXIT_USAGE
+        for name in OUTPUT_OPTIONS:
+            if getattr(args, name, None):
+                check_output_folder(getattr(args, name), f"--{name}")
         return args.func(args)
     except (UsageError, ConfigError, SchedulerError) as e:
         print(f"cosim: error: {e}", file=sys.stderr)
@@ -480,6 +518,12 @@ def main(argv: list[str] | None = None) -> int:
     except AircraftError as e:
         print(f"cosim: run failed: {e}", file=sys.stderr)
         return EXIT_FAILED
+    except OSError as e:
+        if e.errno not in _OS_MISTAKES:
+            return _internal_error(e)
+        where = f" {e.filename}" if e.filename else ""
+        print(f"cosim: error: cannot write{where}: {e.strerror}", file=sys.stderr)
+        return EXIT_USAGE
     except Terminated:
         print("cosim: terminated", file=sys.stderr)
         return 128 + signal.SIGTERM
@@ -487,13 +531,17 @@ def main(argv: list[str] | None = None) -> int:
         print("cosim: interrupted", file=sys.stderr)
         return 130
     except Exception as e:  # noqa: BLE001 - a bug: one line, the traceback on request
-        if os.environ.get("COSIM_DEBUG"):
-            raise
-        print(
-            f"cosim: internal error: {type(e).__name__}: {e} (COSIM_DEBUG=1 shows the traceback)",
-            file=sys.stderr,
-        )
-        return EXIT_FAILED
+        return _internal_error(e)
+
+
+def _internal_error(e: Exception) -> int:
+    if os.environ.get("COSIM_DEBUG"):
+        raise e
+    print(
+        f"cosim: internal error: {type(e).__name__}: {e} (COSIM_DEBUG=1 shows the traceback)",
+        file=sys.stderr,
+    )
+    return EXIT_FAILED
 
 
 if __name__ == "__main__":

@@ -10,7 +10,8 @@ from __future__ import annotations
 import csv
 import io
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -113,15 +114,31 @@ def write_atomic(path: str | Path, text: str) -> None:
     write_atomic_chunks(path, (text,))
 
 
-def write_atomic_chunks(path: str | Path, chunks) -> None:
-    """`write_atomic` for text that comes in pieces, so it is never whole in memory."""
+@contextmanager
+def atomic_path(path: str | Path) -> Iterator[Path]:
+    """A temporary name beside `path` to write to; it replaces `path` when the block ends, and
+    is removed if the block fails (a full disk leaves the old file, and no debris)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(f".{path.name}.tmp{os.getpid()}")
-    with open(tmp, "w") as fh:
+    try:
+        yield tmp
+        os.replace(tmp, path)
+    except OSError as e:
+        tmp.unlink(missing_ok=True)
+        if e.filename is None:  # a write's error names no file: name the one being written
+            raise OSError(e.errno, e.strerror, str(path)) from e
+        raise
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
+
+
+def write_atomic_chunks(path: str | Path, chunks) -> None:
+    """`write_atomic` for text that comes in pieces, so it is never whole in memory."""
+    with atomic_path(path) as tmp, open(tmp, "w") as fh:
         for c in chunks:
             fh.write(c)
-    os.replace(tmp, path)
 
 
 def read_csv(path: str | Path, columns: Sequence[str] | None = None) -> dict[str, np.ndarray]:

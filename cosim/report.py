@@ -20,7 +20,7 @@ from cosim.metrics import CHANNELS, high_frequency_share, masked_error
 from cosim.pilots.stats import segment_runs  # noqa: E402
 from cosim.platforms import joint_axes, load_platform
 from cosim.published import side_by_side_section, study_section  # noqa: E402
-from cosim.recorder import Recorder, read_csv, write_atomic  # noqa: E402
+from cosim.recorder import Recorder, atomic_path, read_csv, write_atomic  # noqa: E402
 from cosim.run import COMPLETED  # noqa: E402
 
 # seed 2's Figure 3 colours: 180° turn pink, 360° turn blue, loop green, Immelmann orange
@@ -35,11 +35,14 @@ _OTHER = ["#9467bd", "#8c564b", "#17becf", "#bcbd22", "#d62728", "#7f7f7f"]
 
 
 def save_figure(fig, path: str | Path, dpi: int = 100) -> Path:
-    """Lay out, write as PNG and close a figure."""
+    """Lay out, write as PNG (atomically: never a half-written image) and close a figure."""
     fig.tight_layout()
     path = Path(path)
-    fig.savefig(path, dpi=dpi)
-    plt.close(fig)
+    try:
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=dpi, format="png")
+    finally:
+        plt.close(fig)
     return path
 
 

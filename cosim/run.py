@@ -39,6 +39,9 @@ from cosim.signals import AircraftState, Controls, Cue, MotionCommand
 EARTH_RADIUS_M = 6378137.0
 
 
+MIN_RECORDED_ROWS = 2  # a correlation, a rate and a segment need two samples
+
+
 @dataclass(frozen=True)
 class RunSpec:
     """What to fly: the aircraft, the flight, the rates and the seed."""
@@ -64,6 +67,12 @@ class RunSpec:
             )
         if self.plan is None and self.duration_s is None:
             raise ValueError("duration_s: a flight without a plan needs a duration")
+        shortest = MIN_RECORDED_ROWS / min(self.record_hz, self.base_hz)
+        if self.duration_s is not None and self.duration_s < shortest:
+            raise ValueError(
+                f"duration_s: {self.duration_s:g} s records fewer than {MIN_RECORDED_ROWS} rows "
+                f"at {min(self.record_hz, self.base_hz):g} Hz; allowed at least {shortest:g} s"
+            )
         if self.plan is not None and self.profile is None:
             raise ValueError("profile: a plan is flown with a profile (e.g. smooth, aggressive)")
 

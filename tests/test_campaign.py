@@ -329,8 +329,18 @@ def test_short_transport_threshold_campaign_reports_onsets(tmp_path):
                     {"aircraft": "f16", "plan": "fighter", "profile": "smooth", "name": "../evil"}
                 ]
             },
-            "cannot be used as a folder name",
+            "cannot name a run folder",
         ),
+        *(
+            (
+                {"flights": [{"aircraft": "f16", "plan": "fighter", "profile": "s", "name": n}]},
+                "cannot name a run folder: allowed up to 100 letters",
+            )
+            for n in ("x" * 300, "a\x00b", "two\nlines", "a|b", ".hidden", "sp ace")
+        ),
+        ({"name": "two\nlines"}, "name: 'two\\\\nlines' is not a campaign name"),
+        ({"name": "a|b"}, "is not a campaign name"),
+        ({"duration_s": 1e-9}, r"duration_s: 1e-09 s records fewer than 2 rows at 120 Hz"),
         ({"mcas": []}, "mcas: a campaign needs at least one MCA"),
         ({"colour": "red"}, "colour: unknown key"),
         # runs/<flight>__<mca>: flight a__b with MCA c and flight a with MCA b__c would collide

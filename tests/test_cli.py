@@ -1,6 +1,10 @@
 """The `cosim` command: help, one-line errors, and the first run's outputs."""
 
+import errno
 import json
+import os
+import subprocess
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -94,3 +98,82 @@ def test_an_option_out_of_its_range_is_one_line_naming_it(cosim_cli, tmp_path, a
     assert code == 2, err
     assert err.count("\n") == 1 and option in err and "internal error" not in err, err
     assert not any(tmp_path.iterdir())  # nothing flown, nothing written
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["fly", "--aircraft", "f16", "--duration", "1", "--out"],
+        ["campaign", "checkout", "--out"],
+        ["delay-test", "--axis", "roll", "--out"],
+        ["bode", "--out"],
+        ["session", "--duration", "1", "--record"],
+    ],
+)
+@pytest.mark.parametrize(
+    "place, needle",
+    [
+        ("a_file", "exists and is not a folder"),
+        ("a_file/run", "a_file is a file, not a folder"),
+        ("/proc/cosim-nowhere/run", "cannot write in /proc"),
+    ],
+)
+def test_an_output_folder_that_cannot_be_written_is_refused_before_anything_runs(
+    cosim_cli, tmp_path, command, place, needle
+):
+    (tmp_path / "a_file").write_text("mine\n")
+    code, out, err = cosim_cli(*command, place)
+    assert code == 2, err
+    assert err.count("\n") == 1 and needle in err and f"--{command[-1][2:]} {place}" in err, err
+    assert (tmp_path / "a_file").read_text() == "mine\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file"]  # nothing flown or written
+
+
+def test_a_read_only_output_folder_is_refused(cosim_cli, tmp_path):
+    if os.geteuid() == 0:
+        pytest.skip("root writes into a read-only folder (the /proc case covers root)")
+    ro = tmp_path / "ro"
+    ro.mkdir(mode=0o555)
+    code, out, err = cosim_cli("fly", "--duration", "1", "--out", "ro/run")
+    assert code == 2 and "cannot write in ro" in err, err
+
+
+def _tmpfs(path: Path, size: str) -> bool:
+    path.mkdir()
+    r = subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(path)])
+    return r.returncode == 0
+
+
+@pytest.fixture
+def full_disk(tmp_path):
+    """A 256 KiB file system: a 20 s log (about 2 MB) fills it."""
+    disk = tmp_path / "disk"
+    if not _tmpfs(disk, "256k"):
+        pytest.skip("cannot mount a tmpfs here (needs root); the write's clean-up is unit-tested")
+    yield disk
+    subprocess.run(["umount", str(disk)], check=True)
+
+
+def test_a_full_disk_is_one_line_naming_the_file_and_leaves_no_debris(cosim_cli, full_disk):
+    (full_disk / "earlier.txt").write_text("kept\n")
+    code, out, err = cosim_cli("fly", "--duration", "20", "--out", "run", cwd=full_disk)
+    assert code == 2, err
+    assert err == "cosim: error: cannot write run/log.csv: No space left on device\n"
+    assert sorted(p.name for p in full_disk.rglob("*")) == ["earlier.txt", "run"]
+    assert (full_disk / "earlier.txt").read_text() == "kept\n"
+
+
+def test_a_write_that_fails_keeps_the_old_file_and_leaves_no_temporary(tmp_path):
+    from cosim.recorder import write_atomic, write_atomic_chunks
+
+    target = tmp_path / "log.csv"
+    write_atomic(target, "old\n")
+
+    def chunks():
+        yield "new, half"
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    with pytest.raises(OSError) as e:
+        write_atomic_chunks(target, chunks())
+    assert e.value.errno == errno.ENOSPC and e.value.filename == str(target)
+    assert target.read_text() == "old\n" and [p.name for p in tmp_path.iterdir()] == ["log.csv"]

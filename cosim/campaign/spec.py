@@ -3,6 +3,7 @@ anything flies, and the runs it plans (`RunJob`: one (flight, MCA), its folder a
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Literal
@@ -12,7 +13,12 @@ from cosim.aircraft import load_config
 from cosim.config import ConfigError, num
 from cosim.cueing import capabilities, load_preset, mca_label
 from cosim.pilots.plan import check_for_aircraft, load_plan
-from cosim.run import RunSpec, run_hash
+from cosim.run import MIN_RECORDED_ROWS, RunSpec, run_hash
+
+MAX_NAME = 100  # a run folder is <flight>__<mca>: two names stay under 255 bytes
+RUN_NAME = re.compile(rf"[A-Za-z0-9][A-Za-z0-9._+-]{{0,{MAX_NAME - 1}}}")
+# a campaign's name titles its report: no control characters and no table separator
+_PRINTABLE_NAME = re.compile(rf"[^\x00-\x1f\x7f|]{{1,{MAX_NAME}}}")
 
 
 @dataclass(frozen=True)
@@ -55,10 +61,21 @@ class CampaignSpec:
         mca_labels = [mca_label(m) for m in self.mcas]
         if len(set(mca_labels)) != len(mca_labels):
             raise ValueError(f"mcas: two MCAs share a name ({mca_labels})")
+        if self.duration_s is not None and self.duration_s * self.base_hz < MIN_RECORDED_ROWS:
+            raise ValueError(
+                f"duration_s: {self.duration_s:g} s records fewer than {MIN_RECORDED_ROWS} rows at "
+                f"{self.base_hz:g} Hz; allowed at least {MIN_RECORDED_ROWS / self.base_hz:g} s"
+            )
+        if not _PRINTABLE_NAME.fullmatch(self.name):
+            raise ValueError(
+                f"name: {self.name[:60]!r} is not a campaign name: up to {MAX_NAME} printable "
+                "characters without '|'"
+            )
         for lab in labels + mca_labels:
-            if not lab or any(c in lab for c in "/\\") or lab.startswith(".") or ".." in lab:
+            if not RUN_NAME.fullmatch(lab) or ".." in lab:
                 raise ValueError(
-                    f"flights/mcas: '{lab}' cannot be used as a folder name inside the output"
+                    f"flights/mcas: {lab[:60]!r} cannot name a run folder: allowed up to "
+                    f"{MAX_NAME} letters, digits and . _ - + (not starting with '.')"
                 )
             if "__" in lab:  # runs/<flight>__<mca>: a__b × c and a × b__c would share a folder
                 raise ValueError(
