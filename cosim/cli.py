@@ -14,6 +14,7 @@ import json
 import math
 import os
 import signal
+import socket
 import sys
 import tempfile
 import threading
@@ -87,6 +88,26 @@ def check_output_folder(path: str, option: str) -> None:
             pass
     except OSError as e:
         raise UsageError(f"{option} {path}: cannot write in {here} ({e.strerror})") from None
+
+
+def display_problem(display: str | None) -> str | None:
+    """Why an X display cannot be reached (None when its server answers a connection)."""
+    if not display:
+        return "no display (DISPLAY is not set)"
+    host, _, rest = display.rpartition(":")
+    number = rest.split(".")[0]
+    if not number.isdigit():
+        return f"DISPLAY={display} is not an X display name"
+    try:
+        if host in ("", "unix"):
+            with socket.socket(socket.AF_UNIX) as s:
+                s.settimeout(2.0)
+                s.connect(f"/tmp/.X11-unix/X{number}")
+        else:
+            socket.create_connection((host, 6000 + int(number)), timeout=2.0).close()
+    except OSError as e:
+        return f"no X server answers on DISPLAY={display} ({e.strerror or e})"
+    return None
 
 
 def _fly(args: argparse.Namespace) -> int:
@@ -229,6 +250,12 @@ def _session(args: argparse.Namespace) -> int:
 
     if not args.gui and not sys.stdin.isatty():
         raise UsageError("cosim session: the terminal front end needs a terminal (or use --gui)")
+    if args.gui:
+        problem = display_problem(os.environ.get("DISPLAY"))
+        if problem:  # PyBullet would end the process with no word of why
+            raise UsageError(
+                f"cosim session --gui: {problem}; run it under xvfb-run, or without --gui"
+            )
     session(
         aircraft=args.aircraft,
         platform=args.platform,

@@ -4,6 +4,7 @@ import errno
 import json
 import os
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -177,3 +178,27 @@ def test_a_write_that_fails_keeps_the_old_file_and_leaves_no_temporary(tmp_path)
         write_atomic_chunks(target, chunks())
     assert e.value.errno == errno.ENOSPC and e.value.filename == str(target)
     assert target.read_text() == "old\n" and [p.name for p in tmp_path.iterdir()] == ["log.csv"]
+
+
+@pytest.mark.parametrize(
+    "display, needle",
+    [
+        (None, "no display (DISPLAY is not set)"),
+        (":987", "no X server answers on DISPLAY=:987"),
+        ("nonsense", "DISPLAY=nonsense is not an X display name"),
+    ],
+)
+def test_a_gui_session_without_a_display_says_so(tmp_path, display, needle):
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    if display is not None:
+        env["DISPLAY"] = display
+    p = subprocess.run(
+        [sys.executable, "-m", "cosim", "session", "--gui", "--duration", "1"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        env=env,
+        timeout=120,
+    )
+    assert p.returncode == 2, p.stderr
+    assert p.stderr.count("\n") == 1 and needle in p.stderr and "xvfb-run" in p.stderr
