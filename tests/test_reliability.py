@@ -97,6 +97,12 @@ def test_truncated_files_are_one_line_errors(kind, tmp_path):
     assert str(p) in str(e.value) and "\n" not in str(e.value)
 
 
+def _log(times: list[float]) -> str:
+    """A replay log of level flight at these times."""
+    head = "t,ac_fx,ac_fy,ac_fz,ac_p,ac_q,ac_r,pitch_deg,roll_deg\n"
+    return head + "".join(f"{t!r},0,0,-9.8,0,0,0,0,0\n" for t in times)
+
+
 @pytest.mark.parametrize(
     "content,needle",
     [
@@ -110,6 +116,10 @@ def test_truncated_files_are_one_line_errors(kind, tmp_path):
             "t,ac_fx,ac_fy,ac_fz,ac_p,ac_q,ac_r,pitch_deg,roll_deg\n0,0,0,-9.8,0,0,0,0,0\n0,0,0,-9.8,0,0,0,0,0\n0,0,0,-9.8,0,0,0,0,0\n",
             "strictly increasing",
         ),
+        (_log([0, 0.01, 0.02, 0.5, 0.51]), "uneven steps (the MCA runs at one rate): row 4"),
+        (_log([0, 0.0083, 0.0166, 0.025, 0.0333, 0.05]), "row 6 comes 0.0167 s after"),
+        (_log([0, 1, 2, 3]), "column t: a step of 1 s; allowed 0.0005 to 0.1 s"),
+        (_log([0, 1e-5, 2e-5, 3e-5]), "a step of 1e-05 s"),
     ],
 )
 def test_bad_logs_for_replay_exit_2_in_one_line_and_write_nothing(

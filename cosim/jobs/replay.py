@@ -21,6 +21,9 @@ from cosim.outputs import versions
 from cosim.perception import onset_delays
 from cosim.recorder import csv_chunks, read_csv, write_atomic
 
+MIN_STEP_S, MAX_STEP_S = 1 / 2000, 1 / 10  # the rates a run may have (RunSpec.base_hz)
+STEP_TOLERANCE = 0.01  # of the median step: what the recorded times' rounding could make
+
 NEEDED = ["t", "ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r", "pitch_deg", "roll_deg"]
 
 
@@ -41,6 +44,20 @@ def read_log(path: str | Path) -> dict[str, np.ndarray]:
     t = cols["t"]
     if len(t) < 3 or np.any(np.diff(t) <= 0):
         raise ConfigError(f"{path}: column t: needs at least 3 rows, strictly increasing")
+    steps = np.diff(t)
+    dt = float(np.median(steps))
+    if not MIN_STEP_S <= dt <= MAX_STEP_S:
+        raise ConfigError(
+            f"{path}: column t: a step of {dt:g} s; allowed {MIN_STEP_S:g} to {MAX_STEP_S:g} s "
+            f"({1 / MAX_STEP_S:g} to {1 / MIN_STEP_S:g} Hz)"
+        )
+    k = int(np.argmax(np.abs(steps - dt)))
+    if abs(steps[k] - dt) > STEP_TOLERANCE * dt:
+        raise ConfigError(
+            f"{path}: column t: uneven steps (the MCA runs at one rate): row {k + 2} comes "
+            f"{steps[k]:g} s after the one before, the median step is {dt:g} s (allowed "
+            f"±{STEP_TOLERANCE:.0%})"
+        )
     return cols
 
 
