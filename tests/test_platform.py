@@ -3,12 +3,15 @@
 import dataclasses
 import importlib.util
 import math
+import re
+import shutil
 
 import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from cosim.config import ConfigError
 from cosim.frames import G0_MPS2
 from cosim.platforms import load_platform
 from cosim.platforms.felt import cockpit_R
@@ -39,10 +42,85 @@ def cmd(pos=(0.0, 0.0, 0.0), euler=(0.0, 0.0, 0.0), rail=0.0):
 
 
 def test_committed_urdf_matches_the_platform_yaml():
+    assert (SPEC.folder / SPEC.urdf).read_text() == _make_urdf().urdf(SPEC)
+
+
+def _make_urdf():
     spec = importlib.util.spec_from_file_location("make_urdf", ROOT / "scripts" / "make_urdf.py")
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    assert (SPEC.folder / SPEC.urdf).read_text() == mod.urdf(SPEC)
+    return mod
+
+
+def _edited_sivor(tmp_path, old: str, new: str, rewrite_urdf: bool = False):
+    """A copy of the shipped SIVOR folder with one edit of its platform.yaml."""
+    folder = tmp_path / "sivor"
+    shutil.copytree(SPEC.folder, folder)
+    text = (folder / "platform.yaml").read_text()
+    assert old in text
+    (folder / "platform.yaml").write_text(text.replace(old, new))
+    if rewrite_urdf:
+        (folder / "sivor.urdf").write_text(_make_urdf().urdf(load_platform(folder)))
+    return folder
+
+
+@pytest.mark.parametrize(
+    "old, new, needle",
+    [
+        ("a2_a3_m: 1.400", "a2_a3_m: 1.500", "the eye at joints"),
+        ("wrist_flange_m: 0.372", "wrist_flange_m: 0.300", "the eye at joints"),
+        ("eye_m: [0.85, 0.0, 0.30]", "eye_m: [0.85, 0.0, 0.40]", "the eye at joints"),
+        ("size_m: [1.6, 1.1, 1.3]", "size_m: [1.8, 1.1, 1.3]", "cockpit box (1.6, 1.1, 1.3) m"),
+        ("upper_deg: 17.5", "upper_deg: 30.0", "joint a2: limits [-2.26893, 0.305433]"),
+        ("travel_m: 3.5 ", "travel_m: 3.0 ", "joint rail: limits [-3.5, 3.5]"),
+    ],
+)
+def test_a_urdf_that_no_longer_matches_platform_yaml_is_refused(tmp_path, old, new, needle):
+    folder = _edited_sivor(tmp_path, old, new)
+    spec = load_platform(folder)
+    with pytest.raises(ConfigError, match="sivor.urdf: does not match .*platform.yaml: ") as e:
+        Platform(spec, DT).close()
+    assert needle in str(e.value) and "make_urdf.py sivor" in str(e.value), e.value
+    # written again from the edited platform.yaml, the same machine is accepted
+    (folder / "sivor.urdf").write_text(_make_urdf().urdf(spec))
+    Platform(load_platform(folder), DT).close()
+
+
+@pytest.mark.parametrize(
+    "park, needle",
+    [
+        (
+            "joints_deg: [0.0, -140.0, 110.0, 0.0, -20.0, 0.0]",
+            "park: joints_deg[1]: -140 is beyond a2's",
+        ),
+        ("joints_deg: [0.0, -90.0, 110.0, 0.0, -20.0, 400.0]", "park: joints_deg[5]: 400"),
+        ("rail_m: 4.0\n  joints_deg: [0.0, -90.0, 110.0, 0.0, -20.0, 0.0]", "park: rail_m: 4"),
+    ],
+)
+def test_a_park_pose_beyond_the_limits_is_refused_naming_the_key(tmp_path, park, needle):
+    folder = _edited_sivor(
+        tmp_path,
+        "rail_m: 0.0\n  joints_deg: [0.0, -90.0, 110.0, 0.0, -20.0, 0.0]",
+        "rail_m: 0.0\n  " + park if not park.startswith("rail_m") else park,
+    )
+    with pytest.raises(ConfigError, match=re.escape(needle)) as e:
+        load_platform(folder)
+    assert str(folder / "platform.yaml") in str(e.value)
+
+
+def test_a_park_pose_that_touches_the_rail_is_refused_before_anything_flies(tmp_path, cosim_cli):
+    folder = _edited_sivor(
+        tmp_path,
+        "joints_deg: [0.0, -90.0, 110.0, 0.0, -20.0, 0.0]",
+        "joints_deg: [0.0, -60.0, 110.0, 0.0, -20.0, 0.0]",
+    )
+    with pytest.raises(ConfigError, match="park: at the park pose to neutral the platform touches"):
+        Platform(load_platform(folder), DT).close()
+    argv = ["fly", "--platform", str(folder), "--mca", "baseline", "--duration", "1"]
+    code, out, err = cosim_cli(*argv, "--out", "o")
+    lines = [x for x in err.splitlines() if not x.startswith("pybullet build time")]  # its banner
+    assert code == 2 and len(lines) == 1 and "park:" in lines[0], err
+    assert not (tmp_path / "o" / "log.csv").exists()
 
 
 def test_arm_dimensions_are_the_data_sheet():
@@ -493,3 +571,17 @@ def test_random_commands_never_touch_and_never_break_a_limit(protected, seq):
     assert not any(f.collision for f in out)
     assert min(f.clearance_m for f in out) >= 0.0
     assert p.limit_violations == violations
+
+
+def test_a_campaign_on_a_stale_urdf_is_refused_before_it_flies(tmp_path):
+    import yaml
+
+    from cosim.campaign.spec import load_spec
+
+    folder = _edited_sivor(tmp_path, "a2_a3_m: 1.400", "a2_a3_m: 1.500")
+    data = yaml.safe_load((ROOT / "data" / "campaigns" / "checkout.yaml").read_text())
+    data["platform"] = str(folder)
+    p = tmp_path / "c.yaml"
+    p.write_text(yaml.safe_dump(data))
+    with pytest.raises(ConfigError, match=r"c.yaml: platform: .*sivor.urdf: does not match"):
+        load_spec(p)

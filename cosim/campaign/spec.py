@@ -13,6 +13,7 @@ from cosim.aircraft import load_config
 from cosim.config import ConfigError, num
 from cosim.cueing import capabilities, load_preset, mca_label
 from cosim.pilots.plan import check_for_aircraft, load_plan
+from cosim.platforms import build_platform, load_platform
 from cosim.run import MIN_RECORDED_ROWS, RunSpec, run_hash
 
 MAX_NAME = 100  # a run folder is <flight>__<mca>: two names stay under 255 bytes
@@ -105,6 +106,10 @@ def check_spec(spec: CampaignSpec, path: str) -> CampaignSpec:
                 )
         except ConfigError as e:
             raise ConfigError(f"{path}: flights[{i}]: {e}") from None
+    try:  # the platform's own checks (its URDF against platform.yaml, its park move)
+        build_platform(load_platform(spec.platform), 1.0 / spec.base_hz).close()
+    except ConfigError as e:
+        raise ConfigError(f"{path}: platform: {e}") from None
     for i, m in enumerate(spec.mcas):
         try:
             load_preset(spec.platform, m)

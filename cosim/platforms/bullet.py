@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 import pybullet as pb
 
+from cosim.config import ConfigError
 from cosim.platforms.config import PlatformSpec
 
 MOVING = ["rail_joint", "a1", "a2", "a3", "a4", "a5", "a6"]
@@ -49,7 +50,8 @@ class BulletPlatform:
         try:
             self.robot = pb.loadURDF(str(path), useFixedBase=True, flags=flags, physicsClientId=c)
         except pb.error as e:
-            raise PlatformError(f"{path}: PyBullet cannot load it: {e}") from None
+            self.close()
+            raise ConfigError(f"{path}: PyBullet cannot load it: {e}") from None
         floor_shape = pb.createCollisionShape(
             pb.GEOM_BOX, halfExtents=[15, 8, 0.05], physicsClientId=c
         )
@@ -66,6 +68,12 @@ class BulletPlatform:
             info = pb.getJointInfo(self.robot, i, physicsClientId=c)
             joints[info[1].decode()] = i
             self.link[info[12].decode()] = i
+        missing = [n for n in MOVING if n not in joints] + [
+            n for n in ("cockpit", "eye", *CLEARANCE_LINKS) if n not in self.link
+        ]
+        if missing:
+            self.close()
+            raise ConfigError(f"{path}: has no joint or link {', '.join(missing)}")
         self.joint_ids = [joints[n] for n in MOVING]
         self.cockpit = self.link["cockpit"]
         # the carriage always rests on the rail bed
@@ -73,6 +81,18 @@ class BulletPlatform:
             self.robot, self.robot, -1, self.link["carriage"], 0, physicsClientId=c
         )
         self.clearance_names = {self.link[n]: n for n in CLEARANCE_LINKS}
+
+    def joint_limits(self) -> list[tuple[float, float]]:
+        """The moving joints' lower and upper limits as the URDF gives them (m, rad)."""
+        info = [pb.getJointInfo(self.robot, i, physicsClientId=self.cid) for i in self.joint_ids]
+        return [(float(j[8]), float(j[9])) for j in info]
+
+    def box_size(self, name: str) -> tuple[float, ...] | None:
+        """The full size of a link's collision box (None if its shape is not one box)."""
+        shapes = pb.getCollisionShapeData(self.robot, self.link[name], physicsClientId=self.cid)
+        if len(shapes) != 1 or shapes[0][2] != pb.GEOM_BOX:
+            return None
+        return tuple(float(x) for x in shapes[0][3])
 
     def close(self) -> None:
         if pb.isConnected(self.cid):

@@ -114,6 +114,17 @@ class PlatformSpec:
     def __post_init__(self) -> None:
         if len(self.joints) != 6:
             raise ValueError(f"joints: a six-axis arm needs 6 joints, got {len(self.joints)}")
+        for i, (j, v) in enumerate(zip(self.joints, self.park.joints_deg)):
+            if not j.lower_deg <= v <= j.upper_deg:
+                raise ValueError(
+                    f"park: joints_deg[{i}]: {v:g} is beyond {j.name}'s limits, allowed "
+                    f"[{j.lower_deg:g}, {j.upper_deg:g}]"
+                )
+        if abs(self.park.rail_m) > self.rail.travel_m:
+            raise ValueError(
+                f"park: rail_m: {self.park.rail_m:g} is beyond the rail's travel, allowed "
+                f"[{-self.rail.travel_m:g}, {self.rail.travel_m:g}]"
+            )
 
     @property
     def folder(self) -> Path:

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cosim.config import config_hash
+from cosim.config import ConfigError, config_hash
 from cosim.lti import AxisFilters, lp2
 from cosim.platforms import JointAxis
 from cosim.platforms.bullet import BulletPlatform
@@ -38,6 +38,13 @@ def _rail_of(frame: PlatformFrame) -> float:
 # across the workspace), and another copy of the configuration (~180° away) is never chosen
 MAX_TARGET_STEP_RAD = math.radians(3.0)
 A3_SELF_MARGIN_RAD = math.radians(8.0)
+URDF_TOL = 1e-4  # m or rad: a URDF writes six significant digits
+PARK_MOVE_CHECKS = 60  # poses checked along the park move (as the run's park_to does)
+# joint positions, as fractions of each joint's range, where the URDF's eye must be the chain's
+FK_CHECKS = (
+    np.array([0.30, 0.60, 0.45, 0.70, 0.55, 0.35, 0.65]),
+    np.array([0.80, 0.25, 0.75, 0.30, 0.40, 0.70, 0.20]),
+)
 PROJECTION_STEPS = 8  # bisection steps onto the envelope's boundary: 1/256 of a frame's step
 TRACK_M, TRACK_RAD = 0.02, math.radians(2.0)  # a pose off its command by more is counted
 
@@ -146,6 +153,7 @@ class Platform:
         if self.q_neutral is None:
             raise ValueError(f"{spec.name}: the neutral pose {spec.neutral.eye_m} is not reachable")
         self._target_step = (ch.vmax * dt_s * (1.0 + 1e-9)).tolist()
+        self._check_model()
         self.a3_range = self._a3_free_range()
         # the limiter keeps A3 inside that range as it keeps every joint inside its limits
         # (its braking envelope: no overshoot past it, whatever the targets do)
@@ -382,6 +390,59 @@ class Platform:
             if c.colliding or c.clearance_m < self.envelope_m:
                 return None
         return q
+
+    def _check_model(self) -> None:
+        """The URDF is the machine platform.yaml describes (joint limits, the chain to the eye,
+        the cockpit's box), and the park pose and its move to neutral touch nothing: a stale
+        URDF, or a park the arm cannot leave, is refused before anything flies."""
+        urdf, yaml_path = self.spec.folder / self.spec.urdf, self.spec.folder / "platform.yaml"
+        problem = self._urdf_mismatch()
+        if problem:
+            self.close()
+            raise ConfigError(
+                f"{urdf}: does not match {yaml_path}: {problem}; write the URDF again from "
+                f"platform.yaml (python scripts/make_urdf.py {self.spec.name})"
+            )
+        traj = self.quintic(self.q_park, self.q_neutral)
+        for i in range(0, len(traj), max(1, (len(traj) - 1) // PARK_MOVE_CHECKS)):
+            self.bullet.set_joints(traj[i])
+            c = self.bullet.contact()
+            if c.colliding or self.bullet.self_colliding():
+                self.close()
+                where = "at the park pose" if i == 0 else f"{i * self.dt_s:.1f} s into its move"
+                hit = c.nearest if c.clearance_m < 0 else "itself, link against link"
+                raise ConfigError(
+                    f"{yaml_path}: park: {where} to neutral the platform touches {hit}; "
+                    "allowed a park pose whose move to neutral is clear"
+                )
+        self.bullet.set_joints(self.q_neutral)
+
+    def _urdf_mismatch(self) -> str | None:
+        ch, b = self.chain, self.bullet
+        names = ["rail", *(j.name for j in self.spec.joints)]
+        for n, (lo, hi), lo_s, hi_s in zip(names, b.joint_limits(), ch.lower, ch.upper):
+            if abs(lo - lo_s) > URDF_TOL or abs(hi - hi_s) > URDF_TOL:
+                yaml_lim = f"[{lo_s:.6g}, {hi_s:.6g}]"
+                return f"joint {n}: limits [{lo:.6g}, {hi:.6g}], platform.yaml {yaml_lim}"
+        size = b.box_size("cockpit")
+        if (
+            size is not None
+            and max(abs(x - y) for x, y in zip(size, self.spec.cockpit.size_m)) > 1e-3
+        ):
+            return f"cockpit box {size} m, platform.yaml size_m {list(self.spec.cockpit.size_m)}"
+        span = ch.upper - ch.lower
+        for q in [self.q_park, self.q_neutral, *(ch.lower + f * span for f in FK_CHECKS)]:
+            b.set_joints(q)
+            p, R = b.link_pose("eye")
+            want = ch.frames(q)["eye"]
+            dp = float(np.linalg.norm(p - want.p))
+            dR = float(np.abs(R - want.R).max())
+            if dp > 1e-3 or dR > 1e-3:
+                return (
+                    f"the eye at joints {np.round(q, 3).tolist()} is {dp:.3f} m from where the "
+                    "arm geometry puts it"
+                )
+        return None
 
     def _a3_free_range(self) -> tuple[float, float]:
         """A3's range without the arm touching itself (the upper arm against the forearm when
