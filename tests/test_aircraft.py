@@ -1,7 +1,10 @@
 """The JSBSim adapter and the pilot-station cue, against physics and JSBSim's own output."""
 
 import dataclasses
+import json
 import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -117,10 +120,47 @@ def test_models_write_no_files_in_the_working_directory(tmp_path, monkeypatch):
     assert os.listdir(tmp_path) == []
 
 
+OWN_PORTS = """
+import glob, os, re
+def own_ports():
+    inodes = set()
+    for fd in glob.glob("/proc/self/fd/*"):
+        try:
+            m = re.fullmatch(r"socket:\\[(\\d+)\\]", os.readlink(fd))
+        except OSError:
+            continue
+        if m:
+            inodes.add(m.group(1))
+    ports = set()
+    for table in ("tcp", "tcp6", "udp", "udp6"):
+        try:
+            rows = open(f"/proc/net/{table}").read().splitlines()[1:]
+        except OSError:
+            continue
+        ports |= {int(r.split()[1].rsplit(":", 1)[1], 16) for r in rows if r.split()[9] in inodes}
+    return ports
+"""
+STOCK_737_PORTS = {5137, 5139}  # the <input> and <output> sockets of JSBSim's own 737
+
+
 def test_two_aircraft_with_sockets_removed_load_side_by_side():
-    # the stock 737 binds ports 5137/5139; the patched copy must not, so two coexist quietly
+    ns: dict = {}
+    exec(OWN_PORTS, ns)
     a, b = Aircraft(load_config("b737")), Aircraft(load_config("b737"))
+    a.step(), b.step()
     assert a.state.alt_m == b.state.alt_m
+    assert not ns["own_ports"]() & STOCK_737_PORTS
+    # the check sees them: JSBSim's stock 737, in a process of its own, opens both
+    stock = OWN_PORTS + (
+        "import jsbsim\n"
+        "fdm = jsbsim.FGFDMExec(jsbsim.get_default_root_dir())\n"
+        "fdm.set_debug_level(0)\n"
+        "fdm.load_model('737')\n"
+        "fdm.run_ic()\n"
+        "print(sorted(own_ports()))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", stock], capture_output=True, text=True, timeout=120)
+    assert STOCK_737_PORTS <= set(json.loads(out.stdout.strip().splitlines()[-1])), out.stderr
 
 
 def test_reset_after_a_flight_trims_like_a_fresh_load():

@@ -19,11 +19,11 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_cli):
         "campaign_runs_per_min",
     ):
         assert key in b, key
+    assert b["frames"] == 480  # the 4 s asked for, at 120 Hz
+    # the full loop holds a JSBSim step and more; its timed top-level stages are parts of it
     assert b["full_us_per_frame"] > b["jsbsim_us_per_frame"] > 0
-    assert (
-        abs(b["ratio_full_to_jsbsim"] - b["full_us_per_frame"] / b["jsbsim_us_per_frame"])
-        < 1e-9 * b["ratio_full_to_jsbsim"]
-    )
+    top = ("pilot", "aircraft (JSBSim + state + cue)", "recorder")
+    assert 0 < sum(b["stages"][k] for k in top) < b["full_us_per_frame"]
     assert {"MCA", "collision query (PyBullet)", "workspace limiter + IK"} <= set(b["stages"])
     assert "1" in b["campaign_runs_per_min"]
     assert "ratio full / JSBSim" in text

@@ -61,7 +61,8 @@ def test_real_time_clock_never_runs_ahead_of_the_wall_clock():
     # the 36th tick may start no earlier than 35 dt after the first
     assert elapsed >= 35 / 120
     summ = stats.summary()
-    assert summ["frames"] == 36 and summ["overruns"] == 0
+    # (overruns depend on the machine's load: their counting is tested on a fake clock)
+    assert summ["frames"] == 36
     assert {"jitter_ms_p50", "jitter_ms_p99", "jitter_ms_max"} <= summ.keys()
 
 

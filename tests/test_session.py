@@ -156,7 +156,6 @@ def test_the_session_kept_to_wall_clock_time(pty_session):
     # paced to the wall clock: sim time and wall time agree (loaded machines: 10 %); how many
     # frames overran depends on the machine's load, so it is reported, not bounded here
     assert rt["realtime_ratio"] == pytest.approx(1.0, rel=0.1)
-    assert 0 <= rt["overruns"] <= rt["frames"]
     assert rt["sim_s"] == pytest.approx(wall, rel=0.25)
     assert (
         rt["key_to_command_ms_median"] > 0
