@@ -47,6 +47,13 @@ def test_a_bad_parameter_key_or_bound_is_named(tmp_path):
     p = _specs(tmp_path, params=[{"key": "tilt.wn_rps.0", "lower": 3.0, "upper": 2.0}])
     with pytest.raises(ConfigError, match=r"parameters\[0\]: lower 3.0 must be below upper 2.0"):
         load_tune(p)
+    twice = [
+        {"key": "tilt.wn_rps.0", "lower": 1.0, "upper": 2.0},
+        {"key": "tilt.wn_rps.0", "lower": 3.0, "upper": 4.0},
+    ]
+    p = _specs(tmp_path, params=twice)
+    with pytest.raises(ConfigError, match=r"parameters\[1\].key: 'tilt.wn_rps.0' is already"):
+        load_tune(p)
 
 
 def _result(out, generation: int, candidate: str) -> dict:

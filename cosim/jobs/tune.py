@@ -124,7 +124,14 @@ def load_tune(path: str | Path) -> Tune:
     if not spec.parameters:
         raise ConfigError(f"{path}: parameters: a search needs at least one parameter")
     leaves = _leaves(preset)
+    seen: dict[str, int] = {}
     for i, p in enumerate(spec.parameters):
+        if p.key in seen:  # one dimension searched twice: the last value would silently win
+            raise ConfigError(
+                f"{path}: parameters[{i}].key: '{p.key}' is already parameters[{seen[p.key]}]; "
+                "allowed once"
+            )
+        seen[p.key] = i
         if p.key not in leaves:
             raise ConfigError(
                 f"{path}: parameters[{i}].key: '{p.key}' is not a number in {ppath}, "
