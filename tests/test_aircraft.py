@@ -172,3 +172,17 @@ def test_reset_after_a_flight_trims_like_a_fresh_load():
     assert again.alt_m == fresh.alt_m and again.vt_mps == pytest.approx(fresh.vt_mps, abs=1e-9)
     assert again.pitch_rad == pytest.approx(fresh.pitch_rad, abs=1e-9)
     np.testing.assert_allclose(again.f_cg_B_mps2, fresh.f_cg_B_mps2, atol=1e-9)
+
+
+@pytest.mark.parametrize("name, least_dps", [("f16", 0.3), ("b737", 4.0), ("global5000", 3.0)])
+def test_a_negative_rudder_command_yaws_the_nose_right(name, least_dps):
+    """JSBSim's sign, which the keyboard's yaw keys follow: rudder −0.3 from trim, 1.25 s."""
+    ac = Aircraft(load_config(name))
+    t = ac.trim_controls
+    for _ in range(120):
+        ac.step(t)
+    r = []
+    for _ in range(150):
+        ac.step(Controls(t.elevator, t.aileron, -0.3, t.throttle))
+        r.append(ac.state.omega_B_rps[2])
+    assert np.degrees(max(r)) > least_dps and np.degrees(min(r)) > -0.01

@@ -89,19 +89,21 @@ def test_every_module_is_on_a_floor():
         _floor(name)
 
 
-def test_imports_go_down_or_sideways():
-    graph = _graph()
-    up = [
+def _upward(graph: dict[str, set[str]]) -> list[str]:
+    return sorted(
         f"{a} ({FLOORS[_floor(a)][0]}) imports {b} ({FLOORS[_floor(b)][0]})"
         for a, deps in graph.items()
         for b in deps
         if b != "cosim" and _floor(b) > _floor(a)
-    ]
-    assert not up, "upward imports:\n" + "\n".join(sorted(up))
+    )
 
 
-def test_no_import_circle():
-    graph = _graph()
+def test_imports_go_down_or_sideways():
+    up = _upward(_graph())
+    assert not up, "upward imports:\n" + "\n".join(up)
+
+
+def _circles(graph: dict[str, set[str]]) -> list[str]:
     # the package's __init__ imports nothing of its own, so every module may import it
     graph = {a: {b for b in deps if b != "cosim"} for a, deps in graph.items()}
     state: dict[str, int] = {}
@@ -119,6 +121,11 @@ def test_no_import_circle():
     for n in sorted(graph):
         if n not in state:
             visit(n, [n])
+    return cycles
+
+
+def test_no_import_circle():
+    cycles = _circles(_graph())
     assert not cycles, "import circles:\n" + "\n".join(cycles)
 
 
@@ -150,9 +157,14 @@ def test_the_contract_sees_a_circle_and_an_upward_import(tmp_path):
     up.write_text("from cosim.run import Run\n")
     back = tmp_path / "run.py"
     back.write_text("def f():\n    from cosim import config\n")
-    assert _imports("cosim.config", up, known) == {"cosim.run"}
-    assert _imports("cosim.run", back, known) == {"cosim.config"}
-    assert _floor("cosim.run") > _floor("cosim.config")
+    graph = {
+        "cosim.config": _imports("cosim.config", up, known),
+        "cosim.run": _imports("cosim.run", back, known),
+    }
+    assert graph == {"cosim.config": {"cosim.run"}, "cosim.run": {"cosim.config"}}
+    assert _circles(graph) == ["cosim.config -> cosim.run -> cosim.config"]
+    assert [u.split(" (")[0] for u in _upward(graph)] == ["cosim.config"]
+    assert "imports cosim.run" in _upward(graph)[0]
 
 
 def _foreign_writes(tree: ast.AST) -> list[tuple[int, str]]:

@@ -2,6 +2,8 @@
 the benchmark's output, machines here are noisy)."""
 
 import json
+import math
+import os
 
 
 def test_bench_writes_the_promised_keys(tmp_path, cosim_cli):
@@ -25,7 +27,10 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_cli):
     top = ("pilot", "aircraft (JSBSim + state + cue)", "recorder")
     assert 0 < sum(b["stages"][k] for k in top) < b["full_us_per_frame"]
     assert {"MCA", "collision query (PyBullet)", "workspace limiter + IK"} <= set(b["stages"])
-    assert "1" in b["campaign_runs_per_min"]
+    cores = os.cpu_count() or 1
+    want_keys = {"1", str(cores)}  # one worker, and every core
+    assert set(b["campaign_runs_per_min"]) == want_keys
+    assert all(math.isfinite(v) and v > 0 for v in b["campaign_runs_per_min"].values())
     assert "ratio full / JSBSim" in text
     m = b["mpc"]  # 4 s at 120 Hz, a solve every m["solve_every_frames"] frames
     assert m["solves"] == -(-480 // m["solve_every_frames"])

@@ -142,11 +142,26 @@ def test_short_campaign_sets_the_published_table_beside_each_reading(fighter_sho
     whole = [r for r in rows if r["segment"] == "whole"]
     # 2 flights × 6 channels × 2 metrics × 2 published MCAs × 2 readings
     assert len(whole) == 2 * 6 * 2 * 2 * 2
+    # three cells as the paper prints them, and its MCAs as each reading flies them
+    pinned = {
+        ("smooth", "otolith_x", "rmse", "MCA1"): 3.576,
+        ("smooth", "otolith_x", "rmse", "MCA2"): 3.179,
+        ("aggressive", "scc_x", "rmse", "MCA2"): 10.398,
+    }
+    readings = {
+        "printed": {"MCA1": "baseline", "MCA2": "tuned"},
+        "tilt 3 deg/s": {"MCA1": "baseline-tiltlimit", "MCA2": "tuned-tiltlimit"},
+    }
+    seen = set()
     for r in whole:
         profile = r["flight"].rsplit("-", 1)[1]
         pub = ref.value(profile, r["channel"], r["metric"], "whole", r["published_mca"])
         assert float(r["published"]) == pub
-        assert r["mca"] == ref.readings[r["reading"]][r["published_mca"]]
+        key = (profile, r["channel"], r["metric"], r["published_mca"])
+        if key in pinned:
+            assert float(r["published"]) == pinned[key]
+            seen.add(key)
+        assert r["mca"] == readings[r["reading"]][r["published_mca"]]
         mine = ours[(r["flight"], r["mca"], "whole", r["channel"])][r["metric"]]
         assert float(r["cosim"]) == float(mine)
         assert r["floor"] != "" and r["ideal"] != ""
@@ -155,6 +170,7 @@ def test_short_campaign_sets_the_published_table_beside_each_reading(fighter_sho
             assert float(r["ratio"]) == pytest.approx(float(mine) / pub, rel=1e-12)
         else:
             assert r["ratio"] == ""
+    assert seen == set(pinned)
     report = (res.out / "report.md").read_text()
     assert "## Beside the published results" in report
     assert "## Appendix: signal definitions" in report
@@ -182,7 +198,7 @@ def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short
     assert heavy_labels(spec) == {"mpc"}  # submitted first in its flight: the longest runs
 
 
-def test_metrics_csv_equals_a_plain_recomputation_from_each_log(fighter_short):
+def test_metrics_csv_holds_each_logs_metrics_exactly(fighter_short):
     _, res = fighter_short
     lines = (res.out / "metrics.csv").read_text().splitlines()[1:]
     for r in res.results:

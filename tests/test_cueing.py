@@ -386,7 +386,9 @@ def test_threshold_gate_cues_a_lateral_onset_and_holds_below_threshold():
     big = [g.step(cue(f=(0.0, 1.0, -G0_MPS2))) for _ in range(240)]
     assert [(e.dof, e.sign, e.simulated) for e in g.events][:1] == [("lateral", 1, True)]
     assert big[-1].f_P_B_mps2[1] == pytest.approx(1.0, abs=0.05)
-    assert max(abs(c.f_P_B_mps2[1]) for c in tiny) < 0.011
+    # held, realigned through a 5 s lag: its gain at 0.5 rad/s is 1/√(1 + 2.5²) = 0.37, so the
+    # cue stays well under the input's 0.01 m/s² peak (a gate passing the input would reach it)
+    assert max(abs(c.f_P_B_mps2[1]) for c in tiny) < 0.006
 
 
 def test_onset_delays_measure_a_known_simulator_lag_per_degree_of_freedom():

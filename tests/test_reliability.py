@@ -51,6 +51,12 @@ def _paths(d, prefix=()):
             yield from _paths(v, (*prefix, i))
 
 
+def _get(d, path):
+    for k in path:
+        d = d[k]
+    return d
+
+
 def _set(d, path, value, op):
     for k in path[:-1]:
         d = d[k]
@@ -74,11 +80,21 @@ def test_mutated_files_load_or_fail_with_one_line_naming_file_and_key(kind, data
     path = data.draw(st.sampled_from(paths))
     op = data.draw(st.sampled_from(["value", "drop", "unknown"]))
     value = data.draw(BAD_VALUES)
+    old = _get(tree, path)
     _set(tree, path, value, op)
     p = tmp_path / src.name
     p.write_text(yaml.safe_dump(tree))
+    # a number made NaN or infinite is never a valid setting: it must be refused, not loaded
+    must_fail = (
+        op == "value"
+        and isinstance(old, (int, float))
+        and not isinstance(old, bool)
+        and isinstance(value, float)
+        and not math.isfinite(value)
+    )
     try:
         loader(p)
+        assert not must_fail, f"{kind}: {'.'.join(map(str, path))} = {value} was accepted"
     except ConfigError as e:
         msg = str(e)
         assert "\n" not in msg

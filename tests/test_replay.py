@@ -8,7 +8,6 @@ import pytest
 from scipy import signal as sps
 
 from cosim.jobs.fly import fly
-from cosim.lti import continuous_response, hp2
 from cosim.metrics import CHANNELS, flight_metrics
 from cosim.recorder import read_csv
 from cosim.run import RunSpec
@@ -58,7 +57,16 @@ def test_vestibular_columns_match_an_independent_lsim_of_the_seed_formulas(repla
 
 def test_metrics_recomputed_with_plain_numpy(replayed):
     rows = {(r["segment"], r["channel"]): r for r in flight_metrics(replayed)}
-    for ch, (ac, sim, _unit, thr, k) in CHANNELS.items():
+    # seed 2's definitions, written out: otoliths in m/s² masked at 0.08, canals in °/s at 3
+    channels = {
+        **{f"otolith_{a}": (f"vest_ac_f{a}", f"vest_sim_f{a}", 0.08, 1.0) for a in "xyz"},
+        **{
+            f"scc_{x}": (f"vest_ac_{r}", f"vest_sim_{r}", 3.0, 180.0 / math.pi)
+            for x, r in zip("xyz", "pqr")
+        },
+    }
+    assert set(channels) == set(CHANNELS)
+    for ch, (ac, sim, thr, k) in channels.items():
         a, f = replayed[ac] * k, replayed[sim] * k
         e = a - f
         e[np.abs(e) <= thr] = 0.0
@@ -105,8 +113,12 @@ def test_bode_csv_matches_the_seed_formula(tmp_path):
     ]
     w = np.array([float(r["omega_rps"]) for r in sel])
     mag = np.array([float(r["mag_db"]) for r in sel])
-    want = 20 * np.log10(np.abs(continuous_response(hp2(1.0, 0.782), w)))
-    np.testing.assert_allclose(mag, want, atol=1e-9)
+    # the printed filter, written out: s² / (s² + 2·0.782·s + 0.782²) at s = jω
+    s = 1j * w
+    h = s**2 / (s**2 + 2 * 1.0 * 0.782 * s + 0.782**2)
+    np.testing.assert_allclose(mag, 20 * np.log10(np.abs(h)), atol=1e-9)
+    phase = np.array([float(r["phase_deg"]) for r in sel])
+    np.testing.assert_allclose(phase, np.degrees(np.angle(h)), atol=1e-6)
     assert (out / "bode.png").stat().st_size > 20_000
 
 

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import shutil
+from pathlib import Path
 
 import pytest
 import yaml
@@ -135,7 +136,7 @@ def test_a_pull_past_the_load_limit_fails_naming_the_limit(tmp_path, cosim_cli):
 def test_a_plan_that_does_not_end_before_the_cap_is_incomplete_not_ok():
     from cosim.aircraft import load_config
     from cosim.recorder import Recorder
-    from cosim.run import COMPLETED, RunResult, RunSpec, run_status
+    from cosim.run import RunResult, RunSpec, run_status
     from cosim.scheduler import FrameStats
 
     def result(spec, completed):
@@ -145,7 +146,12 @@ def test_a_plan_that_does_not_end_before_the_cap_is_incomplete_not_ok():
 
     status, reason = run_status(result(RunSpec("f16", plan="fighter", profile="smooth"), False))
     assert status == "incomplete" and "had not ended after 3600 s" in reason
-    assert status in COMPLETED[1:]  # flown to the end, not a result: the exit code says 3
+    # flown to the end but not a result: a campaign counts it invalid (its exit code is 3), not
+    # failed and not ok
+    from cosim.jobs.campaign import CampaignResult
+
+    res = CampaignResult(Path("."), results=[{"run": "r", "status": status}])
+    assert res.invalid == res.results and res.failed == []
     assert run_status(result(RunSpec("f16", plan="fighter", profile="smooth"), True))[0] == "ok"
     # a duration the user chose cuts the plan on purpose
     capped = RunSpec("f16", plan="fighter", profile="smooth", duration_s=25.0)

@@ -3,6 +3,7 @@
 import csv
 import json
 
+import numpy as np
 import pytest
 import yaml
 
@@ -56,6 +57,16 @@ def test_a_bad_parameter_key_or_bound_is_named(tmp_path):
         load_tune(p)
 
 
+THRESHOLD = {  # seed 2's perception thresholds: 0.08 m/s², 3 °/s
+    **{f"otolith_{a}": 0.08 for a in "xyz"},
+    **{f"scc_{a}": 3.0 for a in "xyz"},
+}
+
+
+def _whole_rmse(result: dict) -> dict[str, float]:
+    return {m["channel"]: m["rmse"] for m in result["metrics"] if m["segment"] == "whole"}
+
+
 def _result(out, generation: int, candidate: str) -> dict:
     """A candidate's run on the (one) flight, as its generation's campaign recorded it."""
     run = f"f16-fighter-aggressive__{candidate}"
@@ -76,14 +87,23 @@ def test_every_candidate_is_scored_from_its_campaign(small):
     rows = list(csv.DictReader((r["out"] / "tune.csv").open()))
     # the start, then (maxiter + 1) populations of popsize × parameters
     assert len(rows) == r["evaluations"] == 1 + 2 * 3 * 2
-    base = objective([_result(r["out"], 0, "small-g000-c000")], None)["rmse"]
+    start = _whole_rmse(_result(r["out"], 0, "small-g000-c000"))
     for row in rows:
         res = _result(r["out"], int(row["generation"]), row["candidate"])
-        ev = objective([res], base)
-        assert float(row["objective"]) == ev["score"]
-        assert (row["feasible"] == "True") == ev["feasible"]
-        # the baseline washout saturates the workspace on this flight: infeasible, as scored
-        assert ev["feasible"] or ev["score"] > INFEASIBLE
+        assert res["status"] in ("ok", "collided", "halted")
+        # the documented score, by hand: the mean over the six channels of the whole-flight
+        # RMSE over the start's (at least the channel's perception threshold), plus
+        # 10 + 10 × (bad frames / frames) for a candidate that collides, saturates or breaks a
+        # joint limit
+        mine = _whole_rmse(res)
+        want = np.mean([mine[c] / max(start[c], THRESHOLD[c]) for c in THRESHOLD])
+        p, n = res["platform"], res["summary"]["frames"]
+        bad = min(n, max(p["collision_frames"], p["workspace_saturation_frames"]))
+        bad = min(n, bad + p["limit_violations"])
+        if bad:
+            want += 10.0 + 10.0 * bad / n
+        assert float(row["objective"]) == pytest.approx(want, rel=1e-12)
+        assert (row["feasible"] == "True") == (bad == 0)
     assert float(rows[0]["objective"]) > INFEASIBLE  # the start itself hits the limits
 
 

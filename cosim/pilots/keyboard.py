@@ -18,8 +18,9 @@ KEYMAP: dict[str, tuple[str, float]] = {
     "down": ("elevator", -1.0),  # pull: nose up
     "left": ("aileron", -1.0),
     "right": ("aileron", +1.0),
-    "z": ("rudder", -1.0),  # yaw left
-    "x": ("rudder", +1.0),  # yaw right
+    # JSBSim's rudder command yaws the nose left when positive (FlightGear negates its pedals)
+    "z": ("rudder", +1.0),  # yaw left
+    "x": ("rudder", -1.0),  # yaw right
     "w": ("throttle", +1.0),
     "s": ("throttle", -1.0),
 }

@@ -6,7 +6,7 @@
 # MCA1 is the baseline washout, MCA2 the tuned one; M1-M4 are the 180 deg turn, the 360 deg
 # turn, the loop and the Immelmann. The paper prints no units: the otolith rows are read as
 # m/s^2 and the canal rows as deg/s (its thresholds, 0.08 m/s^2 and 3 deg/s, are stated so).
-# tests/test_seed_table.py checks this file against the paper's text.
+# tests/test_published.py checks this file against the paper's text.
 source: Experimental Evaluation of Classical Washout Filter Configurations for Fighter Jet Motion Cueing, Figure 13
 columns: [whole, turn180, turn360, loop, immelmann]
 plan: fighter             # the campaign flights it compares with: this plan, profile = flight
