@@ -189,15 +189,26 @@ def run_status(result: RunResult) -> tuple[str, str | None]:
         return _plan_status(result)
     where = f"least clearance {p['min_clearance_m']:.3f} m ({p['min_clearance_to']})"
     hits = f"{p['collisions']} collision(s), {p['collision_frames']} frames in contact"
+    park = p.get("park_to_neutral") or {}
+    park_note = ""
+    if park.get("collisions"):
+        park_note = (
+            f"the move from park to the first pose touches {park['min_clearance_to']} "
+            f"({park['collisions']} of {park['poses_checked']} poses checked, least clearance "
+            f"{park['min_clearance_m']:.3f} m)"
+        )
+    also = f"; {park_note}" if park_note else ""
     if p["halted"]:
         if not p["collision_frames"]:
             return "halted", (
                 f"the platform's protection halted it before contact "
-                f"(margin {p['protection_margin_m']:.2f} m): {where}"
+                f"(margin {p['protection_margin_m']:.2f} m): {where}{also}"
             )
-        return "halted", f"the platform halted on a collision: {hits}, {where}"
+        return "halted", f"the platform halted on a collision: {hits}, {where}{also}"
     if p["collision_frames"]:
-        return "collided", f"{hits}, {where}: the real platform could not make this motion"
+        return "collided", f"{hits}, {where}: the real platform could not make this motion{also}"
+    if park_note:
+        return "collided", f"{park_note}: the real platform could not make this motion"
     return _plan_status(result)
 
 

@@ -37,10 +37,18 @@ def _cpu() -> tuple[str, str]:
     return model, flags
 
 
+# The MPC solves its QP to OSQP's tolerance: a last-bit difference in its inputs (another CPU's
+# BLAS kernels) changes its iterates, and over minutes of flight the trajectory drifts. Whole
+# default campaign, AMD EPYC against the Intel Xeon copy: 1.9 % (aggressive), 0.38 % (smooth);
+# every washout run within 3e-11.
+MPC_ACROSS_CPUS_REL = 0.05
+
+
 def assert_golden(metrics: Path, name: str) -> None:
     """metrics.csv against the stored copy: byte for byte on the numeric stack and CPU model it
     was made with (versions.json; speed work must not change a result, issue #10); elsewhere,
-    where the last bits of floating point may differ, every number to 1e-9 relative."""
+    where the last bits of floating point may differ, every number to 1e-9 relative (the MPC's
+    to MPC_ACROSS_CPUS_REL)."""
     from importlib.metadata import version
 
     gold = (GOLDEN / name).read_text()
@@ -58,8 +66,9 @@ def assert_golden(metrics: Path, name: str) -> None:
     for a, b in zip(g_rows[1:], n_rows[1:]):
         fa, fb = a.split(","), b.split(",")
         assert fa[:5] == fb[:5]
+        rel = MPC_ACROSS_CPUS_REL if fa[1].startswith("mpc") else 1e-9
         for x, y in zip(fa[5:], fb[5:]):
-            assert float(y) == pytest.approx(float(x), rel=1e-9, abs=1e-12, nan_ok=True), (a, b)
+            assert float(y) == pytest.approx(float(x), rel=rel, abs=1e-12, nan_ok=True), (a, b)
 
 
 def short_spec(tmp_path: Path, name: str, duration_s: float, figures: bool = False) -> Path:

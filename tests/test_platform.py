@@ -114,7 +114,7 @@ def test_a_park_pose_that_touches_the_rail_is_refused_before_anything_flies(tmp_
         "joints_deg: [0.0, -90.0, 110.0, 0.0, -20.0, 0.0]",
         "joints_deg: [0.0, -60.0, 110.0, 0.0, -20.0, 0.0]",
     )
-    with pytest.raises(ConfigError, match="park: at the park pose to neutral the platform touches"):
+    with pytest.raises(ConfigError, match="park: at the park pose the platform touches rail"):
         Platform(load_platform(folder), DT).close()
     argv = ["fly", "--platform", str(folder), "--mca", "baseline", "--duration", "1"]
     code, out, err = cosim_cli(*argv, "--out", "o")

@@ -54,6 +54,8 @@ def test_a_colliding_campaign_run_is_invalid_not_ok(low_platform, tmp_path, monk
     res = run_campaign(path, tmp_path / "out", workers=1, show_progress=False)
     (r,) = res.results
     assert r["status"] == "collided" and "could not make this motion" in r["status_reason"]
+    # the move from park down to the low neutral is not buried in platform_detail
+    assert "the move from park to the first pose touches" in r["status_reason"]
     assert res.invalid == [r] and res.failed == []
     report = (tmp_path / "out" / "report.md").read_text()
     assert "0 ok, 1 invalid" in report and "## Invalid runs" in report
@@ -156,3 +158,29 @@ def test_a_plan_that_does_not_end_before_the_cap_is_incomplete_not_ok():
     # a duration the user chose cuts the plan on purpose
     capped = RunSpec("f16", plan="fighter", profile="smooth", duration_s=25.0)
     assert run_status(result(capped, False))[0] == "ok"
+
+
+def test_a_collision_on_the_move_from_park_alone_makes_the_run_invalid():
+    from cosim.aircraft import load_config
+    from cosim.recorder import Recorder
+    from cosim.run import RunResult, RunSpec, run_status
+    from cosim.scheduler import FrameStats
+
+    spec = RunSpec("f16", duration_s=5.0, mca="baseline", platform="sivor")
+    res = RunResult(spec, load_config("f16"), Recorder([]), FrameStats(0.01), 10, 5.0, False)
+    clean = {"collisions": 0, "poses_checked": 61, "min_clearance_m": 0.4, "min_clearance_to": "x"}
+    res.platform = {
+        "halted": False,
+        "collisions": 0,
+        "collision_frames": 0,
+        "min_clearance_m": 0.45,
+        "min_clearance_to": "link4",
+        "protection_margin_m": 0.1,
+        "park_to_neutral": clean,
+    }
+    assert run_status(res) == ("ok", None)
+    res.platform["park_to_neutral"] = {**clean, "collisions": 3, "min_clearance_m": -0.02}
+    res.platform["park_to_neutral"]["min_clearance_to"] = "rail"
+    status, reason = run_status(res)
+    assert status == "collided"
+    assert reason.startswith("the move from park to the first pose touches rail (3 of 61 poses")

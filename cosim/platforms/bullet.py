@@ -9,13 +9,32 @@ floor, capped at `query_m`; a negative value is a penetration.
 
 from __future__ import annotations
 
+import os
+import sys
 from dataclasses import dataclass
 
 import numpy as np
-import pybullet as pb
 
 from cosim.config import ConfigError
 from cosim.platforms.config import PlatformSpec
+
+
+def _import_pybullet_quietly():
+    """PyBullet prints its build time on stderr as it loads: not a line for the user, whose
+    errors are one line each."""
+    sys.stderr.flush()
+    saved, devnull = os.dup(2), os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, 2)
+        import pybullet
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+        os.close(devnull)
+    return pybullet
+
+
+pb = _import_pybullet_quietly()
 
 MOVING = ["rail_joint", "a1", "a2", "a3", "a4", "a5", "a6"]
 CLEARANCE_LINKS = ["rail", "carriage", "link1", "link2", "link3", "link4"]

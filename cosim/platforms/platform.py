@@ -39,7 +39,6 @@ def _rail_of(frame: PlatformFrame) -> float:
 MAX_TARGET_STEP_RAD = math.radians(3.0)
 A3_SELF_MARGIN_RAD = math.radians(8.0)
 URDF_TOL = 1e-4  # m or rad: a URDF writes six significant digits
-PARK_MOVE_CHECKS = 60  # poses checked along the park move (as the run's park_to does)
 # joint positions, as fractions of each joint's range, where the URDF's eye must be the chain's
 FK_CHECKS = (
     np.array([0.30, 0.60, 0.45, 0.70, 0.55, 0.35, 0.65]),
@@ -393,8 +392,9 @@ class Platform:
 
     def _check_model(self) -> None:
         """The URDF is the machine platform.yaml describes (joint limits, the chain to the eye,
-        the cockpit's box), and the park pose and its move to neutral touch nothing: a stale
-        URDF, or a park the arm cannot leave, is refused before anything flies."""
+        the cockpit's box), and the park pose touches nothing: a stale URDF, or a park the arm
+        is stuck in, is refused before anything flies. (A run's move from park is checked as it
+        is made, and a collision there makes the run invalid.)"""
         urdf, yaml_path = self.spec.folder / self.spec.urdf, self.spec.folder / "platform.yaml"
         problem = self._urdf_mismatch()
         if problem:
@@ -403,18 +403,15 @@ class Platform:
                 f"{urdf}: does not match {yaml_path}: {problem}; write the URDF again from "
                 f"platform.yaml (python scripts/make_urdf.py {self.spec.name})"
             )
-        traj = self.quintic(self.q_park, self.q_neutral)
-        for i in range(0, len(traj), max(1, (len(traj) - 1) // PARK_MOVE_CHECKS)):
-            self.bullet.set_joints(traj[i])
-            c = self.bullet.contact()
-            if c.colliding or self.bullet.self_colliding():
-                self.close()
-                where = "at the park pose" if i == 0 else f"{i * self.dt_s:.1f} s into its move"
-                hit = c.nearest if c.clearance_m < 0 else "itself, link against link"
-                raise ConfigError(
-                    f"{yaml_path}: park: {where} to neutral the platform touches {hit}; "
-                    "allowed a park pose whose move to neutral is clear"
-                )
+        self.bullet.set_joints(self.q_park)
+        c = self.bullet.contact()
+        if c.colliding or self.bullet.self_colliding():
+            self.close()
+            hit = c.nearest if c.clearance_m < 0 else "itself, link against link"
+            raise ConfigError(
+                f"{yaml_path}: park: at the park pose the platform touches {hit}; allowed a "
+                "pose clear of everything"
+            )
         self.bullet.set_joints(self.q_neutral)
 
     def _urdf_mismatch(self) -> str | None:
@@ -515,20 +512,24 @@ class Platform:
         v = np.diff(traj, axis=0) / self.dt_s
         a = np.diff(v, axis=0) / self.dt_s
         n = len(traj) - 1
-        hits = 0
-        least = math.inf
+        hits = checked = 0
+        least, nearest = math.inf, ""
         for q in traj[:: max(1, n // 60)]:
             self.bullet.set_joints(q)
             c = self.bullet.contact()
             hits += int(c.colliding)
-            least = min(least, c.clearance_m)
+            checked += 1
+            if c.clearance_m < least:
+                least, nearest = c.clearance_m, c.nearest
         self.reset(q1)
         return {
             "duration_s": n * self.dt_s,
             "peak_speed_ratio": float(np.max(np.abs(v) / ch.vmax)),
             "peak_accel_ratio": float(np.max(np.abs(a) / ch.amax)) if len(a) else 0.0,
             "collisions": hits,
+            "poses_checked": checked,
             "min_clearance_m": float(least),
+            "min_clearance_to": nearest,
             "trajectory": traj,
         }
 
