@@ -198,6 +198,9 @@ def run_status(result: RunResult) -> tuple[str, str | None]:
             f"{park['min_clearance_m']:.3f} m)"
         )
     also = f"; {park_note}" if park_note else ""
+    # the flight's seconds whose motion the real platform did not make (in contact or halted)
+    lost = f"; {p['seconds_lost_s']:.1f} s of the flight lost" if p.get("seconds_lost_s") else ""
+    also = lost + also
     if p["halted"]:
         if not p["collision_frames"]:
             return "halted", (

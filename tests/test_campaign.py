@@ -408,7 +408,11 @@ def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(
     # 2 flights × 5 MCAs × (whole + 4 maneuvers) × 6 channels
     assert len(rows) == 2 * 5 * 5 * 6
     assert np.all(np.isfinite([float(r["rmse"]) for r in rows]))
-    whole = {(r["flight"], r["mca"], r["channel"]): float(r["rmse"]) for r in rows}
+    whole = {
+        (r["flight"], r["mca"], r["channel"]): float(r["rmse"])
+        for r in rows
+        if r["segment"] == "whole"
+    }
     for flight in ("f16-fighter-smooth", "f16-fighter-aggressive"):
         chans = {c for f, _, c in whole if f == flight}
         wins = [
@@ -429,6 +433,7 @@ def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(
     for r in res.results:
         detail = r["platform"]
         assert detail["collision_frames"] == 0 and detail["limit_violations"] == 0, r["run"]
+        assert detail["seconds_lost_s"] == 0.0, r["run"]
         log = read_csv(res.out / "runs" / r["run"] / "log.csv")
         q = np.stack([log[c] for c in log if c.startswith("q_a")], axis=1)
         w = 5 * 120

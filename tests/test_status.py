@@ -36,6 +36,9 @@ def test_a_halted_run_says_so(low_platform, cosim_cli):
     summary = json.loads((low_platform.parent / "o" / "summary.json").read_text())
     assert summary["status"] == "halted" and summary["platform_detail"]["halted"]
     assert summary["min_clearance_m"] < 0
+    # in the floor from the first frame and halted there: the whole 2 s flight is lost
+    assert summary["platform_detail"]["seconds_lost_s"] == pytest.approx(2.0, abs=1 / 120)
+    assert "2.0 s of the flight lost" in summary["status_reason"]
 
 
 def test_a_colliding_campaign_run_is_invalid_not_ok(low_platform, tmp_path, monkeypatch, cosim_cli):

@@ -173,6 +173,7 @@ class Platform:
         self.target_queries = 0  # PyBullet queries of a target or stop pose the bound left open
         self.margin_frames = 0  # frames closer to an obstacle than the protection margin
         self.protection_halts = 0  # halts made by the protection before any contact
+        self.lost_frames = 0  # frames the real platform could not make: in contact or halted
         self._actual = (self.q_neutral.tolist(), 0.0)  # last frame's joints and clearance
         self._last_ok: MotionCommand | None = None  # the last command inside the envelope
         self.min_clearance = (math.inf, None, False, "")  # (clearance, q, colliding, nearest)
@@ -217,6 +218,7 @@ class Platform:
             "protection_halts": self.protection_halts,
             "bound_queries": self.target_queries,
             "halted": self.halted,
+            "seconds_lost_s": self.lost_frames * self.dt_s,
             "on_collision": self.on_collision,
         }
 
@@ -619,6 +621,7 @@ class Platform:
             if self._must_stop(q, contact.clearance_m):
                 self.halted = True
                 self.protection_halts += 1
+        self.lost_frames += int(contact.colliding or self.halted)
         self._actual = (q.tolist(), contact.clearance_m)
         if contact.clearance_m < self.min_clearance[0]:
             self.min_clearance = (contact.clearance_m, q.copy(), contact.colliding, contact.nearest)
