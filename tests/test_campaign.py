@@ -389,6 +389,16 @@ def test_bad_specs_are_one_line_errors_naming_file_and_key(tmp_path, edit, needl
     assert "bad.yaml" in str(e.value) and "\n" not in str(e.value)
 
 
+def test_progress_into_a_log_is_a_line_per_finished_run(tmp_path, cosim_cli):
+    spec = short_spec(tmp_path, "checkout", 2.0)
+    code, out, err = cosim_cli("campaign", str(spec), "--out", "o", "--workers", "1")
+    assert code == 0, err
+    assert "\r" not in err and "run/s" not in err  # no bar redrawn into the log
+    assert "[1/1] f16-checkout-smooth__baseline: ok" in err.splitlines()
+    code, out, err = cosim_cli("campaign", str(spec), "--out", "o", "--workers", "1")
+    assert code == 0 and err.splitlines()[0] == "1/1 runs already done", err
+
+
 def test_campaign_cli_prints_where_the_report_is(tmp_path, cosim_cli):
     spec = short_spec(tmp_path, "fighter-washout", 3.0)
     code, out, err = cosim_cli("campaign", str(spec), "--out", "o", "--workers", "1", "--quiet")

@@ -19,6 +19,7 @@ import importlib.metadata
 import io
 import os
 import signal
+import sys
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from multiprocessing.managers import SyncManager
@@ -147,6 +148,8 @@ def run_campaign(
     def ended(name: str, result: dict) -> None:
         done[name] = result
         bar.update(1)
+        if isinstance(bar, RunLines):
+            bar.ended(name, result.get("status", "failed"))
         report.ended(name, result)
 
     try:
@@ -202,10 +205,36 @@ class _EarlyReport:
                 release_memory()
 
 
-def _progress_bar(total: int, initial: int, show: bool):
+def _progress_bar(total: int, initial: int, show: bool, stream=None):
+    """A bar on a terminal; elsewhere (a CI log, `make campaign > log`) a line per finished run,
+    since a bar redrawn into a file is a line per refresh."""
+    stream = stream or sys.stderr
+    if show and not stream.isatty():
+        return RunLines(total, initial, stream)
     from tqdm import tqdm
 
     return tqdm(total=total, initial=initial, unit="run", disable=not show, dynamic_ncols=True)
+
+
+class RunLines:
+    """The progress bar's interface, as one line per finished run."""
+
+    def __init__(self, total: int, initial: int, stream) -> None:
+        self.total, self.n, self.stream = total, initial, stream
+        if initial:
+            print(f"{initial}/{total} runs already done", file=stream, flush=True)
+
+    def update(self, k: int = 1) -> None:
+        self.n += k
+
+    def ended(self, name: str, status: str) -> None:
+        print(f"[{self.n}/{self.total}] {name}: {status}", file=self.stream, flush=True)
+
+    def set_postfix_str(self, text: str) -> None:  # a bar's live detail: not for a log
+        pass
+
+    def close(self) -> None:
+        pass
 
 
 PR_SET_PDEATHSIG = 1  # linux/prctl.h
