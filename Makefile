@@ -33,7 +33,7 @@ test: lint
 test-all: lint
 	$(BIN)/python -m pytest -q -n auto tests
 
-# The main job: seed 2's experiment (F-16, smooth and aggressive, washout baseline vs tuned).
+# The main job: the SIVOR study's experiment (F-16, smooth and aggressive, washout baseline vs tuned).
 campaign: $(STAMP)
 	$(BIN)/cosim campaign $(CAMPAIGN) --out $(CAMPAIGN_OUT)
 	@echo "report: $(CAMPAIGN_OUT)/report.md"

@@ -1,10 +1,10 @@
-# Boeing 737 (JSBSim's stock model): the transport aircraft, stand-in for seed 1's An-74.
+# Boeing 737 (JSBSim's stock model): the transport aircraft, stand-in for Kabanyachyi & Hrytsan's An-74.
 name: b737
 model: "737"
 model_dir: models   # copy without input sockets (aircraft/models/README.md)
 role: transport
 description: >-
-  Twin-jet transport from the jsbsim package, standing in for the An-74TK-200 of seed 1
+  Twin-jet transport from the jsbsim package, standing in for the An-74TK-200 of Kabanyachyi & Hrytsan
   (no An-74 model is public); trims in level flight and in turns.
 initial:
   alt_m: 6096.0

@@ -1,4 +1,4 @@
-# General Dynamics F-16 (JSBSim's stock model): the fighter, stand-in for seed 2's ADMIRE.
+# General Dynamics F-16 (JSBSim's stock model): the fighter, stand-in for the SIVOR study's ADMIRE.
 name: f16
 model: f16
 model_dir: models   # corrected copy: flaperon sign (aircraft/models/README.md)

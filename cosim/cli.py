@@ -448,9 +448,10 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--axis", choices=["pitch", "roll", "yaw", "all"], default="all")
     d.add_argument(
         "--standard",
-        choices=["faa-cd", "faa-ab", "icao-motion", "seed"],
+        choices=["faa-cd", "faa-ab", "icao-motion", "kabanyachyi-hrytsan"],
         default="faa-cd",
-        help="faa-cd 150 ms, faa-ab 300 ms, icao-motion 100 ms, seed 150 ms (default faa-cd)",
+        help="faa-cd 150 ms, faa-ab 300 ms, icao-motion 100 ms, kabanyachyi-hrytsan 150 ms "
+        "(default faa-cd)",
     )
     d.add_argument(
         "--extra-latency-ms",
@@ -458,7 +459,11 @@ def build_parser() -> argparse.ArgumentParser:
         default=0.0,
         help="added to the host-to-motion link",
     )
-    d.add_argument("--no-forecast", action="store_true", help="skip seed 1's forecast comparison")
+    d.add_argument(
+        "--no-forecast",
+        action="store_true",
+        help="skip Kabanyachyi & Hrytsan's forecast comparison",
+    )
     d.add_argument("--out", required=True)
     d.set_defaults(func=_delay_test)
 

@@ -24,17 +24,17 @@ def s_tf() -> ct.TransferFunction:
 
 
 def hp2(zeta: float, wn: float) -> ct.TransferFunction:
-    """Seed 2 eq. (3): second-order high-pass s² / (s² + 2ζωn s + ωn²)."""
+    """The SIVOR study eq. (3): second-order high-pass s² / (s² + 2ζωn s + ωn²)."""
     return ct.tf([1.0, 0.0, 0.0], [1.0, 2.0 * zeta * wn, wn * wn])
 
 
 def hp1(wn: float) -> ct.TransferFunction:
-    """Seed 2 eq. (4): first-order high-pass s / (s + ωn)."""
+    """The SIVOR study eq. (4): first-order high-pass s / (s + ωn)."""
     return ct.tf([1.0, 0.0], [1.0, wn])
 
 
 def lp2(zeta: float, wn: float) -> ct.TransferFunction:
-    """Seed 2 eq. (5): second-order low-pass ωn² / (s² + 2ζωn s + ωn²)."""
+    """The SIVOR study eq. (5): second-order low-pass ωn² / (s² + 2ζωn s + ωn²)."""
     return ct.tf([wn * wn], [1.0, 2.0 * zeta * wn, wn * wn])
 
 

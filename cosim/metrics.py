@@ -1,4 +1,5 @@
-"""Seed 2's metrics (section 2.5) over the vestibular outputs of a run, and the spectral check.
+"""The SIVOR study's metrics (section 2.5) over the vestibular outputs of a run, and the spectral
+check.
 
 The error e = vest_ac − vest_sim is zero where |e| is at most the perception threshold
 (0.08 m/s² for the otoliths, 3 °/s for the canals) and e elsewhere;
@@ -65,8 +66,8 @@ def flight_metrics(cols: Mapping[str, np.ndarray]) -> list[dict]:
 
 
 def high_frequency_share(x: np.ndarray, dt_s: float, f_hz: float) -> float:
-    """Share of a signal's power (mean removed) above f_hz: seed 2's check that the maneuvers
-    stay inside the arm's bandwidth (6 Hz)."""
+    """Share of a signal's power (mean removed) above f_hz: the SIVOR study's check that the
+    maneuvers stay inside the arm's bandwidth (6 Hz)."""
     x = np.asarray(x, float) - np.mean(x)
     p = np.abs(np.fft.rfft(x)) ** 2
     freq = np.fft.rfftfreq(len(x), dt_s)

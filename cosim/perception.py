@@ -1,16 +1,17 @@
-"""Human motion perception: the vestibular model of seed 2 and the Young/Meiry models of seed 1.
+"""Human motion perception: the vestibular model of the SIVOR study and the Young/Meiry models of
+Kabanyachyi & Hrytsan.
 
-Seed 2, eq. (1) and (2), per axis (Telban & Cardullo's form, as the seed prints it):
+The SIVOR study, eq. (1) and (2), per axis (Telban & Cardullo's form, as the paper prints it):
   otolith            f̂/f = (4s + 0.4) / (0.08s² + 5.016s + 1)      on specific force, m/s²
   semicircular canal ω̂/ω = 458.4s² / (458.4s² + 85.73s + 1)        on angular rate
-Perception thresholds (seed 2, section 2.5): 0.08 m/s² and 3 °/s.
+Perception thresholds (the SIVOR study, section 2.5): 0.08 m/s² and 3 °/s.
 
-Seed 1, eq. (1)–(4): Ω̈ = a0·u − a1·Ω̇ − a2·Ω, i.e. Ω/u = a0 / (s² + a1·s + a2), with u the
-linear acceleration's derivative (jerk, m/s³) for the linear degrees of freedom (Meiry) and the
-angular acceleration (°/s²) for roll and yaw (Young). Ω carries the input's units, so its rate
-compares with Table 2's differential thresholds in m/s⁴ and °/s³, as the seed prints them.
-Seed 1 numbers its axes x longitudinal, y vertical, z lateral; here the degrees of freedom are
-named, and mapped to cosim's body axes (x forward, y right, z down) by `DOF_AXES`.
+Kabanyachyi & Hrytsan, eq. (1)–(4): Ω̈ = a0·u − a1·Ω̇ − a2·Ω, i.e. Ω/u = a0 / (s² + a1·s + a2),
+with u the linear acceleration's derivative (jerk, m/s³) for the linear degrees of freedom (Meiry)
+and the angular acceleration (°/s²) for roll and yaw (Young). Ω carries the input's units, so its
+rate compares with Table 2's differential thresholds in m/s⁴ and °/s³, as the paper prints them.
+Kabanyachyi & Hrytsan numbers its axes x longitudinal, y vertical, z lateral; here the degrees of
+freedom are named, and mapped to cosim's body axes (x forward, y right, z down) by `DOF_AXES`.
 """
 
 from __future__ import annotations
@@ -66,7 +67,8 @@ class Vestibular:
 
 @dataclass(frozen=True)
 class DofModel:
-    """One degree of freedom of seed 1: Ω/u = a0 / (s² + a1 s + a2), thresholds, forecast."""
+    """One degree of freedom of Kabanyachyi & Hrytsan: Ω/u = a0 / (s² + a1 s + a2), thresholds,
+    forecast."""
 
     name: str
     a0: float
@@ -81,7 +83,7 @@ class DofModel:
         return ct.tf([self.a0], [1.0, self.a1, self.a2])
 
 
-# seed 1, eq. (3), (4), Table 1 and Table 2
+# Kabanyachyi & Hrytsan, eq. (3), (4), Table 1 and Table 2
 SEED1_DOFS: dict[str, DofModel] = {
     "longitudinal": DofModel("longitudinal", 1.0, 1.64, 0.21, 0.23, 0.15, 0.10, "m/s^3"),
     "vertical": DofModel("vertical", 1.0, 1.64, 0.25, 0.626, 2.5, 0.15, "m/s^3"),
@@ -101,7 +103,7 @@ DOF_AXES = {
 
 
 class YoungMeiry:
-    """Seed 1's perception function of one degree of freedom, stepped frame by frame.
+    """Kabanyachyi & Hrytsan's perception function of one degree of freedom, stepped frame by frame.
 
     State space of Ω̈ = a0·u − a1·Ω̇ − a2·Ω; `step(u)` returns (Ω, Ω̇, Ω̈) at this frame.
     """
@@ -124,8 +126,8 @@ class YoungMeiry:
 
 
 def dof_input(dof: str, f_mps2: np.ndarray, omega_rps: np.ndarray, dt_s: float) -> np.ndarray:
-    """The seed-1 input of a degree of freedom from whole signals: jerk (m/s³) for linear,
-    angular acceleration (°/s²) for angular, by differences (first sample: zero)."""
+    """The Kabanyachyi & Hrytsan input of a degree of freedom from whole signals: jerk (m/s³) for
+    linear, angular acceleration (°/s²) for angular, by differences (first sample: zero)."""
     kind, axis, sign = DOF_AXES[dof]
     x = np.asarray(f_mps2)[:, axis] if kind == "f" else np.degrees(np.asarray(omega_rps)[:, axis])
     d = np.diff(sign * x, prepend=sign * x[0]) / dt_s
@@ -164,8 +166,8 @@ def vestibular_columns(cols: dict, dt_s: float) -> dict[str, np.ndarray]:
 
 
 def onset_delays(cols: dict, dt_s: float, window_s: float = 2.0) -> dict[str, dict]:
-    """Per seed-1 degree of freedom: when the pilot would perceive each motion cue in the
-    aircraft (|Ω| rising through Ω_t on the ac_* signals) and in the simulator (the same on
+    """Per Kabanyachyi & Hrytsan degree of freedom: when the pilot would perceive each motion cue
+    in the aircraft (|Ω| rising through Ω_t on the ac_* signals) and in the simulator (the same on
     sim_*), matched in order by sign within `window_s`; the delay is simulator − aircraft."""
     t = np.asarray(cols["t"], float)
     out: dict[str, dict] = {}

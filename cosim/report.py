@@ -23,7 +23,7 @@ from cosim.published import side_by_side_section, study_section  # noqa: E402
 from cosim.recorder import Recorder, atomic_path, read_csv, write_atomic  # noqa: E402
 from cosim.run import COMPLETED  # noqa: E402
 
-# seed 2's Figure 3 colours: 180° turn pink, 360° turn blue, loop green, Immelmann orange
+# the SIVOR study's Figure 3 colours: 180° turn pink, 360° turn blue, loop green, Immelmann orange
 SEGMENT_COLOURS = {
     "level": "0.6",
     "turn180": "#e377c2",
@@ -61,7 +61,7 @@ def colour_of(name: str, seen: dict[str, str]) -> str:
 def plot_flight_path(
     log: Recorder | Mapping[str, np.ndarray], path: str | Path, title: str = ""
 ) -> Path:
-    """3-D track (east, north, altitude) coloured by maneuver, like seed 2's Figure 3."""
+    """3-D track (east, north, altitude) coloured by maneuver, like the SIVOR study's Figure 3."""
     c = _cols(log)
     e, n, h = (np.asarray(c[k], float) / 1000.0 for k in ("east_m", "north_m", "alt_m"))
     fig = plt.figure(figsize=(8, 6.5))
@@ -94,7 +94,8 @@ def plot_flight_path(
 
 
 def plot_bode(rows: list[tuple], path: str | Path, title: str = "") -> Path:
-    """Magnitude and phase of each channel and axis, one column per channel (seed 2, Fig. 9)."""
+    """Magnitude and phase of each channel and axis, one column per channel (the SIVOR study, Fig.
+    9)."""
     channels = ["translational", "rotational", "tilt", "rail"]
     short = {"translational": "T", "rotational": "R", "tilt": "Tilt", "rail": "Rail"}
     mcas = list(dict.fromkeys(r[0] for r in rows))
@@ -142,7 +143,7 @@ def _fmt3(x) -> str:
 
 
 def figure13_table(flight: str, mcas: list[str], results: list[dict]) -> str:
-    """Seed 2's Figure 13 for one flight: RMSE and Rxy per channel, whole flight and each
+    """The SIVOR study's Figure 13 for one flight: RMSE and Rxy per channel, whole flight and each
     maneuver, MCA columns side by side; RMSE below the perception threshold in bold."""
 
     by = {
@@ -237,8 +238,8 @@ def campaign_report(
         f"{len(results)} runs ({len(flights)} flights × {len(mcas)} MCAs) on platform "
         f"`{spec.platform}`, {len(ok)} ok, {len(invalid)} invalid (collided, halted or "
         f"incomplete: their metrics are marked *invalid*), {len(failed)} failed. "
-        "Metrics follow seed 2: the error vest_ac − vest_sim is zero within the perception "
-        "threshold (0.08 m/s², 3 °/s); RMSE of "
+        "Metrics follow the SIVOR study: the error vest_ac − vest_sim is zero within the "
+        "perception threshold (0.08 m/s², 3 °/s); RMSE of "
         "that error and zero-lag normalized cross-correlation Rxy of the vestibular outputs. "
         "**Bold**: RMSE below the perception threshold. Numbers: `metrics.csv`.",
         "",
@@ -303,7 +304,7 @@ def campaign_report(
         lines.append("")
     if spec.onsets:
         lines += [
-            "## Perception onsets per degree of freedom (seed 1)",
+            "## Perception onsets per degree of freedom (Kabanyachyi & Hrytsan)",
             "",
             "Aircraft onsets: |Ω| of the Young/Meiry model rising through the physical "
             "threshold on the aircraft's cues; matched: the simulator's felt motion reaches it "
@@ -325,7 +326,7 @@ def campaign_report(
         if sections.get(fl) is None:
             sections[fl] = flight_section(spec, out, fl, results)
     lines += [
-        "## Spectral check (seed 2, section 2.2)",
+        "## Spectral check (the SIVOR study, section 2.2)",
         "",
         "Share of each MCA input's power (mean removed) above 6 Hz, the arm's suggested resonance:",
         "",

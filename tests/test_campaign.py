@@ -333,7 +333,7 @@ def test_short_transport_threshold_campaign_reports_onsets(tmp_path):
     res = run_campaign(spec, tmp_path / "out", workers=2, show_progress=False)
     assert not res.failed
     report = (res.out / "report.md").read_text()
-    assert "## Perception onsets per degree of freedom (seed 1)" in report
+    assert "## Perception onsets per degree of freedom (Kabanyachyi & Hrytsan)" in report
     for r in res.results:
         assert set(r["onsets"]) == {"longitudinal", "vertical", "lateral", "roll", "yaw"}
     # the turn's roll-in is perceived in the aircraft in the first 40 s of either jet

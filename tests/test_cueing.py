@@ -1,4 +1,4 @@
-"""Perception models and MCAs against the seeds' formulas and analytic responses."""
+"""Perception models and MCAs against the papers' formulas and analytic responses."""
 
 import dataclasses
 import math
@@ -24,7 +24,7 @@ def cue(f=(0.0, 0.0, -G0_MPS2), w=(0.0, 0.0, 0.0)):
     return Cue(np.array(f, float), np.array(w, float), np.zeros(3), G.copy())
 
 
-# ---- transfer functions as the seeds print them -------------------------------------------
+# ---- transfer functions as the papers print them -------------------------------------------
 
 
 SEED_FORMULAS = {
@@ -307,7 +307,7 @@ def test_reset_starts_in_steady_state_for_the_initial_cue():
     np.testing.assert_allclose(later.euler_rad, first.euler_rad, atol=1e-12)
 
 
-# ---- seed 1: cueing along separate degrees of freedom (Fig. 4 cases) ------------------------
+# ---- Kabanyachyi & Hrytsan: cueing along separate degrees of freedom (Fig. 4 cases) ---------
 
 LAT = SEED1_DOFS["lateral"]  # Ω_t = 0.16, Ω̇_t = 1.5
 

@@ -1,4 +1,4 @@
-"""The scripted pilot flies seed 2's plan on the JSBSim F-16, measured from log.csv."""
+"""The scripted pilot flies the SIVOR study's plan on the JSBSim F-16, measured from log.csv."""
 
 import json
 
@@ -262,6 +262,6 @@ def test_pilot_inputs_are_smooth_no_limit_cycle_at_the_frame_rate(fighter, profi
         x = cols[ch] - np.mean(cols[ch])
         spec = np.abs(np.fft.rfft(x)) ** 2
         freq = np.fft.rfftfreq(len(x), 1 / 120)
-        # seed 2 finds nothing above 6 Hz in the pilot's flights; a 60 Hz limit cycle would
+        # the SIVOR study finds nothing above 6 Hz in the pilot's flights; a 60 Hz limit cycle would
         assert spec[freq > 6].sum() / spec.sum() < 0.01, ch
         assert np.median(np.abs(np.diff(cols[ch]))) < 0.05, ch

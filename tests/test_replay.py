@@ -57,7 +57,8 @@ def test_vestibular_columns_match_an_independent_lsim_of_the_seed_formulas(repla
 
 def test_metrics_recomputed_with_plain_numpy(replayed):
     rows = {(r["segment"], r["channel"]): r for r in flight_metrics(replayed)}
-    # seed 2's definitions, written out: otoliths in m/s² masked at 0.08, canals in °/s at 3
+    # the SIVOR study's definitions, written out: otoliths in m/s² masked at 0.08, canals in
+    # °/s at 3
     channels = {
         **{f"otolith_{a}": (f"vest_ac_f{a}", f"vest_sim_f{a}", 0.08, 1.0) for a in "xyz"},
         **{
@@ -81,7 +82,7 @@ def test_metrics_recomputed_with_plain_numpy(replayed):
 
 
 def test_washout_cues_the_fighter_forward_force_in_phase(replayed):
-    # seed 2 and the reference study: whole-flight Rxy on otolith x is high and positive; a
+    # the SIVOR study and the reference study: whole-flight Rxy on otolith x is high and positive; a
     # negative value would be a sign error in tilt or in the frame change. (0.69 for the tuned
     # preset in the classical form, 0.85 in the body form: the classical form's surge, which
     # the rotational channel's pitch in a pull asks for, is not in phase with f_x.)

@@ -57,7 +57,7 @@ def test_a_bad_parameter_key_or_bound_is_named(tmp_path):
         load_tune(p)
 
 
-THRESHOLD = {  # seed 2's perception thresholds: 0.08 m/s², 3 °/s
+THRESHOLD = {  # the SIVOR study's perception thresholds: 0.08 m/s², 3 °/s
     **{f"otolith_{a}": 0.08 for a in "xyz"},
     **{f"scc_{a}": 3.0 for a in "xyz"},
 }

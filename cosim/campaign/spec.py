@@ -49,7 +49,9 @@ class CampaignSpec:
     on_collision: Literal["halt", "continue"] | None = "continue"
     duration_s: float | None = num(None, 0.0, 36000.0, open_lo=True)  # cap, for short versions
     figures: bool = True
-    onsets: bool = False  # seed-1 perception onset delays per degree of freedom in the report
+    onsets: bool = (
+        False  # Kabanyachyi & Hrytsan perception onset delays per degree of freedom in the report
+    )
 
     def __post_init__(self) -> None:
         if not self.flights:

@@ -1,9 +1,10 @@
-"""Cueing along separate degrees of freedom with physical and differential thresholds (seed 1).
+"""Cueing along separate degrees of freedom with physical and differential thresholds, after
+Kabanyachyi & Hrytsan.
 
 Per degree of freedom (longitudinal, vertical, lateral, roll, yaw) the aircraft's perception
 function Ω (Young/Meiry, `cosim.perception`) is forecast Δτ ahead (Table 1):
     Ω̄ = Ω + Δτ·Ω̇ + ½Δτ²·Ω̈,   dΩ̄/dt = Ω̇ + Δτ·Ω̈.
-A cue starts (`CueLogic`), following seed 1's rules and its Fig. 4 cases:
+A cue starts (`CueLogic`), following Kabanyachyi & Hrytsan's rules and their Fig. 4 cases:
   * physical threshold: |Ω̄| rises through Ω_t. Simulated when no cue is being simulated, or when
     the cue being simulated has the opposite sign (t2, t4 of curves 4, 5); not simulated when it
     has the same sign (t3 of curve 1, t9 of curve 7: no resource for two same-sign cues in a row);
@@ -119,7 +120,8 @@ class ThresholdParams:
 
 
 class ThresholdGate:
-    """Seed 1's cue detection on a cue stream; holds the degrees of freedom not being cued."""
+    """Kabanyachyi & Hrytsan's cue detection on a cue stream; holds the degrees of freedom not
+    being cued."""
 
     def __init__(self, p: GateParams, dt_s: float) -> None:
         self.p = p
@@ -176,7 +178,7 @@ class ThresholdGate:
 
 
 class ThresholdCueing:
-    """MCA: seed 1's gate in front of a classical washout."""
+    """MCA: Kabanyachyi & Hrytsan's gate in front of a classical washout."""
 
     def __init__(self, p: ThresholdParams, dt_s: float) -> None:
         self.p = p

@@ -1,4 +1,5 @@
-"""SIVOR classical washout (seed 2, section 2.4, Figure 6), a block: parameters + state + step.
+"""SIVOR classical washout (the SIVOR study, section 2.4, Figure 6), a block: parameters, state
+and step.
 
 Per frame, from the cue at the eye point (specific force f_B, angular rate ω_B, the aircraft's
 gravity g_B, all in the aircraft's body axes: x forward, y right, z down):
@@ -12,11 +13,12 @@ gravity g_B, all in the aircraft's body axes: x forward, y right, z down):
      to make a sustained f_x feels it through gravity, so the translational channel sees only
      a·(cos θ − 1); a coordinated turn (f_y ≈ 0) gives no sway, and the roll the rotational
      channel makes is partly compensated by the sway its own false lateral force asks for.
-   - `body` (the form seed 2's text suggests): a = f_B + g_B, the aircraft's acceleration in its
-     own body axes, used as if it were the cockpit's: in a steady 60° turn a_y = g·sin 60°.
+   - `body` (the form the SIVOR study's text suggests): a = f_B + g_B, the aircraft's
+     acceleration in its own body axes, used as if it were the cockpit's: in a steady 60° turn
+     a_y = g·sin 60°.
    Then eq. (3), s²/(s² + 2ζωn s + ωn²), optionally times s/(s + ωb) (`wb_rps` > 0: Reid &
    Nahon's third-order washout), integrated twice to a cockpit displacement. A sustained
-   acceleration a leaves the cockpit at a/ωn² with zero velocity (second order, as seed 2
+   acceleration a leaves the cockpit at a/ωn² with zero velocity (second order, as the SIVOR study
    prints it) or returns it to neutral (third order).
 3. Rotational channel, roll/pitch/yaw: ω through eq. (4), s/(s + ωn), integrated once to an angle:
    1/(s + ωn). A sustained rate Ω leaves the cockpit at Ω/ωn (small angles: the integrated body
@@ -25,14 +27,14 @@ gravity g_B, all in the aircraft's body axes: x forward, y right, z down):
    ωn²/(s² + 2ζωn s + ωn²), turned into a pitch and roll tilt through gravity:
    θ = asin(LPx/g), φ = −asin(LPy/g), so that the tilted cockpit feels f = g·sinθ forward. The
    ratio is clipped to the sine of `max_tilt_deg` (aggressive fighter flight has |f_x| > g for
-   tens of seconds) and the tilt rate to `rate_limit_dps` (0 = off, as seed 2 prints it; 3 °/s
-   keeps it below the canals' threshold, Groen & Bles).
-5. Rail channel: how we read seed 2's "second order low-pass filter that can also be represented
-   by Equation 5" (its Figure 6 is not in the text): the longitudinal displacement of step 2 is
-   split by eq. (5) with the rail's ζ and ωn; the low-frequency part goes to the rail, within
-   ±`travel_m`, and the arm carries the rest. The rail's share is reported in `rail_m`; the total
-   displacement `pos_I_m[0]` is unchanged, so the rail moves *how* the travel is made, not *what*
-   is cued.
+   tens of seconds) and the tilt rate to `rate_limit_dps` (0 = off, as the SIVOR study prints
+   it; 3 °/s keeps it below the canals' threshold, Groen & Bles).
+5. Rail channel: how we read the SIVOR study's "second order low-pass filter that can also be
+   represented by Equation 5" (its Figure 6 is not in the text): the longitudinal displacement
+   of step 2 is split by eq. (5) with the rail's ζ and ωn; the low-frequency part goes to the
+   rail, within ±`travel_m`, and the arm carries the rest. The rail's share is reported in
+   `rail_m`; the total displacement `pos_I_m[0]` is unchanged, so the rail moves *how* the travel
+   is made, not *what* is cued.
 
 The cockpit attitude is the rotational angle plus the tilt (yaw has no tilt). Every filter is a
 python-control transfer function discretized once (`cosim.lti`).
@@ -69,7 +71,7 @@ class Scaling:
 class Translational:
     zeta: Vec3 = (1.0, 1.0, 1.0)
     wn_rps: Vec3 = (2.5, 4.0, 4.0)
-    wb_rps: Vec3 = (0.0, 0.0, 0.0)  # third-order break; 0 = none (seed 2's eq. 3 alone)
+    wb_rps: Vec3 = (0.0, 0.0, 0.0)  # third-order break; 0 = none (the SIVOR study's eq. 3 alone)
     frame: Literal["inertial", "body"] = "inertial"
 
 
@@ -123,7 +125,7 @@ class WashoutParams:
     def capabilities(self) -> frozenset[str]:
         return frozenset({"channel_tfs"})
 
-    # the seed's transfer functions, as printed: what the MCA runs and the Bode plot shows
+    # the paper's transfer functions, as printed: what the MCA runs and the Bode plot shows
     def channel_tfs(self) -> dict[str, list[ct.TransferFunction]]:
         tr, ro, ti, ra = self.translational, self.rotational, self.tilt, self.rail
         return {

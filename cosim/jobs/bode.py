@@ -1,5 +1,5 @@
-"""`cosim bode`: frequency responses of each MCA channel (seed 2, Figure 9), from the very filter
-objects the MCA runs."""
+"""`cosim bode`: frequency responses of each MCA channel (the SIVOR study, Figure 9), from the very
+filter objects the MCA runs."""
 
 from __future__ import annotations
 

@@ -39,7 +39,7 @@ STANDARDS = {
     "faa-cd": (150.0, "FAA Part 60 airplane Level C/D (transport delay after controller movement)"),
     "faa-ab": (300.0, "FAA Part 60 airplane Level A/B"),
     "icao-motion": (100.0, "ICAO 9625 / EASA highest fidelity, motion"),
-    "seed": (150.0, "seed 1 (Kabanyachyi & Hrytsan): full flight simulator requirement"),
+    "kabanyachyi-hrytsan": (150.0, "Kabanyachyi & Hrytsan: full flight simulator requirement"),
 }
 AXES = {  # control, step, log columns (aircraft, simulator)
     "pitch": ("elevator", -0.1, "ac_q", "sim_q"),
@@ -163,8 +163,8 @@ def measure_axis(aircraft, platform, mca, axis, extra_ms, forecast_check):
 
 
 def _forecast(aircraft, platform, axis, plan, extra_ms) -> dict:
-    """Seed 1's forecast: perception-onset difference per degree of freedom, simulator minus
-    aircraft, with the threshold MCA's forecast on and off."""
+    """Kabanyachyi & Hrytsan's forecast: perception-onset difference per degree of freedom,
+    simulator minus aircraft, with the threshold MCA's forecast on and off."""
 
     res = {}
     for label, mca in (
@@ -282,7 +282,7 @@ def _report(doc: dict, axes: list[str]) -> str:
     if "perception_onsets" in a0:
         lines += [
             "",
-            "## Seed 1's forecast: perception onset, simulator − aircraft [ms]",
+            "## Kabanyachyi & Hrytsan's forecast: perception onset, simulator − aircraft [ms]",
             "",
             _row(["axis", "degree of freedom", "with forecast", "without forecast"]),
             _row(["---"] * 4),

@@ -1,4 +1,4 @@
-"""`cosim replay`: run an MCA on a recorded flight, as seed 2 filters recorded flights.
+"""`cosim replay`: run an MCA on a recorded flight, as the SIVOR study filters recorded flights.
 
 Reads the aircraft's cues from a log (ac_f*, ac_p/q/r, pitch_deg, roll_deg), steps the MCA on
 them, and computes what an ideal platform (no limits, no delay: the commanded pose itself) would

@@ -159,7 +159,7 @@ class BulletPlatform:
 
     def snapshot(self, q: np.ndarray, path, colliding: bool, size=(800, 600)) -> None:
         """A headless (TinyRenderer) picture of the platform at q, the cockpit red if it
-        collides (seed 2's Figure 12)."""
+        collides (the SIVOR study's Figure 12)."""
         import matplotlib
 
         matplotlib.use("Agg")

@@ -223,7 +223,7 @@ class Platform:
         }
 
     def snapshot_least_clearance(self, path) -> bool:
-        """A picture of the pose of least clearance (seed 2's Figure 12); False if none."""
+        """A picture of the pose of least clearance (the SIVOR study's Figure 12); False if none."""
         _, q, colliding, _ = self.min_clearance
         if q is None:
             return False

@@ -1,4 +1,4 @@
-# Seed 2's flights with the two washouts, the model-predictive cueing, and the MPC told the
+# The SIVOR study's flights with the two washouts, the model-predictive cueing, and the MPC told the
 # scripted flight's future (mpc-known), side by side.
 name: fighter-mpc
 description: >-

@@ -1,9 +1,9 @@
-# Seed 1's setting: transport aircraft on gentle maneuvers, the classical washout against cueing
+# Kabanyachyi & Hrytsan's setting: transport aircraft on gentle maneuvers, the classical washout against cueing
 # along separate degrees of freedom with physical and differential thresholds; the report gives
 # the perception onset delay per degree of freedom.
 name: transport-threshold
 description: >-
-  Seed 1: business jet and transport on the transport plan, washout (baseline) vs threshold
+  Kabanyachyi & Hrytsan: business jet and transport on the transport plan, washout (baseline) vs threshold
   cueing along separate degrees of freedom, with perception onset delays per degree of freedom.
 flights:
   - {aircraft: global5000, plan: transport, profile: smooth, seed: 0}

@@ -1,8 +1,8 @@
-# Seed 2's flight plan (section 2.1, Figure 3): a 180 deg turn, a 360 deg turn, a loop and an
+# The SIVOR study's flight plan (section 2.1, Figure 3): a 180 deg turn, a 360 deg turn, a loop and an
 # Immelmann, with about 10 s of level flight between them; flown smooth (controlled, no
 # afterburner) and aggressive (abrupt inputs, only completing the task).
 name: fighter
-description: seed-2 fighter plan (turn180, turn360, loop, immelmann)
+description: the SIVOR study's fighter plan (turn180, turn360, loop, immelmann)
 profiles:
   smooth:
     g_onset_gps: 1.5

@@ -1,4 +1,4 @@
-# Gentle flight for the business jet and the transport (seed 1's setting): turns at airline
+# Gentle flight for the business jet and the transport (Kabanyachyi & Hrytsan's setting): turns at airline
 # bank angles, a climb and a descent, with level flight between them.
 name: transport
 description: gentle turns, a climb and a descent for business jets and transports

@@ -1,4 +1,4 @@
-# Tune the SIVOR baseline washout's surge, tilt and rail on seed 2's fighter flights: minimize the
+# Tune the SIVOR baseline washout's surge, tilt and rail on the SIVOR study's fighter flights: minimize the
 # whole-flight masked RMSE (relative to the baseline's) with no collision and no workspace limit
 # hit. `cosim tune fighter-baseline --out runs/tune` (23.5 min on 2 cores
 # at these settings; --executor ray spreads it over a cluster).

@@ -2,9 +2,9 @@
 # cosim/cueing/washout.py, step 2); everything else as the preset it is named after.
 name: baseline-body
 kind: washout
-description: SIVOR classical washout, baseline parameters (seed 2, MCA1), body-axis translational input
+description: SIVOR classical washout, baseline parameters (the SIVOR study, MCA1), body-axis translational input
 translational:          # eq. (3): s^2 / (s^2 + 2 zeta wn s + wn^2), x / y / z
-  frame: body           # a = f + g in the aircraft's body axes, as seed 2's text reads
+  frame: body           # a = f + g in the aircraft's body axes, as the SIVOR study's text reads
   zeta: [1.0, 1.0, 1.0]
   wn_rps: [2.5, 4.0, 4.0]
 rotational:             # eq. (4): s / (s + wn), roll / pitch / yaw
@@ -12,7 +12,7 @@ rotational:             # eq. (4): s / (s + wn), roll / pitch / yaw
 tilt:                   # eq. (5) on f_x (pitch tilt) and f_y (roll tilt)
   zeta: [1.0, 1.0]
   wn_rps: [5.0, 8.0]
-  rate_limit_dps: 0.0   # the seed names no tilt-rate limit
+  rate_limit_dps: 0.0   # the paper names no tilt-rate limit
   max_tilt_deg: 30.0
 rail:                   # eq. (5), low-frequency share of the longitudinal travel
   zeta: 0.7

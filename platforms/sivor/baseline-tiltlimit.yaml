@@ -1,8 +1,8 @@
-# The baseline washout (seed 2, MCA1) with a 3 deg/s tilt-rate limit (Groen & Bles: tilt stays
-# unnoticed below about 3 deg/s): the seed prints no limit; everything else as printed.
+# The baseline washout (the SIVOR study, MCA1) with a 3 deg/s tilt-rate limit (Groen & Bles: tilt stays
+# unnoticed below about 3 deg/s): the paper prints no limit; everything else as printed.
 name: baseline-tiltlimit
 kind: washout
-description: baseline washout (seed 2, MCA1) with tilt rate limited to 3 deg/s
+description: baseline washout (the SIVOR study, MCA1) with tilt rate limited to 3 deg/s
 translational:          # eq. (3): s^2 / (s^2 + 2 zeta wn s + wn^2), x / y / z
   frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: seed text)
   zeta: [1.0, 1.0, 1.0]

@@ -1,7 +1,7 @@
-# MCA1 of seed 2: the classical washout SIVOR runs today (section 2.4), exactly as printed.
+# MCA1 of the SIVOR study: the classical washout SIVOR runs today (section 2.4), exactly as printed.
 name: baseline
 kind: washout
-description: SIVOR classical washout, baseline parameters (seed 2, MCA1)
+description: SIVOR classical washout, baseline parameters (the SIVOR study, MCA1)
 translational:          # eq. (3): s^2 / (s^2 + 2 zeta wn s + wn^2), x / y / z
   frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: seed text)
   zeta: [1.0, 1.0, 1.0]
@@ -11,7 +11,7 @@ rotational:             # eq. (4): s / (s + wn), roll / pitch / yaw
 tilt:                   # eq. (5) on f_x (pitch tilt) and f_y (roll tilt)
   zeta: [1.0, 1.0]
   wn_rps: [5.0, 8.0]
-  rate_limit_dps: 0.0   # the seed names no tilt-rate limit
+  rate_limit_dps: 0.0   # the paper names no tilt-rate limit
   max_tilt_deg: 30.0
 rail:                   # eq. (5), low-frequency share of the longitudinal travel
   zeta: 0.7

@@ -14,7 +14,7 @@ arm:
   a3_wrist_m: 1.200           # A3 -> wrist centre
   wrist_flange_m: 0.372
 rail:
-  travel_m: 3.5               # +- travel of the carriage (seed 2: 2 m baseline, 3.5 m tuned)
+  travel_m: 3.5               # +- travel of the carriage (the SIVOR study: 2 m baseline, 3.5 m tuned)
   height_m: 0.40              # floor -> carriage top, where the arm is mounted
   speed_mps: 2.5              # KUKA KL 100-2 class rail
   accel_mps2: 6.8
@@ -48,5 +48,5 @@ pipeline:                     # transport-delay stages, pilot's control -> felt 
   host_frame_ms: 8.333        # and outputs the frame's result one frame later
   link_ms: 5.0                # host -> motion computer (rounded up to whole frames)
   motion_computer_ms: 4.0     # the motion computer's frame and processing
-  servo_bandwidth_hz: 6.0     # joint servo response (seed 2: the arm's resonance near 6 Hz)
+  servo_bandwidth_hz: 6.0     # joint servo response (the SIVOR study: the arm's resonance near 6 Hz)
   servo_damping: 1.0          # critically damped: a servo that never overshoots its command

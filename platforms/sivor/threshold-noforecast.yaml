@@ -1,8 +1,8 @@
-# Seed 1's threshold cueing with the forecast off (the perception function itself, not its
+# Kabanyachyi & Hrytsan's threshold cueing with the forecast off (the perception function itself, not its
 # Table 1 forecast), in front of the baseline washout: what the forecast buys, by comparison.
 name: threshold-noforecast
 kind: threshold
-description: seed-1 threshold cueing without the forecast (perception function itself), for comparison
+description: Kabanyachyi & Hrytsan threshold cueing without the forecast (perception function itself), for comparison
 gate:
   intensity_gain: 1.0
   return_s: 2.0

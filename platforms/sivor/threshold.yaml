@@ -1,8 +1,8 @@
-# Seed 1's cueing along separate degrees of freedom (physical and differential thresholds,
+# Kabanyachyi & Hrytsan's cueing along separate degrees of freedom (physical and differential thresholds,
 # Table 1 forecast times), in front of the baseline washout.
 name: threshold
 kind: threshold
-description: seed-1 threshold cueing per degree of freedom, feeding the baseline washout
+description: Kabanyachyi & Hrytsan threshold cueing per degree of freedom, feeding the baseline washout
 gate:
   intensity_gain: 1.0
   return_s: 2.0

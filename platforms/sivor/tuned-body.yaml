@@ -2,9 +2,9 @@
 # cosim/cueing/washout.py, step 2); everything else as the preset it is named after.
 name: tuned-body
 kind: washout
-description: SIVOR classical washout, tuned for fighter maneuvers (seed 2, MCA2), body-axis translational input
+description: SIVOR classical washout, tuned for fighter maneuvers (the SIVOR study, MCA2), body-axis translational input
 translational:
-  frame: body           # a = f + g in the aircraft's body axes, as seed 2's text reads
+  frame: body           # a = f + g in the aircraft's body axes, as the SIVOR study's text reads
   zeta: [1.0, 1.0, 1.0]
   wn_rps: [0.782, 1.723, 1.723]
 rotational:

@@ -1,5 +1,5 @@
 # The tuned washout with a 3 deg/s tilt-rate limit (Groen & Bles: tilt stays unnoticed below
-# about 3 deg/s): not in seed 2, to show what the limit changes.
+# about 3 deg/s): not in the SIVOR study, to show what the limit changes.
 name: tuned-tiltlimit
 kind: washout
 description: tuned washout with tilt rate limited to 3 deg/s

@@ -1,8 +1,8 @@
-# MCA2 of seed 2: the tuned washout (section 3), exactly as printed. The seed gives no new
+# MCA2 of the SIVOR study: the tuned washout (section 3), exactly as printed. The paper gives no new
 # damping ratios, so the baseline's are kept.
 name: tuned
 kind: washout
-description: SIVOR classical washout, tuned for fighter maneuvers (seed 2, MCA2)
+description: SIVOR classical washout, tuned for fighter maneuvers (the SIVOR study, MCA2)
 translational:
   frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: seed text)
   zeta: [1.0, 1.0, 1.0]
