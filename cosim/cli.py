@@ -543,6 +543,10 @@ def main(argv: list[str] | None = None) -> int:
         for name in OUTPUT_OPTIONS:
             if getattr(args, name, None):
                 check_output_folder(getattr(args, name), f"--{name}")
+        if getattr(args, "json", None):  # a file: its folder must take it
+            if Path(args.json).is_dir():
+                raise UsageError(f"--json {args.json}: is a folder, allowed a file name")
+            check_output_folder(str(Path(args.json).parent), "--json")
         return args.func(args)
     except (UsageError, ConfigError, SchedulerError) as e:
         print(f"cosim: error: {e}", file=sys.stderr)
@@ -551,10 +555,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"cosim: run failed: {e}", file=sys.stderr)
         return EXIT_FAILED
     except OSError as e:
-        if e.errno not in _OS_MISTAKES:
+        if e.errno not in _OS_MISTAKES or not e.filename:
             return _internal_error(e)
-        where = f" {e.filename}" if e.filename else ""
-        print(f"cosim: error: cannot write{where}: {e.strerror}", file=sys.stderr)
+        print(f"cosim: error: {e.filename}: {e.strerror}", file=sys.stderr)
         return EXIT_USAGE
     except Terminated:
         print("cosim: terminated", file=sys.stderr)

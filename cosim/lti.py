@@ -14,7 +14,7 @@ import numpy as np
 from scipy import signal as sps
 
 # first-order (triangle) hold: the input is taken as linear between frames. Of the methods
-# scipy offers it is the one whose gain stays within 1 % of every seed filter below a tenth of
+# scipy offers it is the one whose gain stays within 1 % of every printed filter below a tenth of
 # Nyquist at 120 Hz (tustin is 1.6 % off on the rail low-pass roll-off, zoh 15 % on eq. 3).
 DISCRETIZATION = "foh"
 
@@ -24,17 +24,17 @@ def s_tf() -> ct.TransferFunction:
 
 
 def hp2(zeta: float, wn: float) -> ct.TransferFunction:
-    """The SIVOR study eq. (3): second-order high-pass s² / (s² + 2ζωn s + ωn²)."""
+    """The SIVOR study's eq. (3): second-order high-pass s² / (s² + 2ζωn s + ωn²)."""
     return ct.tf([1.0, 0.0, 0.0], [1.0, 2.0 * zeta * wn, wn * wn])
 
 
 def hp1(wn: float) -> ct.TransferFunction:
-    """The SIVOR study eq. (4): first-order high-pass s / (s + ωn)."""
+    """The SIVOR study's eq. (4): first-order high-pass s / (s + ωn)."""
     return ct.tf([1.0, 0.0], [1.0, wn])
 
 
 def lp2(zeta: float, wn: float) -> ct.TransferFunction:
-    """The SIVOR study eq. (5): second-order low-pass ωn² / (s² + 2ζωn s + ωn²)."""
+    """The SIVOR study's eq. (5): second-order low-pass ωn² / (s² + 2ζωn s + ωn²)."""
     return ct.tf([wn * wn], [1.0, 2.0 * zeta * wn, wn * wn])
 
 

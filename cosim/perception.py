@@ -10,7 +10,7 @@ Kabanyachyi & Hrytsan, eq. (1)–(4): Ω̈ = a0·u − a1·Ω̇ − a2·Ω, i.e.
 with u the linear acceleration's derivative (jerk, m/s³) for the linear degrees of freedom (Meiry)
 and the angular acceleration (°/s²) for roll and yaw (Young). Ω carries the input's units, so its
 rate compares with Table 2's differential thresholds in m/s⁴ and °/s³, as the paper prints them.
-Kabanyachyi & Hrytsan numbers its axes x longitudinal, y vertical, z lateral; here the degrees of
+Kabanyachyi & Hrytsan number their axes x longitudinal, y vertical, z lateral; here the degrees of
 freedom are named, and mapped to cosim's body axes (x forward, y right, z down) by `DOF_AXES`.
 """
 
@@ -67,8 +67,8 @@ class Vestibular:
 
 @dataclass(frozen=True)
 class DofModel:
-    """One degree of freedom of Kabanyachyi & Hrytsan: Ω/u = a0 / (s² + a1 s + a2), thresholds,
-    forecast."""
+    """One degree of freedom of Kabanyachyi & Hrytsan's model: Ω/u = a0 / (s² + a1 s + a2), its
+    thresholds and forecast."""
 
     name: str
     a0: float
@@ -166,9 +166,10 @@ def vestibular_columns(cols: dict, dt_s: float) -> dict[str, np.ndarray]:
 
 
 def onset_delays(cols: dict, dt_s: float, window_s: float = 2.0) -> dict[str, dict]:
-    """Per Kabanyachyi & Hrytsan degree of freedom: when the pilot would perceive each motion cue
-    in the aircraft (|Ω| rising through Ω_t on the ac_* signals) and in the simulator (the same on
-    sim_*), matched in order by sign within `window_s`; the delay is simulator − aircraft."""
+    """Per degree of freedom of Kabanyachyi & Hrytsan's model: when the pilot would perceive each
+    motion cue in the aircraft (|Ω| rising through Ω_t on the ac_* signals) and in the simulator
+    (the same on sim_*), matched in order by sign within `window_s`; the delay is simulator −
+    aircraft."""
     t = np.asarray(cols["t"], float)
     out: dict[str, dict] = {}
     for name, dof in SEED1_DOFS.items():

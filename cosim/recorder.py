@@ -126,7 +126,8 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         os.replace(tmp, path)
     except OSError as e:
         tmp.unlink(missing_ok=True)
-        if e.filename is None:  # a write's error names no file: name the one being written
+        # name the file being written, not its temporary (a write's error names no file at all)
+        if e.errno is not None and e.filename in (None, str(tmp)):
             raise OSError(e.errno, e.strerror, str(path)) from e
         raise
     except BaseException:

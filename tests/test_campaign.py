@@ -291,6 +291,12 @@ def test_a_local_ray_instance_starts_only_with_token_authentication(
             check_local_ray_auth(version, mode)
     # from the command line: refused before anything is flown or written
     monkeypatch.setenv("RAY_AUTH_MODE", "disabled")
+    from cosim.jobs.campaign import check_executor
+
+    with pytest.raises(ConfigError, match="RAY_AUTH_MODE=disabled"):
+        check_executor("ray", "local")  # ray.init("local") starts an instance too
+    check_executor("ray", "ray://cluster:10001")  # a cluster of the user's: theirs to secure
+    check_executor("process", None)
     code, out, err = cosim_cli("campaign", "checkout", "--executor", "ray", "--out", "o")
     assert code == 2 and err.count("\n") == 1, err
     assert "RAY_AUTH_MODE=disabled" in err and "Traceback" not in err

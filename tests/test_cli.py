@@ -159,7 +159,7 @@ def test_a_full_disk_is_one_line_naming_the_file_and_leaves_no_debris(cosim_cli,
     (full_disk / "earlier.txt").write_text("kept\n")
     code, out, err = cosim_cli("fly", "--duration", "20", "--out", "run", cwd=full_disk)
     assert code == 2, err
-    assert err == "cosim: error: cannot write run/log.csv: No space left on device\n"
+    assert err == "cosim: error: run/log.csv: No space left on device\n"
     assert sorted(p.name for p in full_disk.rglob("*")) == ["earlier.txt", "run"]
     assert (full_disk / "earlier.txt").read_text() == "kept\n"
 
@@ -202,3 +202,19 @@ def test_a_gui_session_without_a_display_says_so(tmp_path, display, needle):
     )
     assert p.returncode == 2, p.stderr
     assert p.stderr.count("\n") == 1 and needle in p.stderr and "xvfb-run" in p.stderr
+
+
+def test_a_bench_json_into_a_folder_is_refused_before_the_bench_runs(cosim_cli, tmp_path):
+    (tmp_path / "d").mkdir()
+    code, out, err = cosim_cli("bench", "--duration", "1", "--json", "d")
+    assert code == 2 and err == "cosim: error: --json d: is a folder, allowed a file name\n", err
+
+
+def test_a_write_that_fails_names_the_file_not_its_temporary(tmp_path):
+    from cosim.recorder import write_atomic
+
+    (tmp_path / "taken").mkdir()  # os.replace cannot put a file over a folder
+    with pytest.raises(OSError) as e:
+        write_atomic(tmp_path / "taken", "x")
+    assert e.value.filename == str(tmp_path / "taken")
+    assert [p.name for p in tmp_path.iterdir()] == ["taken"]

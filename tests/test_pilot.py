@@ -265,3 +265,19 @@ def test_pilot_inputs_are_smooth_no_limit_cycle_at_the_frame_rate(fighter, profi
         # the SIVOR study finds nothing above 6 Hz in the pilot's flights; a 60 Hz limit cycle would
         assert spec[freq > 6].sum() / spec.sum() < 0.01, ch
         assert np.median(np.abs(np.diff(cols[ch]))) < 0.05, ch
+
+
+def test_a_record_cut_after_its_first_frame_still_has_its_statistics():
+    """A session quit in its first frame leaves one row (a loaded machine showed it)."""
+    one = {
+        "t": np.array([0.0]),
+        "segment": np.array(["level"]),
+        "heading_deg": np.array([90.0]),
+        "alt_m": np.array([3048.0]),
+        "ac_q": np.array([0.0]),
+        "nz_g": np.array([1.0]),
+        "alpha_deg": np.array([2.0]),
+        "roll_deg": np.array([0.0]),
+    }
+    (s,) = segment_stats(one)
+    assert s["segment"] == "level" and s["nz_max_g"] == 1.0 and s["g_onset_max_gps"] == 0.0

@@ -118,8 +118,7 @@ def test_a_park_pose_that_touches_the_rail_is_refused_before_anything_flies(tmp_
         Platform(load_platform(folder), DT).close()
     argv = ["fly", "--platform", str(folder), "--mca", "baseline", "--duration", "1"]
     code, out, err = cosim_cli(*argv, "--out", "o")
-    lines = [x for x in err.splitlines() if not x.startswith("pybullet build time")]  # its banner
-    assert code == 2 and len(lines) == 1 and "park:" in lines[0], err
+    assert code == 2 and err.count("\n") == 1 and "park:" in err, err  # (no PyBullet banner)
     assert not (tmp_path / "o" / "log.csv").exists()
 
 
@@ -571,6 +570,12 @@ def test_random_commands_never_touch_and_never_break_a_limit(protected, seq):
     assert not any(f.collision for f in out)
     assert min(f.clearance_m for f in out) >= 0.0
     assert p.limit_violations == violations
+
+
+def test_an_unreachable_neutral_is_one_line_naming_platform_yaml(tmp_path):
+    folder = _edited_sivor(tmp_path, "eye_m: [3.6, 0.0, 2.25]", "eye_m: [30.0, 0.0, 2.25]")
+    with pytest.raises(ConfigError, match=r"platform.yaml: neutral: eye_m \[30.0, 0.0, 2.25\] is"):
+        Platform(load_platform(folder), DT).close()
 
 
 def test_a_campaign_on_a_stale_urdf_is_refused_before_it_flies(tmp_path):

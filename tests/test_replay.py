@@ -82,10 +82,10 @@ def test_metrics_recomputed_with_plain_numpy(replayed):
 
 
 def test_washout_cues_the_fighter_forward_force_in_phase(replayed):
-    # the SIVOR study and the reference study: whole-flight Rxy on otolith x is high and positive; a
-    # negative value would be a sign error in tilt or in the frame change. (0.69 for the tuned
-    # preset in the classical form, 0.85 in the body form: the classical form's surge, which
-    # the rotational channel's pitch in a pull asks for, is not in phase with f_x.)
+    # the SIVOR study and an earlier scratch study: whole-flight Rxy on otolith x is high and
+    # positive; a negative value would be a sign error in tilt or in the frame change. (0.69 for
+    # the tuned preset in the classical form, 0.85 in the body form: the classical form's surge,
+    # which the rotational channel's pitch in a pull asks for, is not in phase with f_x.)
     rows = {(r["segment"], r["channel"]): r for r in flight_metrics(replayed)}
     assert rows[("whole", "otolith_x")]["rxy"] > 0.6
     assert set(r[0] for r in rows) == {"whole", "turn180", "turn360", "loop", "immelmann"}

@@ -55,6 +55,13 @@ def test_a_bad_parameter_key_or_bound_is_named(tmp_path):
     p = _specs(tmp_path, params=twice)
     with pytest.raises(ConfigError, match=r"parameters\[1\].key: 'tilt.wn_rps.0' is already"):
         load_tune(p)
+    p = _specs(tmp_path)
+    p.write_text(p.read_text().replace("name: small", "name: my fighter tune"))
+    with pytest.raises(ConfigError, match=r"tune.yaml: name: 'my fighter tune' cannot name its"):
+        load_tune(p)
+    p = _specs(tmp_path, params=twice)
+    with pytest.raises(ConfigError, match=r"parameters\[1\].key: 'tilt.wn_rps.0' is already"):
+        load_tune(p)
 
 
 THRESHOLD = {  # the SIVOR study's perception thresholds: 0.08 m/s², 3 °/s
@@ -99,7 +106,7 @@ def test_every_candidate_is_scored_from_its_campaign(small):
         want = np.mean([mine[c] / max(start[c], THRESHOLD[c]) for c in THRESHOLD])
         p, n = res["platform"], res["summary"]["frames"]
         bad = min(n, max(p["collision_frames"], p["workspace_saturation_frames"]))
-        bad = min(n, bad + p["limit_violations"])
+        bad = min(n, bad + p["limit_violations"] + p["park_to_neutral"]["collisions"])
         if bad:
             want += 10.0 + 10.0 * bad / n
         assert float(row["objective"]) == pytest.approx(want, rel=1e-12)

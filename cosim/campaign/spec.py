@@ -18,8 +18,6 @@ from cosim.run import MIN_RECORDED_ROWS, RunSpec, run_hash
 
 MAX_NAME = 100  # a run folder is <flight>__<mca>: two names stay under 255 bytes
 RUN_NAME = re.compile(rf"[A-Za-z0-9][A-Za-z0-9._+-]{{0,{MAX_NAME - 1}}}")
-# a campaign's name titles its report: no control characters and no table separator
-_PRINTABLE_NAME = re.compile(rf"[^\x00-\x1f\x7f|]{{1,{MAX_NAME}}}")
 
 
 @dataclass(frozen=True)
@@ -49,9 +47,8 @@ class CampaignSpec:
     on_collision: Literal["halt", "continue"] | None = "continue"
     duration_s: float | None = num(None, 0.0, 36000.0, open_lo=True)  # cap, for short versions
     figures: bool = True
-    onsets: bool = (
-        False  # Kabanyachyi & Hrytsan perception onset delays per degree of freedom in the report
-    )
+    # Kabanyachyi & Hrytsan's perception onset delays per degree of freedom, in the report
+    onsets: bool = False
 
     def __post_init__(self) -> None:
         if not self.flights:
@@ -69,7 +66,10 @@ class CampaignSpec:
                 f"duration_s: {self.duration_s:g} s records fewer than {MIN_RECORDED_ROWS} rows at "
                 f"{self.base_hz:g} Hz; allowed at least {MIN_RECORDED_ROWS / self.base_hz:g} s"
             )
-        if not _PRINTABLE_NAME.fullmatch(self.name):
+        # a campaign's name titles its report: printable (no control or line separator), no
+        # table separator
+        name_ok = self.name.strip() and self.name.isprintable() and "|" not in self.name
+        if not name_ok or len(self.name) > MAX_NAME:
             raise ValueError(
                 f"name: {self.name[:60]!r} is not a campaign name: up to {MAX_NAME} printable "
                 "characters without '|'"
@@ -78,7 +78,7 @@ class CampaignSpec:
             if not RUN_NAME.fullmatch(lab) or ".." in lab:
                 raise ValueError(
                     f"flights/mcas: {lab[:60]!r} cannot name a run folder: allowed up to "
-                    f"{MAX_NAME} letters, digits and . _ - + (not starting with '.')"
+                    f"{MAX_NAME} letters, digits and . _ - +, starting with a letter or digit"
                 )
             if "__" in lab:  # runs/<flight>__<mca>: a__b × c and a × b__c would share a folder
                 raise ValueError(

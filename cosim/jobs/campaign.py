@@ -119,8 +119,7 @@ def run_campaign(
         spec_path = resources.find("campaigns", spec)
         spec = load_spec(spec_path)
         spec_text = spec_path.read_text()
-    if executor == "ray" and address is None:
-        check_local_ray_auth(_installed_version("ray"), os.environ.get("RAY_AUTH_MODE"))
+    check_executor(executor, address)
     out = Path(out_dir)
     if not force:
         _check_same_campaign(out, spec.name)
@@ -315,6 +314,13 @@ def _installed_version(dist: str) -> str:
         raise ConfigError(
             f"--executor {dist}: {dist} is not installed (pip install 'cosim[{dist}]')"
         ) from None
+
+
+def check_executor(executor: str, address: str | None) -> None:
+    """Before anything is written: a Ray executor that would start a local instance (no
+    address, or "local") may, with its token authentication."""
+    if executor == "ray" and address in (None, "local"):
+        check_local_ray_auth(_installed_version("ray"), os.environ.get("RAY_AUTH_MODE"))
 
 
 RAY_TOKEN_AUTH_VERSION = (2, 59)  # the first Ray whose local instances require a token by default

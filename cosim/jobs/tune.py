@@ -28,9 +28,10 @@ import numpy as np
 import yaml
 
 from cosim import config, resources
+from cosim.campaign.spec import MAX_NAME, RUN_NAME
 from cosim.config import ConfigError, num
 from cosim.cueing import load_preset, preset_path
-from cosim.jobs.campaign import load_spec, run_campaign
+from cosim.jobs.campaign import check_executor, load_spec, run_campaign
 from cosim.metrics import CHANNELS
 from cosim.recorder import write_atomic
 from cosim.run import COMPLETED
@@ -108,6 +109,12 @@ def load_tune(path: str | Path) -> Tune:
 
     path = resources.find("tunes", path)
     spec = config.load(TuneSpec, path)
+    # its candidates are MCAs named <name>-gGGG-cCCC: run-folder names
+    if not RUN_NAME.fullmatch(spec.name) or len(spec.name) > MAX_NAME - len("-g000-c000"):
+        raise ConfigError(
+            f"{path}: name: {spec.name[:60]!r} cannot name its candidates: allowed up to "
+            f"{MAX_NAME - 10} letters, digits and . _ - + (starting with a letter or digit)"
+        )
     if resources.is_path(spec.campaign):  # relative to the tune file
         camp_path = (path.parent / spec.campaign).resolve()
         if not camp_path.exists():
@@ -170,7 +177,9 @@ def objective(results: list[dict], base: dict[tuple[str, str], float] | None) ->
         n = r["summary"]["frames"]
         frames += n
         hit = max(p["collision_frames"], p["workspace_saturation_frames"])
-        bad += min(n, hit + p["limit_violations"])
+        # a collision on the move from park makes the run invalid: each pose that touched counts
+        park_hits = (p.get("park_to_neutral") or {}).get("collisions", 0)
+        bad += min(n, hit + p["limit_violations"] + park_hits)
 
     ref = base or {k: 1.0 for k in rmse}
     # relative to the start's RMSE, which is taken as at least the perception threshold
@@ -195,6 +204,7 @@ def tune(
     from scipy.optimize import differential_evolution
 
     t = load_tune(path)
+    check_executor(executor, address)
     out = Path(out_dir)
     (out / "candidates").mkdir(parents=True, exist_ok=True)
     rows: list[dict] = []

@@ -23,6 +23,8 @@ def g_onset_gps(t: np.ndarray, nz: np.ndarray) -> np.ndarray:
     """Rate of change of load factor, g/s, smoothed over ONSET_WINDOW_S."""
     dt = float(np.median(np.diff(t))) if len(t) > 1 else 1.0
     n = max(1, int(round(ONSET_WINDOW_S / dt)))
+    if len(nz) < 2:  # a record cut after its first frame (a session quit at once): no rate
+        return np.zeros(len(nz))
     padded = np.pad(np.asarray(nz, float), (n // 2, n - 1 - n // 2), mode="edge")
     smooth = np.convolve(padded, np.ones(n) / n, mode="valid")
     return np.gradient(smooth, dt)

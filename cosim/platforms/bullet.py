@@ -17,6 +17,7 @@ import numpy as np
 
 from cosim.config import ConfigError
 from cosim.platforms.config import PlatformSpec
+from cosim.recorder import atomic_path
 
 
 def _import_pybullet_quietly():
@@ -66,6 +67,9 @@ class BulletPlatform:
             pb.configureDebugVisualizer(pb.COV_ENABLE_GUI, 0, physicsClientId=c)
         path = spec.folder / spec.urdf
         flags = pb.URDF_USE_SELF_COLLISION | pb.URDF_USE_SELF_COLLISION_EXCLUDE_PARENT
+        if not path.is_file():
+            self.close()
+            raise ConfigError(f"{path}: no such URDF (platform.yaml's `urdf`)")
         try:
             self.robot = pb.loadURDF(str(path), useFixedBase=True, flags=flags, physicsClientId=c)
         except pb.error as e:
@@ -176,7 +180,8 @@ class BulletPlatform:
             size[0], size[1], view, proj, renderer=pb.ER_TINY_RENDERER, physicsClientId=c
         )
         img = np.reshape(np.asarray(rgb, dtype=np.uint8), (h, w, 4))[:, :, :3]
-        plt.imsave(str(path), img)
+        with atomic_path(path) as tmp:
+            plt.imsave(str(tmp), img, format="png")
         pb.changeVisualShape(
             self.robot, self.cockpit, rgbaColor=[0.2, 0.3, 0.7, 1], physicsClientId=c
         )

@@ -89,9 +89,8 @@ class Pipeline:
     host_frame_ms: float = num(8.333, 0.0, 1000.0)  # host computes, outputs next frame
     link_ms: float = num(5.0, 0.0, 1000.0)  # host → motion computer
     motion_computer_ms: float = num(4.0, 0.0, 1000.0)  # its frame and processing
-    servo_bandwidth_hz: float = num(
-        6.0, 0.0, 100.0
-    )  # the SIVOR study: the arm's resonance near 6 Hz
+    # the SIVOR study: the arm's resonance near 6 Hz
+    servo_bandwidth_hz: float = num(6.0, 0.0, 100.0)
     # ≥ 1: the impulse response stays positive, so the joints never overshoot their (limited)
     # commands and every position, speed and acceleration limit still holds for them
     servo_damping: float = num(1.0, 1.0, 3.0)

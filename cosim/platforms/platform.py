@@ -150,7 +150,11 @@ class Platform:
         self.q_park = np.array([park.rail_m, *np.radians(park.joints_deg)])
         self.q_neutral = self.solve(MotionCommand(np.zeros(3), np.zeros(3), 0.0), self.q_park)
         if self.q_neutral is None:
-            raise ValueError(f"{spec.name}: the neutral pose {spec.neutral.eye_m} is not reachable")
+            self.close()
+            raise ConfigError(
+                f"{spec.folder / 'platform.yaml'}: neutral: eye_m {list(spec.neutral.eye_m)} is "
+                "not reachable by the arm with its cockpit upright"
+            )
         self._target_step = (ch.vmax * dt_s * (1.0 + 1e-9)).tolist()
         self._check_model()
         self.a3_range = self._a3_free_range()

@@ -4,7 +4,7 @@ name: baseline-tiltlimit
 kind: washout
 description: baseline washout (the SIVOR study, MCA1) with tilt rate limited to 3 deg/s
 translational:          # eq. (3): s^2 / (s^2 + 2 zeta wn s + wn^2), x / y / z
-  frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: seed text)
+  frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: the paper's text)
   zeta: [1.0, 1.0, 1.0]
   wn_rps: [2.5, 4.0, 4.0]
 rotational:             # eq. (4): s / (s + wn), roll / pitch / yaw

@@ -3,7 +3,7 @@ name: baseline
 kind: washout
 description: SIVOR classical washout, baseline parameters (the SIVOR study, MCA1)
 translational:          # eq. (3): s^2 / (s^2 + 2 zeta wn s + wn^2), x / y / z
-  frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: seed text)
+  frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: the paper's text)
   zeta: [1.0, 1.0, 1.0]
   wn_rps: [2.5, 4.0, 4.0]
 rotational:             # eq. (4): s / (s + wn), roll / pitch / yaw

@@ -1,6 +1,6 @@
 # SIVOR-like motion platform: a KUKA KR 1000 titan-class arm on a linear rail, a cockpit on its
 # flange. Dimensions, axis ranges and speeds from the manufacturer's data sheet
-# (../shared/REFERENCE.md); accelerations are not on the sheet and are our choice, stated here.
+# (KUKA's KR 1000 titan specification); accelerations are not on the sheet and are our choice, stated here.
 # URDF frame: x forward, y left, z up (the simulator frame is x forward, y right, z down).
 name: sivor
 kind: arm_rail                # a six-axis arm on a linear rail (cosim/platforms/platform.py)

@@ -4,7 +4,7 @@ name: tuned-tiltlimit
 kind: washout
 description: tuned washout with tilt rate limited to 3 deg/s
 translational:
-  frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: seed text)
+  frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: the paper's text)
   zeta: [1.0, 1.0, 1.0]
   wn_rps: [0.782, 1.723, 1.723]
 rotational:

@@ -4,7 +4,7 @@ name: tuned
 kind: washout
 description: SIVOR classical washout, tuned for fighter maneuvers (the SIVOR study, MCA2)
 translational:
-  frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: seed text)
+  frame: inertial       # classical: f rotated by the cockpit's attitude, g added (body: the paper's text)
   zeta: [1.0, 1.0, 1.0]
   wn_rps: [0.782, 1.723, 1.723]
 rotational:
