@@ -181,12 +181,16 @@ def _have(prog):
     reason="needs Xvfb and xdotool (.ci/run installs them)",
 )
 def test_gui_session_opens_responds_to_a_key_and_shows_the_arm(tmp_path):
-    display = ":97"
+    # a display number of Xvfb's choosing: two suites on one machine must not share a screen
     xvfb = subprocess.Popen(
-        ["Xvfb", display, "-screen", "0", "1024x768x24"], stderr=subprocess.DEVNULL
+        ["Xvfb", "-displayfd", "1", "-screen", "0", "1024x768x24"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.DEVNULL,
+        text=True,
     )
     try:
-        time.sleep(1.5)
+        display = ":" + xvfb.stdout.readline().strip()
+        assert display != ":", "Xvfb did not start"
         env = {**os.environ, "DISPLAY": display, "PYTHONPATH": str(ROOT)}
         rec = tmp_path / "rec"
         proc = subprocess.Popen(
