@@ -98,16 +98,24 @@ def display_problem(display: str | None) -> str | None:
     number = rest.split(".")[0]
     if not number.isdigit():
         return f"DISPLAY={display} is not an X display name"
-    try:
-        if host in ("", "unix"):
+    if host not in ("", "unix"):
+        try:
+            socket.create_connection((host, 6000 + int(number)), timeout=2.0).close()
+        except OSError as e:
+            return f"no X server answers on DISPLAY={display} ({e.strerror or e})"
+        return None
+    # a local server listens on its socket file, and on Linux on an abstract socket of the same
+    # name (some containers have only the latter)
+    err: OSError | None = None
+    for address in (f"/tmp/.X11-unix/X{number}", f"\0/tmp/.X11-unix/X{number}"):
+        try:
             with socket.socket(socket.AF_UNIX) as s:
                 s.settimeout(2.0)
-                s.connect(f"/tmp/.X11-unix/X{number}")
-        else:
-            socket.create_connection((host, 6000 + int(number)), timeout=2.0).close()
-    except OSError as e:
-        return f"no X server answers on DISPLAY={display} ({e.strerror or e})"
-    return None
+                s.connect(address)
+            return None
+        except OSError as e:
+            err = err or e
+    return f"no X server answers on DISPLAY={display} ({err.strerror or err})"
 
 
 def _fly(args: argparse.Namespace) -> int:

@@ -3,6 +3,7 @@
 import errno
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -218,3 +219,23 @@ def test_a_write_that_fails_names_the_file_not_its_temporary(tmp_path):
         write_atomic(tmp_path / "taken", "x")
     assert e.value.filename == str(tmp_path / "taken")
     assert [p.name for p in tmp_path.iterdir()] == ["taken"]
+
+
+@pytest.mark.skipif(shutil.which("Xvfb") is None, reason="needs Xvfb (.ci/run installs it)")
+def test_a_local_x_server_on_its_abstract_socket_alone_is_found():
+    from cosim.cli import display_problem
+
+    # no socket file, as in some containers: only Linux's abstract socket of the same name
+    xvfb = subprocess.Popen(
+        ["Xvfb", "-displayfd", "1", "-nolisten", "unix", "-screen", "0", "64x64x24"],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.DEVNULL,
+        text=True,
+    )
+    try:
+        n = xvfb.stdout.readline().strip()
+        assert n and not Path(f"/tmp/.X11-unix/X{n}").exists()
+        assert display_problem(f":{n}") is None
+    finally:
+        xvfb.terminate()
+        xvfb.wait(timeout=10)
