@@ -3,10 +3,12 @@
 import json
 import os
 import pty
+import re
 import select
 import subprocess
 import sys
 import termios
+import threading
 import time
 
 import numpy as np
@@ -210,6 +212,19 @@ def test_gui_session_opens_responds_to_a_key_and_shows_the_arm(tmp_path):
             stdout=subprocess.PIPE,
             stderr=subprocess.STDOUT,
         )
+        # the session's status line says its simulated time: keys are held by that clock, since
+        # a loaded machine can run the GUI session many times slower than real time
+        chunks: list[bytes] = []
+        fd = proc.stdout.fileno()  # read as it comes: the status line ends in \r, not \n
+        reader = threading.Thread(
+            target=lambda: chunks.extend(iter(lambda: os.read(fd, 4096), b""))
+        )
+        reader.start()
+
+        def sim_t() -> float:
+            times = re.findall(rb"t +([0-9.]+)s alt", b"".join(chunks))
+            return float(times[-1]) if times else -1.0
+
         wid = b""
         deadline = time.time() + 60
         while not wid and time.time() < deadline:
@@ -221,13 +236,17 @@ def test_gui_session_opens_responds_to_a_key_and_shows_the_arm(tmp_path):
         time.sleep(2.0)
         w = wid[0].decode()
         subprocess.run(["xdotool", "windowactivate", "--sync", w], env=env, capture_output=True)
-        # held long enough for full deflection, and pressed again: on a loaded machine the
-        # window can show before the session polls its keys
-        for _ in range(3):
+        # held for a second of simulated time (full deflection takes 0.67 s), re-pressed now and
+        # then: the window can show before the session polls its keys
+        deadline = time.time() + 120
+        while sim_t() < 0 and time.time() < deadline:
+            time.sleep(0.2)
+        t_down = sim_t()
+        while sim_t() < t_down + 1.0 and time.time() < deadline:
+            subprocess.run(["xdotool", "windowactivate", "--sync", w], env=env, capture_output=True)
             subprocess.run(["xdotool", "keydown", "Down"], env=env)
-            time.sleep(2.0)
-            subprocess.run(["xdotool", "keyup", "Down"], env=env)
-            time.sleep(0.3)
+            time.sleep(1.0)
+        subprocess.run(["xdotool", "keyup", "Down"], env=env)
         time.sleep(0.2)
         from PIL import ImageGrab
 
@@ -241,7 +260,9 @@ def test_gui_session_opens_responds_to_a_key_and_shows_the_arm(tmp_path):
             if proc.poll() is not None:
                 break
             time.sleep(0.5)
-        out, _ = proc.communicate(timeout=90)
+        proc.wait(timeout=120)
+        reader.join(timeout=10)
+        out = b"".join(chunks)
         assert proc.returncode == 0, out.decode(errors="replace")[-2000:]
         keys = (rec / "keys.csv").read_text()
         assert ",down" in keys  # (q may be lost on a loaded machine; the duration ends it then)
