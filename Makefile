@@ -7,7 +7,9 @@ BIN := $(VENV)/bin
 CAMPAIGN ?= fighter-washout
 CAMPAIGN_OUT ?= runs/fighter-washout
 
-.PHONY: setup test test-all lint format campaign clean
+RAY_STAMP := $(VENV)/.installed-ray
+
+.PHONY: setup setup-ray test test-install test-all lint format campaign clean
 
 setup: $(STAMP)
 
@@ -17,6 +19,13 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
+# the optional Ray executor (`--executor ray`), for the tests that use it
+setup-ray: $(RAY_STAMP)
+
+$(RAY_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet -e '.[dev,ray]'
+	touch $(RAY_STAMP)
+
 lint: $(STAMP)
 	$(BIN)/ruff check cosim tests scripts
 	$(BIN)/ruff format --check cosim tests scripts
@@ -25,12 +34,16 @@ format: $(STAMP)
 	$(BIN)/ruff format cosim tests scripts
 	$(BIN)/ruff check --fix cosim tests scripts
 
-# The CI suite: lint, then every test but the long end-to-end ones, on all cores.
+# The quick tier: lint, then unit tests and a short version of every end-to-end test.
 test: lint
-	$(BIN)/python -m pytest -q -n auto -m "not slow" tests
+	$(BIN)/python -m pytest -q -n auto -m "not slow and not install" tests
 
-# Everything, long runs included.
-test-all: lint
+# The wheel, installed (not editable) into a fresh venv, run from outside the checkout.
+test-install: $(STAMP)
+	$(BIN)/python -m pytest -q -m install tests
+
+# Everything: the long end-to-end runs, the install and the Ray executor included.
+test-all: lint setup-ray
 	$(BIN)/python -m pytest -q -n auto tests
 
 # The main job: the SIVOR study's experiment (F-16, smooth and aggressive, washout baseline vs tuned).

@@ -1,7 +1,9 @@
 """Campaigns: short versions of both shipped specs, executors, resume, failures."""
 
 import csv
+import importlib.util
 import json
+import re
 import shutil
 from pathlib import Path
 
@@ -289,17 +291,20 @@ def test_a_local_ray_instance_starts_only_with_token_authentication(
     for version, mode in (("2.58.1", None), ("2.9.3", "token"), ("2.61.0", "disabled")):
         with pytest.raises(ConfigError, match="--executor ray: .*every interface"):
             check_local_ray_auth(version, mode)
-    # from the command line: refused before anything is flown or written
+    # from the command line: refused before anything is flown or written; without Ray
+    # installed (it is an optional extra) the line says how to install it
     monkeypatch.setenv("RAY_AUTH_MODE", "disabled")
     from cosim.jobs.campaign import check_executor
 
-    with pytest.raises(ConfigError, match="RAY_AUTH_MODE=disabled"):
+    have_ray = importlib.util.find_spec("ray") is not None
+    why = "RAY_AUTH_MODE=disabled" if have_ray else r"ray is not installed \(pip install"
+    with pytest.raises(ConfigError, match=why):
         check_executor("ray", "local")  # ray.init("local") starts an instance too
     check_executor("ray", "ray://cluster:10001")  # a cluster of the user's: theirs to secure
     check_executor("process", None)
     code, out, err = cosim_cli("campaign", "checkout", "--executor", "ray", "--out", "o")
     assert code == 2 and err.count("\n") == 1, err
-    assert "RAY_AUTH_MODE=disabled" in err and "Traceback" not in err
+    assert re.search(why, err) and "Traceback" not in err
     assert not (tmp_path / "o").exists()
 
 

@@ -24,7 +24,10 @@ import pytest
 
 from tests.conftest import ROOT
 
-pytestmark = pytest.mark.skipif(sys.platform != "linux", reason="venv layout of Linux")
+pytestmark = [
+    pytest.mark.install,
+    pytest.mark.skipif(sys.platform != "linux", reason="venv layout of Linux"),
+]
 
 
 @pytest.fixture(scope="module")
