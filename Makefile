@@ -36,7 +36,7 @@ format: $(STAMP)
 
 # The quick tier: lint, then unit tests and a short version of every end-to-end test.
 test: lint
-	$(BIN)/python -m pytest -q -n auto -m "not slow and not install" tests
+	$(BIN)/python -m pytest -q -n auto --dist loadgroup -m "not slow and not install" tests
 
 # The wheel, installed (not editable) into a fresh venv, run from outside the checkout.
 test-install: $(STAMP)
@@ -44,7 +44,7 @@ test-install: $(STAMP)
 
 # Everything: the long end-to-end runs, the install and the Ray executor included.
 test-all: lint setup-ray
-	$(BIN)/python -m pytest -q -n auto tests
+	$(BIN)/python -m pytest -q -n auto --dist loadgroup tests
 
 # The main job: the SIVOR study's experiment (F-16, smooth and aggressive, washout baseline vs tuned).
 campaign: $(STAMP)

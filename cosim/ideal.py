@@ -15,10 +15,25 @@ from cosim.frames import G0_MPS2
 from cosim.perception import vestibular_columns
 from cosim.pilot_station import gravity_B
 from cosim.platforms.felt import FeltMotion, cockpit_R
+from cosim.run import log_columns
 from cosim.signals import Cue
 
 SIM = ("sim_fx", "sim_fy", "sim_fz", "sim_p", "sim_q", "sim_r")
-CMD = ("cmd_x_m", "cmd_y_m", "cmd_z_m", "cmd_roll_rad", "cmd_pitch_rad", "cmd_yaw_rad", "rail_m")
+CMD = (
+    "cmd_x_m",
+    "cmd_y_m",
+    "cmd_z_m",
+    "cmd_roll_rad",
+    "cmd_pitch_rad",
+    "cmd_yaw_rad",
+    "cmd_rail_m",
+)
+# what a run records without a platform: the aircraft's and the pilot's columns. A log's
+# platform columns (joints, clearance, the real platform's command and pose) are another MCA's
+# on another platform, so they are not carried into the ideal platform's log.
+AIRCRAFT_COLUMNS = tuple(
+    c for names, _ in log_columns(None) for c in (names if isinstance(names, tuple) else (names,))
+)
 
 
 def cues_from_log(cols: Mapping[str, np.ndarray]) -> tuple[list[Cue], float]:
@@ -34,8 +49,9 @@ def cues_from_log(cols: Mapping[str, np.ndarray]) -> tuple[list[Cue], float]:
 
 
 def ideal_platform(cols: Mapping[str, np.ndarray], params) -> tuple[dict[str, np.ndarray], object]:
-    """The log's columns with sim_*, cmd_* and vest_* of the MCA `params` on the ideal
-    platform, and the MCA block (its saturation count, its cue events)."""
+    """The log's aircraft columns (AIRCRAFT_COLUMNS) with sim_*, cmd_*, rail_m and vest_* of the
+    MCA `params` on the ideal platform, and the MCA block (its saturation count, its cue
+    events). On the ideal platform the rail is where the MCA puts it: rail_m = cmd_rail_m."""
     cues, dt = cues_from_log(cols)
     m = build_mca(params, dt)
     if "needs_future" in capabilities(params):
@@ -51,10 +67,11 @@ def ideal_platform(cols: Mapping[str, np.ndarray], params) -> tuple[dict[str, np
         f, w = felt.step(cmd.pos_I_m, cockpit_R(cmd.euler_rad))
         sim[i] = np.r_[f, w]
         cmds[i] = np.r_[cmd.pos_I_m, cmd.euler_rad, cmd.rail_m]
-    out = dict(cols)
+    out = {k: cols[k] for k in AIRCRAFT_COLUMNS if k in cols}
     for j, name in enumerate(SIM):
         out[name] = sim[:, j]
     for j, name in enumerate(CMD):
         out[name] = cmds[:, j]
+    out["rail_m"] = cmds[:, 6]
     out.update(vestibular_columns(out, dt))
     return out, m

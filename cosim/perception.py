@@ -84,7 +84,7 @@ class DofModel:
 
 
 # Kabanyachyi & Hrytsan, eq. (3), (4), Table 1 and Table 2
-SEED1_DOFS: dict[str, DofModel] = {
+YOUNG_MEIRY_DOFS: dict[str, DofModel] = {
     "longitudinal": DofModel("longitudinal", 1.0, 1.64, 0.21, 0.23, 0.15, 0.10, "m/s^3"),
     "vertical": DofModel("vertical", 1.0, 1.64, 0.25, 0.626, 2.5, 0.15, "m/s^3"),
     "lateral": DofModel("lateral", 1.0, 1.64, 0.20, 0.16, 1.5, 0.20, "m/s^3"),
@@ -136,7 +136,7 @@ def dof_input(dof: str, f_mps2: np.ndarray, omega_rps: np.ndarray, dt_s: float) 
 
 def perception_function(dof: str, u: np.ndarray, dt_s: float) -> np.ndarray:
     """Ω of one degree of freedom over a whole input signal (starting at rest)."""
-    return DiscreteSS(SEED1_DOFS[dof].tf(), dt_s).run(np.asarray(u, float))
+    return DiscreteSS(YOUNG_MEIRY_DOFS[dof].tf(), dt_s).run(np.asarray(u, float))
 
 
 def onset_times(omega: np.ndarray, t: np.ndarray, threshold: float) -> list[tuple[float, int]]:
@@ -172,7 +172,7 @@ def onset_delays(cols: dict, dt_s: float, window_s: float = 2.0) -> dict[str, di
     aircraft."""
     t = np.asarray(cols["t"], float)
     out: dict[str, dict] = {}
-    for name, dof in SEED1_DOFS.items():
+    for name, dof in YOUNG_MEIRY_DOFS.items():
         sides = {}
         for side in ("ac", "sim"):
             f = np.stack([cols[f"{side}_f{a}"] for a in "xyz"], axis=1)

@@ -142,7 +142,7 @@ def _fmt3(x) -> str:
     return "—" if x is None or (isinstance(x, float) and not np.isfinite(x)) else f"{x:.3f}"
 
 
-def figure13_table(flight: str, mcas: list[str], results: list[dict]) -> str:
+def rmse_rxy_table(flight: str, mcas: list[str], results: list[dict]) -> str:
     """The SIVOR study's Figure 13 for one flight: RMSE and Rxy per channel, whole flight and each
     maneuver, MCA columns side by side; RMSE below the perception threshold in bold."""
 
@@ -247,7 +247,7 @@ def campaign_report(
         "",
     ]
     for fl in flights:
-        lines += [f"## Flight `{fl}`", "", figure13_table(fl, mcas, results), ""]
+        lines += [f"## Flight `{fl}`", "", rmse_rxy_table(fl, mcas, results), ""]
     if any(r.get("ideal_metrics") for r in results):
         lines += [
             "## Ideal platform beside the real one",

@@ -25,3 +25,40 @@ def cosim_cli(tmp_path):
         return p.returncode, p.stdout, p.stderr
 
     return run
+
+
+def shared_once(tmp_path_factory, name: str, make):
+    """make(folder) computed once per test session, whatever the number of xdist workers:
+    the first worker to ask computes it under a lock, in the session's temporary folder that
+    every worker's own one sits in; the others wait for it and read its pickled value."""
+    import fcntl
+    import pickle
+    import shutil
+
+    base = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        base = base.parent  # pytest-N/, beside popen-gw0/, popen-gw1/, ...
+    folder = base / f"shared-{name}"
+    with open(base / f"shared-{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        done = base / f"shared-{name}.pickle"
+        if done.exists():
+            return pickle.loads(done.read_bytes())
+        shutil.rmtree(folder, ignore_errors=True)
+        folder.mkdir()
+        value = make(folder)
+        done.write_bytes(pickle.dumps(value))
+        return value
+
+
+# fixtures made once by shared_once: their tests run on one xdist worker (make test uses
+# --dist loadgroup), so no other worker sits waiting on the lock while one flies it
+SHARED_FIXTURES = ("fighter_short", "small", "reference")
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        for name in SHARED_FIXTURES:
+            if name in getattr(item, "fixturenames", ()):
+                item.add_marker(pytest.mark.xdist_group(name))
+                break

@@ -15,7 +15,7 @@ from cosim.config import ConfigError
 from cosim.jobs.campaign import load_spec, run_campaign
 from cosim.metrics import flight_metrics
 from cosim.recorder import read_csv
-from tests.conftest import ROOT
+from tests.conftest import ROOT, shared_once
 
 CAMPAIGNS = ROOT / "data" / "campaigns"
 GOLDEN = ROOT / "tests" / "data" / "golden"
@@ -73,22 +73,31 @@ def assert_golden(metrics: Path, name: str) -> None:
             assert float(y) == pytest.approx(float(x), rel=rel, abs=1e-12, nan_ok=True), (a, b)
 
 
-def short_spec(tmp_path: Path, name: str, duration_s: float, figures: bool = False) -> Path:
-    """The shipped spec, capped in duration: the CI-sized version of the same campaign."""
+def short_spec(
+    tmp_path: Path, name: str, duration_s: float, figures: bool = False, mcas=None
+) -> Path:
+    """The shipped spec, capped in duration (and to some of its MCAs): the CI-sized version of
+    the same campaign."""
     data = yaml.safe_load((CAMPAIGNS / f"{name}.yaml").read_text())
     data["duration_s"] = duration_s
     data["figures"] = figures
+    if mcas is not None:
+        data["mcas"] = mcas
     p = tmp_path / f"{name}-short.yaml"
     p.write_text(yaml.safe_dump(data))
     return p
 
 
-@pytest.fixture(scope="module")
-def fighter_short(tmp_path_factory):
-    d = tmp_path_factory.mktemp("fw")
+def _fly_fighter_short(d: Path):
     spec = short_spec(d, "fighter-washout", 25.0, figures=True)
-    res = run_campaign(spec, d / "out", workers=2, show_progress=False)
-    return spec, res
+    return spec, run_campaign(spec, d / "out", workers=2, show_progress=False)
+
+
+@pytest.fixture(scope="session")
+def fighter_short(tmp_path_factory):
+    """The default campaign capped at 25 s, flown once for every test (and xdist worker) that
+    reads it; a test that writes makes its own copy."""
+    return shared_once(tmp_path_factory, "fighter-short", _fly_fighter_short)
 
 
 def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short):
@@ -192,14 +201,15 @@ def test_short_default_campaign_reproduces_its_stored_metrics(fighter_short):
     assert_golden(res.out / "metrics.csv", "fighter-washout-25s.metrics.csv")
 
 
-def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short):
+def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short, tmp_path):
     """The campaign makes each flight's section (logs read, figures drawn) as soon as its runs
     end, and the Bode figure at the start: the report and figures are those made at the end."""
     from cosim.campaign.spec import heavy_labels, load_spec
     from cosim.report import campaign_report
 
     spec_path, res = fighter_short
-    out = res.out
+    out = tmp_path / "out"  # a copy: the shared campaign is read by other tests meanwhile
+    shutil.copytree(res.out, out)
     figs = ["perceived_f16-fighter-smooth.png", "error_f16-fighter-aggressive.png"]
     early = [(out / "report.md").read_text()] + [(out / f).read_bytes() for f in figs]
     spec = load_spec(spec_path)
@@ -264,6 +274,7 @@ def test_summary_has_the_safety_and_provenance_fields(fighter_short):
     assert s["platform_detail"]["park_to_neutral"]["peak_speed_ratio"] <= 1.0
 
 
+@pytest.mark.slow
 def test_same_metrics_with_one_worker_and_resume_skips_every_run(fighter_short, tmp_path):
     spec, res = fighter_short
     one = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
@@ -271,6 +282,26 @@ def test_same_metrics_with_one_worker_and_resume_skips_every_run(fighter_short, 
     again = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
     assert again.skipped == 10  # 2 flights × 5 MCAs
     assert (again.out / "metrics.csv").read_bytes() == (res.out / "metrics.csv").read_bytes()
+
+
+def _rows_of(metrics_csv: Path, mcas: set[str]) -> list[str]:
+    lines = metrics_csv.read_text().splitlines()
+    return [lines[0]] + [ln for ln in lines[1:] if ln.split(",")[1] in mcas]
+
+
+def test_one_worker_flies_a_subset_to_the_same_rows_and_resume_skips_it(fighter_short, tmp_path):
+    """The short version of the test above: two of the campaign's MCAs (a washout and the MPC)
+    on one worker, in a campaign of their own, give metrics.csv rows byte-identical to the
+    whole campaign's on two workers; flown again, every run is skipped."""
+    _, res = fighter_short
+    mcas = ["tuned-tiltlimit", "mpc"]
+    spec = short_spec(tmp_path, "fighter-washout", 25.0, mcas=mcas)
+    want = _rows_of(res.out / "metrics.csv", set(mcas))
+    one = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
+    assert _rows_of(one.out / "metrics.csv", set(mcas)) == want and len(want) > 1
+    again = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
+    assert again.skipped == 4  # 2 flights × 2 MCAs
+    assert _rows_of(again.out / "metrics.csv", set(mcas)) == want
 
 
 def test_ray_executor_gives_the_same_metrics(fighter_short, tmp_path):
@@ -311,7 +342,7 @@ def test_a_local_ray_instance_starts_only_with_token_authentication(
 def test_a_failing_run_is_recorded_and_the_others_complete(tmp_path, monkeypatch):
     from cosim.cueing import washout
 
-    spec = short_spec(tmp_path, "fighter-washout", 8.0)
+    spec = short_spec(tmp_path, "fighter-washout", 8.0, mcas=["baseline", "tuned"])
     real = washout.ClassicalWashout.step
     calls = {"n": 0}
 
@@ -336,7 +367,7 @@ def test_a_failing_run_is_recorded_and_the_others_complete(tmp_path, monkeypatch
     # fixed, the rerun resumes: only the failed runs fly again
     monkeypatch.setattr(washout.ClassicalWashout, "step", real)
     again = run_campaign(spec, tmp_path / "out", workers=1, show_progress=False)
-    assert not again.failed and again.skipped == 8
+    assert not again.failed and again.skipped == 2
 
 
 def test_short_transport_threshold_campaign_reports_onsets(tmp_path):
@@ -411,7 +442,7 @@ def test_progress_into_a_log_is_a_line_per_finished_run(tmp_path, cosim_cli):
 
 
 def test_campaign_cli_prints_where_the_report_is(tmp_path, cosim_cli):
-    spec = short_spec(tmp_path, "fighter-washout", 3.0)
+    spec = short_spec(tmp_path, "fighter-washout", 3.0, mcas=["baseline"])
     code, out, err = cosim_cli("campaign", str(spec), "--out", "o", "--workers", "1", "--quiet")
     assert code == 0, err
     assert "report" in out and str(Path("o") / "report.md") in out
@@ -420,7 +451,7 @@ def test_campaign_cli_prints_where_the_report_is(tmp_path, cosim_cli):
 
 @pytest.mark.slow
 def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(tmp_path):
-    """The default campaign, whole: every row of the table, and issue #9's bar: the MPC's
+    """The default campaign, whole: every row of the table, and the MPC's bar: its
     whole-flight masked RMSE below both washouts' on at least four of the six vestibular
     channels, on each flight, with no collision and no joint beyond its limits."""
     res = run_campaign(CAMPAIGNS / "fighter-washout.yaml", tmp_path / "out", show_progress=False)
@@ -569,7 +600,7 @@ def test_partial_log_flushed_in_pieces_is_the_recorded_log(tmp_path):
 def test_resume_flies_again_a_run_whose_log_was_truncated(tmp_path):
     """A finished run whose log.csv lost its tail (a copy cut short, a disk that filled) is not
     'already done': the resume flies it again, and the report is made from whole logs."""
-    spec = short_spec(tmp_path, "fighter-washout", 2.0, figures=True)
+    spec = short_spec(tmp_path, "fighter-washout", 2.0, mcas=["baseline", "tuned"])
     first = run_campaign(spec, tmp_path / "out", workers=1, show_progress=False)
     assert not first.failed
     log = tmp_path / "out" / "runs" / "f16-fighter-smooth__tuned" / "log.csv"
@@ -586,7 +617,7 @@ def test_another_campaign_into_the_same_out_is_refused_unless_forced(tmp_path, c
     code, out, err = cosim_cli("campaign", str(spec), "--out", "o", "--quiet", "--workers", "1")
     assert code == 0, err
     before = (tmp_path / "o" / "metrics.csv").read_bytes()
-    other = short_spec(tmp_path, "fighter-washout", 1.0)
+    other = short_spec(tmp_path, "fighter-washout", 1.0, mcas=["baseline"])
     code, out, err = cosim_cli("campaign", str(other), "--out", "o", "--quiet", "--workers", "1")
     assert code == 2 and err.count("\n") == 1, err
     assert "holds campaign 'checkout', not 'fighter-washout'" in err and "--force" in err

@@ -12,7 +12,7 @@ from cosim.cueing.threshold import CueLogic
 from cosim.cueing.washout import ClassicalWashout, WashoutParams
 from cosim.frames import G0_MPS2
 from cosim.lti import DiscreteSS, continuous_response, hp1, hp2, lp2
-from cosim.perception import SEED1_DOFS, Vestibular, otolith_tf, scc_tf
+from cosim.perception import YOUNG_MEIRY_DOFS, Vestibular, otolith_tf, scc_tf
 from cosim.signals import Cue
 
 DT = 1.0 / 120.0
@@ -97,8 +97,8 @@ def test_vestibular_starts_in_steady_state_for_a_trimmed_signal():
     np.testing.assert_allclose(out, 0.4 * f, atol=1e-9)
 
 
-def test_seed1_models_are_the_printed_coefficients():
-    d = SEED1_DOFS
+def test_young_meiry_models_are_the_printed_coefficients():
+    d = YOUNG_MEIRY_DOFS
     assert (d["longitudinal"].a1, d["longitudinal"].a2, d["longitudinal"].threshold) == (
         1.64,
         0.21,
@@ -309,7 +309,7 @@ def test_reset_starts_in_steady_state_for_the_initial_cue():
 
 # ---- Kabanyachyi & Hrytsan: cueing along separate degrees of freedom (Fig. 4 cases) ---------
 
-LAT = SEED1_DOFS["lateral"]  # Ω_t = 0.16, Ω̇_t = 1.5
+LAT = YOUNG_MEIRY_DOFS["lateral"]  # Ω_t = 0.16, Ω̇_t = 1.5
 
 
 def _run_logic(om, om_dot, dt=0.01, return_s=1.0):
@@ -331,26 +331,26 @@ def _pulses(spec, n=1000, dt=0.01):
     return om, np.zeros(n)
 
 
-def test_fig4_opposite_sign_while_a_cue_is_simulated_is_simulated():
+def test_threshold_rules_opposite_sign_while_a_cue_is_simulated_is_simulated():
     om, od = _pulses([(1.0, 2.0, 0.3), (2.2, 3.0, -0.3)])  # curves 4, 5: t2, t4
     ev = _run_logic(om, od)
     assert [(e.sign, e.simulated) for e in ev] == [(1, True), (-1, True)]
     assert "opposite" in ev[1].reason
 
 
-def test_fig4_same_sign_while_a_cue_is_simulated_is_not():
+def test_threshold_rules_same_sign_while_a_cue_is_simulated_is_not():
     om, od = _pulses([(1.0, 2.0, 0.3), (2.5, 3.0, 0.3)])  # curve 1: t3 (within return_s)
     ev = _run_logic(om, od)
     assert [(e.sign, e.simulated) for e in ev] == [(1, True), (1, False)]
 
 
-def test_fig4_after_the_cue_completes_any_sign_is_simulated():
+def test_threshold_rules_after_the_cue_completes_any_sign_is_simulated():
     om, od = _pulses([(1.0, 2.0, 0.3), (4.0, 5.0, 0.3), (7.0, 8.0, -0.3)])  # curves 2, 3: t5, t6
     ev = _run_logic(om, od)
     assert [(e.sign, e.simulated) for e in ev] == [(1, True), (1, True), (-1, True)]
 
 
-def test_fig4_differential_threshold_above_the_physical_one_starts_a_cue():
+def test_threshold_rules_differential_threshold_above_the_physical_one_starts_a_cue():
     n = 600
     om = np.full(n, 0.3)
     od = np.zeros(n)
@@ -360,7 +360,7 @@ def test_fig4_differential_threshold_above_the_physical_one_starts_a_cue():
     assert ev[1].t_s == pytest.approx(3.0)
 
 
-def test_fig4_differential_crossing_below_the_physical_threshold_is_not_perceived():
+def test_threshold_rules_differential_crossing_below_the_physical_threshold_is_not_perceived():
     n = 600
     om = np.full(n, 0.1)  # below Ω_t = 0.16 (curve 1, t4)
     od = np.zeros(n)
@@ -368,7 +368,7 @@ def test_fig4_differential_crossing_below_the_physical_threshold_is_not_perceive
     assert _run_logic(om, od) == []
 
 
-def test_fig4_above_threshold_without_reaching_the_differential_one_gives_no_new_cue():
+def test_threshold_rules_above_threshold_without_reaching_the_differential_one_gives_no_new_cue():
     n = 600
     om = np.full(n, 0.3)
     od = np.full(n, 1.4)  # curve 2: never reaches 1.5

@@ -46,6 +46,7 @@ def test_pitch_response_is_the_washout_times_the_pipeline_delay_times_the_servo(
     assert phase == pytest.approx(math.degrees(np.angle(h)), abs=1.0)
 
 
+@pytest.mark.slow  # 0.1 rad/s: four periods are 250 s of flight
 def test_sustained_pitch_rate_leaks_into_surge_through_gravity():
     # the rotational high-pass leaves an angle Ω/ωn: at low frequency f_x = g·θ, a false cue
     (_, g1, _), (name, gain, _) = measure("sivor", "baseline", "pitch", 0.1)
@@ -54,6 +55,7 @@ def test_sustained_pitch_rate_leaks_into_surge_through_gravity():
     )
 
 
+@pytest.mark.slow  # 0.1 rad/s: four periods are 250 s of flight
 def test_low_frequency_surge_is_carried_by_tilt():
     (name, gain, phase), _ = measure("sivor", "baseline", "surge", 0.1)
     assert name == "surge" and gain == pytest.approx(1.0, abs=0.02) and abs(phase) < 5.0

@@ -235,7 +235,7 @@ def test_step_is_an_exact_edge_on_one_axis_at_its_delay(checkout):
 
 
 @pytest.mark.parametrize("aircraft", ["global5000", "b737"])
-@pytest.mark.parametrize("profile", ["smooth", "aggressive"])
+@pytest.mark.parametrize("profile", ["smooth", pytest.param("aggressive", marks=pytest.mark.slow)])
 def test_transport_plan_flies_on_the_business_jet_and_the_transport(tmp_path, aircraft, profile):
     d = fly(RunSpec(aircraft, plan="transport", profile=profile), tmp_path)
     cols = read_csv(d / "log.csv")

@@ -23,7 +23,7 @@ from cosim.jobs.campaign import load_spec, run_campaign
 from cosim.pilots.plan import load_plan
 from cosim.platforms.config import PlatformSpec
 from cosim.signals import MotionCommand
-from tests.conftest import ROOT
+from tests.conftest import ROOT, shared_once
 
 FILES = {
     "aircraft": (ROOT / "aircraft" / "f16.yaml", lambda p: load_config(p)),
@@ -168,26 +168,30 @@ def test_bad_campaign_spec_writes_nothing_over_existing_results(tmp_path, cosim_
 # ---- faults mid-run ------------------------------------------------------------------------
 
 
-_DEFAULT = yaml.safe_load((ROOT / "data" / "campaigns" / "fighter-washout.yaml").read_text())
-RUNS = len(_DEFAULT["flights"]) * len(_DEFAULT["mcas"])
+# the default campaign's two flights with two of its washouts, 12 s each: long enough to stop
+# with some runs finished and some flying
+_MCAS = ["baseline", "tuned"]
+RUNS = 2 * len(_MCAS)
 
 
 def _short_spec(tmp_path: Path, duration=12.0, extra=None) -> Path:
     data = yaml.safe_load((ROOT / "data" / "campaigns" / "fighter-washout.yaml").read_text())
-    data.update({"duration_s": duration, "figures": False, **(extra or {})})
+    data.update({"duration_s": duration, "figures": False, "mcas": _MCAS, **(extra or {})})
     p = tmp_path / "spec.yaml"
     p.write_text(yaml.safe_dump(data))
     return p
 
 
-@pytest.fixture(scope="module")
-def reference(tmp_path_factory):
-    """The uninterrupted short campaign: what every interrupted one must end up equal to."""
-    d = tmp_path_factory.mktemp("ref")
-    spec = _short_spec(d)
-    res = run_campaign(spec, d / "out", workers=1, show_progress=False)
+def _fly_reference(d: Path) -> bytes:
+    res = run_campaign(_short_spec(d), d / "out", workers=1, show_progress=False)
     assert not res.failed
     return (d / "out" / "metrics.csv").read_bytes()
+
+
+@pytest.fixture(scope="session")
+def reference(tmp_path_factory):
+    """The uninterrupted short campaign: what every interrupted one must end up equal to."""
+    return shared_once(tmp_path_factory, "reliability-reference", _fly_reference)
 
 
 def _children(pid: int) -> list[int]:
@@ -274,7 +278,7 @@ def _assert_kept_and_resumed(spec, out: Path, reference: bytes) -> None:
     assert (out / "metrics.csv").read_bytes() == reference
 
 
-@pytest.mark.parametrize("workers", [1, 2])
+@pytest.mark.parametrize("workers", [pytest.param(1, marks=pytest.mark.slow), 2])
 def test_ctrl_c_keeps_finished_runs_and_rerun_gives_the_same_metrics(tmp_path, reference, workers):
     """On 1 worker and on 2 (what `make campaign` uses): exit 130, no traceback."""
     spec = _short_spec(tmp_path)

@@ -34,6 +34,29 @@ def test_replay_writes_every_design_column(replayed):
         assert np.all(np.isfinite(replayed[n])), n
 
 
+def test_replay_of_a_platform_run_keeps_no_column_of_the_real_platform(tmp_path):
+    """A log flown with one MCA on the arm, replayed with another on the ideal platform: the
+    aircraft's columns as recorded, every motion column the replayed MCA's own (no joints,
+    clearance or pose of the run that recorded the log), the rail where the MCA puts it."""
+    from cosim.jobs.replay import replay
+
+    spec = RunSpec(
+        "f16", plan="checkout", profile="smooth", mca="baseline", platform="sivor", duration_s=4.0
+    )
+    fly(spec, tmp_path / "flight")
+    src = read_csv(tmp_path / "flight" / "log.csv")
+    assert {"q_a1_rad", "lim_x_m", "pose_x_m", "clearance_m"} <= set(src)
+    replay(tmp_path / "flight" / "log.csv", "sivor", "tuned", tmp_path / "replay")
+    out = read_csv(tmp_path / "replay" / "log.csv")
+    real = ("q_", "lim_", "pose_")
+    assert not [c for c in out if c.startswith(real)]
+    assert not {"collision", "clearance_m", "saturated", "halted"} & set(out)
+    for c in ("t", "ac_fx", "ac_q", "alt_m", "nz_g", "ctl_elevator", "north_m"):
+        assert np.array_equal(out[c], src[c]), c
+    assert np.array_equal(out["rail_m"], out["cmd_rail_m"])
+    assert not np.array_equal(out["cmd_x_m"], src["cmd_x_m"])  # tuned, not the baseline's
+
+
 def test_vestibular_columns_match_an_independent_lsim_of_the_seed_formulas(replayed):
     t = replayed["t"] - replayed["t"][0]
     oto = ([4.0, 0.4], [0.08, 5.016, 1.0])

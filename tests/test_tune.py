@@ -10,6 +10,7 @@ import yaml
 from cosim.config import ConfigError
 from cosim.jobs.campaign import run_campaign
 from cosim.jobs.tune import INFEASIBLE, load_tune, objective, tune
+from tests.conftest import shared_once
 
 
 def _specs(tmp_path, duration=20.0, params=None):
@@ -82,11 +83,13 @@ def _result(out, generation: int, candidate: str) -> dict:
     )
 
 
-@pytest.fixture(scope="module")
+def _tune_small(d):
+    return d, tune(_specs(d), d / "out", workers=2, show_progress=False)
+
+
+@pytest.fixture(scope="session")
 def small(tmp_path_factory):
-    d = tmp_path_factory.mktemp("tune")
-    spec = _specs(d)
-    return d, tune(spec, d / "out", workers=2, show_progress=False)
+    return shared_once(tmp_path_factory, "tune-small", _tune_small)
 
 
 def test_every_candidate_is_scored_from_its_campaign(small):

@@ -33,7 +33,7 @@ import numpy as np
 
 from cosim.config import num
 from cosim.cueing.washout import ClassicalWashout, WashoutParams
-from cosim.perception import DOF_AXES, SEED1_DOFS, DofModel, YoungMeiry
+from cosim.perception import DOF_AXES, YOUNG_MEIRY_DOFS, DofModel, YoungMeiry
 from cosim.signals import Cue, MotionCommand
 
 
@@ -126,8 +126,8 @@ class ThresholdGate:
     def __init__(self, p: GateParams, dt_s: float) -> None:
         self.p = p
         self.dt_s = dt_s
-        self.models = {n: YoungMeiry(m, dt_s) for n, m in SEED1_DOFS.items()}
-        self.logic = {n: CueLogic(m, p.return_s) for n, m in SEED1_DOFS.items()}
+        self.models = {n: YoungMeiry(m, dt_s) for n, m in YOUNG_MEIRY_DOFS.items()}
+        self.logic = {n: CueLogic(m, p.return_s) for n, m in YOUNG_MEIRY_DOFS.items()}
         self.events: list[CueEvent] = []
         self.t_s = 0.0
         self.prev: dict[str, float] = {}
@@ -203,7 +203,7 @@ class ThresholdCueing:
 
 def onset_report(events: list[CueEvent]) -> dict[str, np.ndarray]:
     """Simulated cue start times per degree of freedom."""
-    out: dict[str, list[float]] = {n: [] for n in SEED1_DOFS}
+    out: dict[str, list[float]] = {n: [] for n in YOUNG_MEIRY_DOFS}
     for e in events:
         if e.simulated:
             out[e.dof].append(e.t_s)
