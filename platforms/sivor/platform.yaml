@@ -31,8 +31,8 @@ cockpit:
   eye_m: [0.85, 0.0, 0.30]    # pilot's eye from the flange, cockpit axes (x fwd, y left, z up)
   seat_m: [0.85, 0.0, -0.25]  # seat centre, same axes
 neutral:                      # the eye's neutral position on the rail at 0, cockpit upright
-  eye_m: [3.6, 0.0, 2.25]     # URDF frame; margins in the README (cosim platform-info)
-  clearance_m: 0.45           # documented least clearance at neutral (tested)
+  eye_m: [3.6, 0.0, 2.25]     # URDF frame; its margins: docs/design.md (Platform.margins())
+  clearance_m: 0.45           # at least this clear of everything at neutral (tested; 0.51 measured)
 park:                         # where the platform waits (boarding), joints in deg, rail in m
   rail_m: 0.0
   joints_deg: [0.0, -90.0, 110.0, 0.0, -20.0, 0.0]
