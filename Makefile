@@ -36,7 +36,7 @@ format: $(STAMP)
 
 # The quick tier: lint, then unit tests and a short version of every end-to-end test.
 test: lint
-	$(BIN)/python -m pytest -q -n auto --dist loadgroup -m "not slow and not install" tests
+	$(BIN)/python -m pytest -q -n auto --dist loadgroup -m "not slow and not install and not ray" tests
 
 # The wheel, installed (not editable) into a fresh venv, run from outside the checkout.
 test-install: $(STAMP)

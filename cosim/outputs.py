@@ -1,5 +1,5 @@
-"""What a run leaves behind: log.csv (recorded columns plus the vestibular ones, DESIGN.md's
-order first), summary.json, and the run's own figures (its flight path, the platform's
+"""What a run leaves behind: log.csv (recorded columns plus the vestibular ones, DESIGN_ORDER's
+columns first), summary.json, and the run's own figures (its flight path, the platform's
 least-clearance snapshot). Called by the jobs after the loop: the loop itself writes nothing.
 """
 
@@ -76,7 +76,7 @@ def _title(result: RunResult) -> str:
 
 
 def log_table(result: RunResult) -> dict[str, np.ndarray]:
-    """log.csv's columns: the recorded ones plus vest_*, in DESIGN.md's order."""
+    """log.csv's columns: the recorded ones plus vest_*, DESIGN_ORDER's first."""
     cols = result.recorder.columns()
     if "sim_fx" in cols and len(cols["t"]) > 1:
         cols.update(vestibular_columns(cols, 1.0 / result.spec.record_hz))

@@ -2,7 +2,7 @@
 there is no import circle (deferred imports inside functions count too); no job reaches into a
 private member of another module's object.
 
-Floors, lowest first (DESIGN.md's layout): the core (records, frames, config, data lookup, LTI
+Floors, lowest first: the core (records, frames, config, data lookup, LTI
 helpers, scheduler, recorder), the blocks (aircraft, pilot station,
 pilots, cueing, perception, platforms, delay lines), the loop (the chain builder), the outputs
 (metrics, summary and log, figures, the campaign's spec, per-run job and report), the jobs, the CLI.

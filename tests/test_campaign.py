@@ -48,7 +48,7 @@ MPC_ACROSS_CPUS_REL = 0.05
 
 def assert_golden(metrics: Path, name: str) -> None:
     """metrics.csv against the stored copy: byte for byte on the numeric stack and CPU model it
-    was made with (versions.json; speed work must not change a result, issue #10); elsewhere,
+    was made with (versions.json; a refactor must not change a result); elsewhere,
     where the last bits of floating point may differ, every number to 1e-9 relative (the MPC's
     to MPC_ACROSS_CPUS_REL)."""
     from importlib.metadata import version
@@ -104,6 +104,8 @@ def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short)
     _, res = fighter_short
     out = res.out
     assert not res.failed
+    for r in res.results:  # every MCA (the MPC and the tilt-limited washouts included)
+        assert r["platform"]["limit_violations"] == 0, r["run"]
     lines = (out / "metrics.csv").read_text().splitlines()
     assert lines[0] == "flight,mca,segment,channel,unit,rmse,rxy"
     rows = [ln.split(",") for ln in lines[1:]]
@@ -304,6 +306,7 @@ def test_one_worker_flies_a_subset_to_the_same_rows_and_resume_skips_it(fighter_
     assert _rows_of(again.out / "metrics.csv", set(mcas)) == want
 
 
+@pytest.mark.ray
 def test_ray_executor_gives_the_same_metrics(fighter_short, tmp_path):
     pytest.importorskip("ray")
     spec, res = fighter_short
@@ -600,7 +603,7 @@ def test_partial_log_flushed_in_pieces_is_the_recorded_log(tmp_path):
 def test_resume_flies_again_a_run_whose_log_was_truncated(tmp_path):
     """A finished run whose log.csv lost its tail (a copy cut short, a disk that filled) is not
     'already done': the resume flies it again, and the report is made from whole logs."""
-    spec = short_spec(tmp_path, "fighter-washout", 2.0, mcas=["baseline", "tuned"])
+    spec = short_spec(tmp_path, "fighter-washout", 2.0, figures=True, mcas=["baseline", "tuned"])
     first = run_campaign(spec, tmp_path / "out", workers=1, show_progress=False)
     assert not first.failed
     log = tmp_path / "out" / "runs" / "f16-fighter-smooth__tuned" / "log.csv"

@@ -234,8 +234,15 @@ def test_step_is_an_exact_edge_on_one_axis_at_its_delay(checkout):
         assert np.ptp(c[other][sel]) == 0.0
 
 
-@pytest.mark.parametrize("aircraft", ["global5000", "b737"])
-@pytest.mark.parametrize("profile", ["smooth", pytest.param("aggressive", marks=pytest.mark.slow)])
+@pytest.mark.parametrize(
+    "aircraft, profile",
+    [
+        ("global5000", "smooth"),
+        ("b737", "smooth"),
+        ("b737", "aggressive"),
+        pytest.param("global5000", "aggressive", marks=pytest.mark.slow),
+    ],
+)
 def test_transport_plan_flies_on_the_business_jet_and_the_transport(tmp_path, aircraft, profile):
     d = fly(RunSpec(aircraft, plan="transport", profile=profile), tmp_path)
     cols = read_csv(d / "log.csv")

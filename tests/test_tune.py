@@ -129,6 +129,7 @@ def test_best_preset_flies_to_its_recorded_objective(small, tmp_path):
     assert again["score"] == best["objective"]
 
 
+@pytest.mark.ray
 def test_ray_executor_gives_the_same_search(tmp_path):
     pytest.importorskip("ray")
     spec = _specs(tmp_path, duration=3.0)
