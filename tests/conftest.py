@@ -51,14 +51,24 @@ def shared_once(tmp_path_factory, name: str, make):
         return value
 
 
-# fixtures made once by shared_once: their tests run on one xdist worker (make test uses
-# --dist loadgroup), so no other worker sits waiting on the lock while one flies it
-SHARED_FIXTURES = ("fighter_short", "small", "reference")
+# fixtures flown once (by shared_once, or once per module): their tests run on one xdist worker
+# (make test uses --dist loadgroup), so no other worker flies them again or waits on a lock
+SHARED_FIXTURES = (
+    "fighter_short",  # test_campaign
+    "small",  # test_tune
+    "reference",  # test_reliability
+    "replayed",  # test_replay
+    "fighter",  # test_pilot
+    "checkout",  # test_pilot
+    "default",  # test_delay
+    "pty_session",  # test_session
+)
 
 
 def pytest_collection_modifyitems(config, items):
     for item in items:
         for name in SHARED_FIXTURES:
             if name in getattr(item, "fixturenames", ()):
-                item.add_marker(pytest.mark.xdist_group(name))
+                group = f"{item.module.__name__}:{name}"  # a name means one file's fixture
+                item.add_marker(pytest.mark.xdist_group(group))
                 break
