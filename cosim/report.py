@@ -372,11 +372,23 @@ def plot_workspace(c: dict, joints, path: str | Path, run: str) -> Path:
     return save_figure(fig, path, dpi=80)
 
 
-def _shade_segments(ax, t, seg):
+def _shade_segments(ax, t, seg, names: bool = False):
+    """Each maneuver's span shaded in its colour (the flight path's); with `names`, its name
+    written at the top of the span (on the figure's top row, so the shading needs no legend)."""
     seen: dict[str, str] = {}
     for name, a, b in segment_runs(np.asarray(seg)):
         if name != "level":
             ax.axvspan(t[a], t[b - 1], color=colour_of(name, seen), alpha=0.12, lw=0)
+            if names:
+                ax.text(
+                    0.5 * (t[a] + t[b - 1]),
+                    1.01,
+                    name,
+                    transform=ax.get_xaxis_transform(),
+                    ha="center",
+                    va="bottom",
+                    fontsize=7,
+                )
 
 
 def _ok_logs(out: Path, results: list[dict], flight: str | None = None) -> dict[str, Path]:
@@ -432,7 +444,7 @@ def _flight_figures(
     fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
     for k, (ch, (ac, _sim, unit, _thr, scale)) in enumerate(CHANNELS.items()):
         ax = axes[k % 3, k // 3]
-        _shade_segments(ax, t, c["segment"])
+        _shade_segments(ax, t, c["segment"], names=k % 3 == 0)
         ax.plot(t, c[ac] * scale, lw=0.8, color="k")
         ax.set_ylabel(f"{CHANNEL_LABELS[ch]} [{unit}]", fontsize=8)
         ax.grid(alpha=0.3)
@@ -452,7 +464,7 @@ def _flight_figures(
         for k, (ch, (ac, sim, unit, thr, scale)) in enumerate(CHANNELS.items()):
             ax = axes[k % 3, k // 3]
             if m_i == 0:
-                _shade_segments(ax, cm["t"], cm["segment"])
+                _shade_segments(ax, cm["t"], cm["segment"], names=k % 3 == 0)
             e = masked_error(cm[ac] * scale, cm[sim] * scale, thr)
             label = mca if status.get(rname) == "ok" else f"{mca} (invalid: {status.get(rname)})"
             ax.plot(cm["t"], e, lw=0.7, label=label, color=f"C{m_i}")
