@@ -15,6 +15,7 @@ from cosim.frames import G0_MPS2
 from cosim.perception import vestibular_columns
 from cosim.pilot_station import gravity_B
 from cosim.platforms.felt import FeltMotion, cockpit_R
+from cosim.recorder import column_names
 from cosim.run import log_columns
 from cosim.signals import Cue
 
@@ -31,9 +32,7 @@ CMD = (
 # what a run records without a platform: the aircraft's and the pilot's columns. A log's
 # platform columns (joints, clearance, the real platform's command and pose) are another MCA's
 # on another platform, so they are not carried into the ideal platform's log.
-AIRCRAFT_COLUMNS = tuple(
-    c for names, _ in log_columns(None) for c in (names if isinstance(names, tuple) else (names,))
-)
+AIRCRAFT_COLUMNS = tuple(column_names(log_columns(None)))
 
 
 def cues_from_log(cols: Mapping[str, np.ndarray]) -> tuple[list[Cue], float]:

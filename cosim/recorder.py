@@ -18,6 +18,12 @@ from typing import Any
 import numpy as np
 
 
+def column_names(columns: Sequence[tuple[str | tuple[str, ...], Any]]) -> list[str]:
+    """The names of `Recorder` columns, in order: a name, or a tuple of names whose getter
+    returns that many values (a vector at once)."""
+    return [m for n, _ in columns for m in ((n,) if isinstance(n, str) else n)]
+
+
 class Recorder:
     """Rows of named values. `record(frame)` reads every column's getter from `frame`.
 
@@ -30,8 +36,7 @@ class Recorder:
     def __init__(
         self, columns: Sequence[tuple[str | tuple[str, ...], Callable[[Any], Any]]]
     ) -> None:
-        # a name, or a tuple of names whose getter returns that many values (a vector at once)
-        names = [m for n, _ in columns for m in ((n,) if isinstance(n, str) else n)]
+        names = column_names(columns)
         if len(set(names)) != len(names):
             raise ValueError(f"duplicate recorder columns: {names}")
         self.names = names

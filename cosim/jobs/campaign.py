@@ -147,8 +147,7 @@ def run_campaign(
     def ended(name: str, result: dict) -> None:
         done[name] = result
         bar.update(1)
-        if isinstance(bar, RunLines):
-            bar.ended(name, result.get("status", "failed"))
+        bar.ended(name, result.get("status", "failed"))
         report.ended(name, result)
 
     try:
@@ -212,11 +211,16 @@ def _progress_bar(total: int, initial: int, show: bool, stream=None):
         return RunLines(total, initial, stream)
     from tqdm import tqdm
 
-    return tqdm(total=total, initial=initial, unit="run", disable=not show, dynamic_ncols=True)
+    class RunBar(tqdm):
+        def ended(self, name: str, status: str) -> None:  # the bar's count says it
+            pass
+
+    return RunBar(total=total, initial=initial, unit="run", disable=not show, dynamic_ncols=True)
 
 
 class RunLines:
-    """The progress bar's interface, as one line per finished run."""
+    """The progress bar's interface (tqdm's update, set_postfix_str and close, and ended(name,
+    status) when a run ends), as one line per finished run."""
 
     def __init__(self, total: int, initial: int, stream) -> None:
         self.total, self.n, self.stream = total, initial, stream
