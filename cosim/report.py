@@ -270,7 +270,7 @@ def campaign_report(
     ]
     head = ["run", "status", "collisions (events / frames)", "least clearance [m]", "nearest"]
     head += ["workspace saturation [frames]", "envelope projected [frames]"]
-    head += ["off track [frames]", "MCA saturation [frames]", "snapshot"]
+    head += ["off track [frames] (servo lag aside / in)", "MCA saturation [frames]", "snapshot"]
     lines += [_row(head), _row(["---"] * len(head))]
     for r in results:
         p = r.get("platform") or {}
@@ -282,7 +282,7 @@ def campaign_report(
         cells += [
             str(p.get("workspace_saturation_frames", "—")),
             str(p.get("envelope_projected_frames", "—")),
-            str(p.get("tracking_frames", "—")),
+            f"{p.get('tracking_frames', '—')} / {p.get('untimed_tracking_frames', '—')}",
             str(p.get("mca_saturation_frames", "—")),
         ]
         lines.append(_row(cells + [snap_link]))

@@ -590,3 +590,25 @@ def test_a_campaign_on_a_stale_urdf_is_refused_before_it_flies(tmp_path):
     p.write_text(yaml.safe_dump(data))
     with pytest.raises(ConfigError, match=r"c.yaml: platform: .*sivor.urdf: does not match"):
         load_spec(p)
+
+
+def test_the_servos_lag_is_not_counted_off_track():
+    """A smooth sway well inside the envelope (0.3 m (1 − cos 2t), at most 0.6 m/s): the 6 Hz
+    servo's pose trails the limited command by 2ζ/ωn = 53 ms, about 3 cm at that speed, so it
+    is off the same frame's command for part of the run (`untimed_tracking_frames`) but never
+    off the command of 53 ms before (`tracking_frames`): the lag is a delay (the delay test
+    measures it), not a motion of another shape."""
+    p = Platform(SPEC_SERVO, DT, on_collision="continue")
+    try:
+        assert p.servo_lag_s == pytest.approx(2.0 / (2 * math.pi * 6.0), rel=1e-12)
+        p.start_at(cmd())
+        for k in range(1, int(6.0 / DT)):
+            p.step(cmd(pos=(0.0, 0.3 * (1 - math.cos(2.0 * k * DT)), 0.0)))
+        s = p.safety_summary()
+        assert s["envelope_projected_frames"] == 0
+        assert s["workspace_saturation_frames"] == 0
+        assert s["tracking_frames"] == 0
+        assert s["untimed_tracking_frames"] > 60  # 3 cm at 0.6 m/s, above the 2 cm bound
+        assert s["tracking_lag_s"] == pytest.approx(0.0531, abs=1e-4)
+    finally:
+        p.close()

@@ -15,6 +15,7 @@ each joint, or None to query PyBullet every time), and `bullet` (set_joints, con
 from __future__ import annotations
 
 import math
+from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -144,7 +145,10 @@ class PlatformBlock:
         self._q_hist = None
         self._was_colliding = False
         self.nan_commands = 0
-        self.tracking_frames = 0  # frames where the pose is off the limited command (> 2 cm/2°)
+        # frames where the pose is off the limited command of the servo's lag ago (> 2 cm/2°),
+        # and off the same frame's command (the servo's lag left in)
+        self.tracking_frames = 0
+        self.untimed_tracking_frames = 0
         self.projected_frames = 0  # frames the envelope projected (a combination out of it)
         self.target_queries = 0  # PyBullet queries of a target or stop pose the bound left open
         self.margin_frames = 0  # frames closer to an obstacle than the protection margin
@@ -154,6 +158,13 @@ class PlatformBlock:
         self.min_clearance = (math.inf, None, False, "")  # (clearance, q, colliding, nearest)
         self._lim = None
         self._target_step = (self.vmax * dt_s * (1.0 + 1e-9)).tolist()
+        # the servo's lag at low frequency (2ζ/ωn of its second-order response: a delay the
+        # delay test measures, not a motion of another shape), in frames
+        self.servo_lag_s = 0.0
+        if self.servo is not None:
+            self.servo_lag_s = 2.0 * pipe.servo_damping / (2 * math.pi * pipe.servo_bandwidth_hz)
+        self._lag_frames = self.servo_lag_s / dt_s
+        self._lims: deque[tuple[float, ...]] = deque(maxlen=int(self._lag_frames) + 2)
 
     def _init_neutral(self, q_neutral: np.ndarray) -> None:
         """At neutral, with the invariants' bounds (rounding tolerance included) on the
@@ -202,6 +213,8 @@ class PlatformBlock:
             "limit_violations": self.limit_violations,
             "envelope_projected_frames": self.projected_frames,
             "tracking_frames": self.tracking_frames,
+            "tracking_lag_s": self.servo_lag_s,
+            "untimed_tracking_frames": self.untimed_tracking_frames,
             "margin_frames": self.margin_frames,
             "protection_margin_m": self.protection_m,
             "protection_halts": self.protection_halts,
@@ -479,6 +492,10 @@ class PlatformBlock:
         p_sim, R_sim = self.eye_pose(q)
         self.felt.reset(p_sim, R_sim)
         self._last_ok = _as_command(p_sim, R_sim, self.rail_of(q))  # the pose it rests in
+        # at rest there for as long as the servo's lag looks back
+        rest = (*p_sim.tolist(), *self._last_ok.euler_rad.tolist())
+        self._lims.clear()
+        self._lims.extend([rest] * self._lims.maxlen)
         self.q_last_target = q.copy()
         self.halted = False
         self.bullet.set_joints(q)
@@ -535,7 +552,9 @@ class PlatformBlock:
         if self._lim is None:
             self._lim = _as_command(p_sim, R_sim, self.rail_of(q))
         pose = (*p_sim.tolist(), *_euler_321(R_sim))
-        self.tracking_frames += int(_off_track(self._lim, p_sim, R_sim))
+        self._lims.append((*self._lim.pos_I_m, *self._lim.euler_rad))
+        self.tracking_frames += int(_off_track(self._lagged_lim(), p_sim, R_sim))
+        self.untimed_tracking_frames += int(_off_track(self._lim, p_sim, R_sim))
         return PlatformFrame(
             f,
             w,
@@ -547,6 +566,15 @@ class PlatformBlock:
             self._lim,
             pose,
         )
+
+    def _lagged_lim(self) -> MotionCommand:
+        """The limited command of the servo's lag ago (linear between frames)."""
+        k = int(self._lag_frames)
+        f = self._lag_frames - k
+        a, b = self._lims[-1 - k], self._lims[-2 - k]
+        x = [u + f * (w - u) for u, w in zip(a[:3], b[:3])]
+        ang = [u + f * math.remainder(w - u, math.tau) for u, w in zip(a[3:], b[3:])]
+        return MotionCommand(x, ang, 0.0)
 
     def _check_invariants(self, q: np.ndarray) -> None:
         """Every frame: the joints as they are within position, speed and acceleration limits
