@@ -172,6 +172,8 @@ class PlatformBlock:
         self.q_neutral = q_neutral
         self._actual = (q_neutral.tolist(), 0.0)  # last frame's joints and clearance
         self.q_last_target = q_neutral.copy()
+        p_sim, R_sim = self.eye_pose(q_neutral)  # the servo's lag looks back at rest here
+        self._lims.extend([(*p_sim.tolist(), *_euler_321(R_sim))] * self._lims.maxlen)
         lim = self.limiter
         self._tolerated = (
             [x - 1e-9 for x in self.lower.tolist()],
