@@ -495,14 +495,13 @@ def test_protection_stops_the_cockpit_before_contact(toward):
         free.close()
 
 
-def test_the_pose_follows_the_limited_command_and_off_track_frames_are_counted(platform):
+def test_the_pose_follows_the_limited_command_on_the_way_and_at_the_end(platform):
     platform.reset(platform.q_neutral)
     assert platform.step(cmd()).pose == pytest.approx((0.0,) * 6, abs=1e-9)
     before = platform.tracking_frames
     target = cmd(pos=(0.2, 0.0, 0.0), euler=(0.0, math.radians(5.0), 0.0))
     out = [platform.step(target) for _ in range(int(4.0 / DT))]
-    lagging = platform.tracking_frames - before
-    assert 0 < lagging < len(out)  # the joints take a while to get there, then they are
+    assert platform.tracking_frames == before  # the joints are on every target the way there
     last = out[-1]
     lim = [*last.lim.pos_I_m, *last.lim.euler_rad]
     assert last.pose == pytest.approx(lim, abs=1e-6)
@@ -570,6 +569,42 @@ def test_random_commands_never_touch_and_never_break_a_limit(protected, seq):
     assert not any(f.collision for f in out)
     assert min(f.clearance_m for f in out) >= 0.0
     assert p.limit_violations == violations
+
+
+@settings(
+    max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(
+    st.lists(
+        st.tuples(
+            st.lists(_NUM, min_size=3, max_size=3),  # m, far outside the envelope too
+            st.lists(st.one_of(st.floats(-2, 2), st.just(float("nan"))), min_size=3, max_size=3),
+            _NUM,
+            st.integers(10, 120),  # frames the command is held
+        ),
+        min_size=1,
+        max_size=6,
+    )
+)
+def test_the_joints_take_every_target_the_envelope_gives_exactly(platform, seq):
+    """Commands inside and far outside the envelope, NaN included, switched without warning:
+    every target is a step the joints can take (speed, acceleration, braking before their
+    limits), so the joints are on it every frame and the pose is the limited command (ideal
+    joints: no servo); no target is closer than the envelope's clearance to an obstacle, and
+    none is off track."""
+    p = platform
+    p.reset(p.q_neutral)
+    off = p.tracking_frames
+    for pos, eul, rail, frames in seq:
+        c = cmd(pos, eul, rail)
+        for _ in range(frames):
+            f = p.step(c)
+            assert f.q == pytest.approx(p.q_last_target, abs=1e-9)
+            lim = [*f.lim.pos_I_m, *f.lim.euler_rad]
+            assert f.pose[:3] == pytest.approx(lim[:3], abs=1e-6)
+            assert f.clearance_m >= p.envelope_m - 1e-6
+    assert p.tracking_frames == off
+    assert p.limit_violations == 0
 
 
 def test_an_unreachable_neutral_is_one_line_naming_platform_yaml(tmp_path):

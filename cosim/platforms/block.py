@@ -24,7 +24,7 @@ import numpy as np
 from cosim.config import config_hash
 from cosim.lti import AxisFilters, lp2
 from cosim.platforms.felt import FeltMotion, cockpit_R
-from cosim.platforms.limiter import JointLimiter
+from cosim.platforms.limiter import JointLimiter, _stop_speed
 from cosim.signals import MotionCommand
 
 FIRST_TARGET_RAMP = 200  # steps of the first command's ramp from neutral (0.5 % each)
@@ -74,6 +74,21 @@ def _off_track(cmd: MotionCommand, p_sim: np.ndarray, R_sim: np.ndarray) -> bool
 
 WORKSPACE_FILL = 0.9  # the workspace limiter uses this share of each axis's margin
 SOFT_KNEE = 0.8  # ... linear up to this share of it, then easing in
+
+
+def _braked(v: list[float], lims: list[tuple]) -> list[float]:
+    """Speeds one frame into a braking in which every joint slows down together, linearly to
+    rest in n frames, n the fewest the acceleration limits allow (from then on each frame
+    takes v/n off: where it stops does not move)."""
+    n = math.ceil(max(abs(x) / lim[3] for x, lim in zip(v, lims)) - 1e-9)
+    return [x * (1.0 - 1.0 / n) for x in v] if n >= 1 else [0.0] * len(v)
+
+
+def _stop_point(q: list[float], v: list[float], lims: list[tuple], dt: float) -> list[float]:
+    """Where joints at q with speeds v come to rest braking as `_braked` does: in n frames,
+    v·dt·(n − 1)/2 further."""
+    n = math.ceil(max(abs(x) / lim[3] for x, lim in zip(v, lims)) - 1e-9)
+    return [x + vi * dt * max(n - 1, 0) / 2.0 for x, vi in zip(q, v)]
 
 
 def _soft_clip(x: float, hi: float, lo: float) -> float:
@@ -158,6 +173,7 @@ class PlatformBlock:
         self.min_clearance = (math.inf, None, False, "")  # (clearance, q, colliding, nearest)
         self._lim = None
         self._target_step = (self.vmax * dt_s * (1.0 + 1e-9)).tolist()
+        self.braking_frames = 0  # frames the envelope braked the target: no step was inside
         # the servo's lag at low frequency (2ζ/ωn of its second-order response: a delay the
         # delay test measures, not a motion of another shape), in frames
         self.servo_lag_s = 0.0
@@ -172,6 +188,15 @@ class PlatformBlock:
         self.q_neutral = q_neutral
         self._actual = (q_neutral.tolist(), 0.0)  # last frame's joints and clearance
         self.q_last_target = q_neutral.copy()
+        lim0 = self.limiter
+        self._plan_limits = [
+            (lo, hi, vm, a * self.dt_s, a * self.dt_s * self.dt_s)
+            for lo, hi, vm, a in zip(
+                *(x.tolist() for x in (lim0.lower, lim0.upper, lim0.vmax, lim0.amax))
+            )
+        ]
+        self._tv = [0.0] * len(q_neutral)
+        self._aim_prev = q_neutral.tolist()
         p_sim, R_sim = self.eye_pose(q_neutral)  # the servo's lag looks back at rest here
         self._lims.extend([(*p_sim.tolist(), *_euler_321(R_sim))] * self._lims.maxlen)
         lim = self.limiter
@@ -215,6 +240,7 @@ class PlatformBlock:
             "limit_violations": self.limit_violations,
             "envelope_projected_frames": self.projected_frames,
             "tracking_frames": self.tracking_frames,
+            "envelope_braking_frames": self.braking_frames,
             "tracking_lag_s": self.servo_lag_s,
             "untimed_tracking_frames": self.untimed_tracking_frames,
             "margin_frames": self.margin_frames,
@@ -309,65 +335,195 @@ class PlatformBlock:
     def reachable(
         self, cmd: MotionCommand, q_prev: np.ndarray
     ) -> tuple[np.ndarray, MotionCommand, bool]:
-        """Joints for the command inside the motion envelope, the command they realize, and
-        whether it was changed (saturated). The envelope: each axis within its margin (the soft
-        clip of `limit_command`), then the whole pose on the arm's branch, the wrist clear of
-        its singularity and every obstacle cleared by `envelope_clearance_m`. A combination
-        outside it is projected onto its boundary: the farthest point on the way from the last
-        command inside it (bisection), so the target moves continuously with the command."""
-        limited, changed = self.limit_command(cmd) if self.limit_workspace else (cmd, False)
-        q = self._inside(limited, q_prev)
+        """The motion envelope: the next target joints for the command, the command they
+        realize (the limited command) and whether it differs from the command (saturated).
+
+        Each axis of the command goes through the soft clip at its margin (`limit_command`).
+        The arm's IK then gives its joints on the joints' branch, near them (no copy of the
+        wrist), the wrist off its singularity (the aim); where there are none, the aim is the
+        farthest pose on the way there from the last limited command that has them
+        (bisection). The target then steps toward the aim as the joints can (`_follow`): within
+        every joint's speed and acceleration, braking before its limits and before the aim, and
+        clear of every obstacle by `envelope_clearance_m` at the step and where braking from it
+        would stop. So the joints take every target exactly, the pose stays on the limited
+        command, and the envelope's boundary is approached no faster than it can be stopped at.
+        Unclipped (`limit_workspace` False, tests that drive into things), see `_reachable_raw`."""
+        if not self.limit_workspace:
+            return self._reachable_raw(cmd, q_prev)
+        limited, changed = self.limit_command(cmd)
+        aim, q_aim = limited, self._ik_near(limited, q_prev)
+        projected = False
+        if q_aim is None and self._last_ok is not None:
+            projected = True
+            aim, q_aim = self._farthest(self._last_ok, limited, q_prev)
+            # then on along the boundary: the attitude, then the position, each toward the
+            # command's, so a saturated axis does not hold the others still
+            for slide in (
+                MotionCommand(aim.pos_I_m, limited.euler_rad, aim.rail_m),
+                limited,
+            ):
+                if q_aim is None:
+                    break
+                c, qc = self._farthest(aim, slide, q_prev)
+                if qc is not None:
+                    aim, q_aim = c, qc
+        aim_q = self._aim_prev if q_aim is None else q_aim.tolist()
+        reached = self._step_target(aim_q)
+        projected = projected or not reached
+        self.projected_frames += int(projected)
+        q = self.q_last_target
+        if reached and q_aim is not None:
+            lim = aim
+        else:  # the target is short of the aim: the command it realizes is its own pose
+            lim = self._pose_command(q)
+        self._last_ok = lim
+        return q.copy(), lim, changed or projected
+
+    def _farthest(
+        self, a: MotionCommand, b: MotionCommand, q_prev: np.ndarray
+    ) -> tuple[MotionCommand, np.ndarray | None]:
+        """The farthest command on the way from a to b (bisection) that the IK has joints for
+        near q_prev, and those joints; (a, None) if none."""
+        best, q_best = a, None
+        lo, hi = 0.0, 1.0
+        # near the wrist's singularity a tiny turn of the cockpit is a large one of A4 and A6:
+        # bisect further while nothing is found, up to 2 × PROJECTION_STEPS
+        for k in range(2 * PROJECTION_STEPS):
+            if k >= PROJECTION_STEPS and q_best is not None:
+                break
+            mid = 0.5 * (lo + hi)
+            c = _blend(a, b, mid)
+            qm = self._ik_near(c, q_prev)
+            if qm is None:
+                hi = mid
+            else:
+                lo, best, q_best = mid, c, qm
+        return best, q_best
+
+    def _pose_command(self, q: np.ndarray) -> MotionCommand:
+        p_sim, R_sim = self.eye_pose(q)
+        return _as_command(p_sim, R_sim, self.rail_of(q))
+
+    def _step_target(self, aim: list[float]) -> bool:
+        """Move the target (q_last_target, its speeds `_tv`) one step toward the aim's joints
+        (`_follow`); True if it is on the aim."""
+        q_new, v_new, reached = self._follow(aim)
+        self.q_last_target = np.array(q_new)
+        self._tv = v_new
+        self._aim_prev = aim
+        return reached
+
+    def _follow(self, aim: list[float]) -> tuple[list[float], list[float], bool]:
+        """The target's next step toward the aim's joints: the largest share λ of the way from
+        braking (every joint's speed scaled down together, the fastest by its acceleration
+        limit) to reaching the aim this frame (the step scaled down together within the speed
+        limits), such that every joint's speed changes within its acceleration limit and closes
+        on the aim (as it moves) no faster than it could stop on it, and the step and where
+        braking from it would stop are within the joint limits, admissible and
+        `envelope_clearance_m` clear. Braking keeps where it stops: a target whose braking
+        stop was inside stays inside by braking. The joints, their speeds and whether the aim
+        was reached."""
+        dt = self.dt_s
+        T, v = self.q_last_target.tolist(), self._tv
+        lims = self._plan_limits
+        v_aim = [
+            max(-vm, min(vm, (a - b) / dt))
+            for a, b, (_, _, vm, _, _) in zip(aim, self._aim_prev, lims)
+        ]
+        v_reach = [(a - t) / dt for a, t in zip(aim, T)]
+        scale = min(
+            [1.0] + [vm / abs(x) for x, (_, _, vm, _, _) in zip(v_reach, lims) if abs(x) > vm]
+        )
+        v_reach = [x * scale for x in v_reach]
+        v_brake = _braked(v, lims)
+
+        def step(lam: float) -> tuple[list[float], list[float]] | None:
+            vn = [b + lam * (r - b) for b, r in zip(v_brake, v_reach)]
+            for x, x0, (_, _, _, adt, _) in zip(vn, v, lims):
+                if abs(x - x0) > adt * (1.0 + 1e-9):
+                    return None
+            # closing on the aim no faster than braking could stop on it (the joint limiter's
+            # own rule, so the joints follow the target exactly)
+            for t, a, x, xa, (_, _, _, adt, adt2) in zip(T, aim, vn, v_aim, lims):
+                d = a - t
+                if (x - xa) * math.copysign(1.0, d) > _stop_speed(abs(d), adt, adt2) + 1e-9:
+                    return None
+            qn = [t + x * dt for t, x in zip(T, vn)]
+            stop = _stop_point(qn, vn, lims, dt)
+            for qi, si, (lo, hi, _, _, _) in zip(qn, stop, lims):
+                if not (lo <= qi <= hi and lo <= si <= hi):
+                    return None
+            if not self._admissible(np.array(qn)):
+                return None
+            if self.envelope_m > 0.0:
+                for pose in (qn, stop):
+                    if not self._clear_by_bound(pose, self.envelope_m):
+                        self.target_queries += 1
+                        self.bullet.set_joints(np.array(pose))
+                        c = self.bullet.contact()
+                        if c.colliding or c.clearance_m < self.envelope_m:
+                            return None
+            return qn, vn
+
+        got = step(1.0)
+        if got is not None:
+            return got[0], got[1], scale == 1.0
+        lo, hi, best = 0.0, 1.0, None
+        for _ in range(PROJECTION_STEPS):
+            mid = 0.5 * (lo + hi)
+            got = step(mid)
+            if got is None:
+                hi = mid
+            else:
+                lo, best = mid, got
+        if best is None:
+            best = step(0.0)
+        if best is None:  # not even braking passes (the aim or a limit is too close): brake
+            self.braking_frames += 1
+            best = ([t + x * dt for t, x in zip(T, v_brake)], v_brake)
+        return best[0], best[1], False
+
+    def _reachable_raw(
+        self, cmd: MotionCommand, q_prev: np.ndarray
+    ) -> tuple[np.ndarray, MotionCommand, bool]:
+        """Unclipped and unchecked but for the joint limits and continuity: the command's
+        joints, or the farthest on the way to them from the last command reached, each joint
+        within its speed limit of the last target (the joint limiter does the rest)."""
+        q = self._inside(cmd, q_prev)
         if q is not None or self._last_ok is None:
-            if q is None:  # nothing inside yet to project from: hold the last target
-                return self.q_last_target.copy(), limited, True
-            self._last_ok = limited
-            return q, limited, changed
+            if q is None:  # nothing reached yet to project from: hold the last target
+                return self.q_last_target.copy(), cmd, True
+            self._last_ok = cmd
+            return q, cmd, False
         self.projected_frames += 1
         last, best, best_cmd = self._last_ok, None, self._last_ok
         lo, hi = 0.0, 1.0
-        # unclipped (raw), a command far from the last one may be inside only a tiny step from
-        # it: bisect further while nothing is found, up to 2 × PROJECTION_STEPS
-        steps = PROJECTION_STEPS if self.limit_workspace else 2 * PROJECTION_STEPS
-        for k in range(steps):
+        # a command far from the last one may be reachable only a tiny step from it: bisect
+        # further while nothing is found, up to 2 × PROJECTION_STEPS
+        for k in range(2 * PROJECTION_STEPS):
             if k >= PROJECTION_STEPS and best is not None:
                 break
             mid = 0.5 * (lo + hi)
-            c = _blend(last, limited, mid)
+            c = _blend(last, cmd, mid)
             qm = self._inside(c, q_prev)
             if qm is None:
                 hi = mid
             else:
                 lo, best, best_cmd = mid, qm, c
         self._last_ok = best_cmd
-        # nothing on the way is inside (the joints lag far behind the last target): hold that
-        # target (not the joints' position, which the limiter would take for a moving target)
+        # nothing on the way is reachable (the joints lag far behind the last target): hold
+        # that target (not the joints' position, which the limiter would take for a moving one)
         return (self.q_last_target.copy() if best is None else best), best_cmd, True
 
     def _inside(self, cmd: MotionCommand, q_prev: np.ndarray) -> np.ndarray | None:
-        """The command's joints if its pose is inside the envelope (see `reachable`), else
-        None. The clearance is queried only when the bound from the last frame's clearance
-        (Σ levers·|Δq|) cannot show it is enough."""
+        """The command's joints if no joint is further than a frame at its speed limit from
+        the last target, else None."""
         q = self._ik_near(cmd, q_prev)
         if q is None:
             return None
-        # a target path every joint can follow: no joint asked to move faster than its speed
-        # limit from the last target, so a command too fast for one joint slows them all
-        # along the same path (coordinated, like a robot controller's path override)
         step = self._target_step
         if any(abs(a - b) > m for a, b, m in zip(q.tolist(), self.q_last_target.tolist(), step)):
             return None
-        if not self.limit_workspace:  # raw: joint limits and continuity only
-            return q
-        if not self._admissible(q):
-            return None
-        if self.envelope_m <= 0.0:
-            return q
-        if not self._clear_by_bound(q.tolist(), self.envelope_m):
-            self.target_queries += 1
-            self.bullet.set_joints(q)
-            c = self.bullet.contact()
-            if c.colliding or c.clearance_m < self.envelope_m:
-                return None
         return q
 
     def _clear_by_bound(self, q: list[float], margin: float) -> bool:
@@ -408,7 +564,7 @@ class PlatformBlock:
         target settles), so that a run starts at rest on its first command instead of catching
         up with it (a false motion cue in its first frames); and whether it settled. The
         counters are left as they were; the caller resets the platform at the target."""
-        counters = (self.projected_frames, self.target_queries)
+        counters = (self.projected_frames, self.target_queries, self.braking_frames)
         self.reset(self.q_neutral)
         q = self.q_neutral.copy()
         finite = _finite(cmd0)
@@ -424,7 +580,7 @@ class PlatformBlock:
                 if s >= 1.0 and moved < 1e-9:
                     settled = True
                     break
-        self.projected_frames, self.target_queries = counters
+        self.projected_frames, self.target_queries, self.braking_frames = counters
         return q, settled
 
     def park_to(self, cmd0: MotionCommand) -> dict:
@@ -499,6 +655,8 @@ class PlatformBlock:
         self._lims.clear()
         self._lims.extend([rest] * self._lims.maxlen)
         self.q_last_target = q.copy()
+        self._tv = [0.0] * len(q)
+        self._aim_prev = np.asarray(q, float).tolist()
         self.halted = False
         self.bullet.set_joints(q)
         self._actual = (np.asarray(q, float).tolist(), self.bullet.contact().clearance_m)
@@ -511,14 +669,19 @@ class PlatformBlock:
         finite = _finite(cmd)
         if self.halted:
             q = lim.brake()
+            self.q_last_target, self._tv = lim.q.copy(), lim.v.tolist()
+            self._aim_prev = lim.q.tolist()
         else:
             if finite:
                 # the IK's reference is where the joints are, so a target never runs ahead of
                 # them: between the two, the joints move along a short segment
                 target, self._lim, saturated = self.reachable(cmd, lim.q)
                 self.q_last_target = target
-            else:  # a NaN command never reaches the joints
+            else:  # a NaN command never reaches the joints: the target goes on to the last aim
                 self.nan_commands += 1
+                if self.limit_workspace:
+                    self._step_target(self._aim_prev)
+                    self._lim = self._pose_command(self.q_last_target)
                 target = self.q_last_target
             q = lim.step(target)
         servo_state = None if self.servo is None else self.servo.x.copy()
