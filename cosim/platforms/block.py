@@ -380,10 +380,15 @@ class PlatformBlock:
         return q.copy(), lim, changed or projected
 
     def _farthest(
-        self, a: MotionCommand, b: MotionCommand, q_prev: np.ndarray
+        self,
+        a: MotionCommand,
+        b: MotionCommand,
+        q_prev: np.ndarray,
+        joints: Callable[[MotionCommand, np.ndarray], np.ndarray | None] | None = None,
     ) -> tuple[MotionCommand, np.ndarray | None]:
-        """The farthest command on the way from a to b (bisection) that the IK has joints for
-        near q_prev, and those joints; (a, None) if none."""
+        """The farthest command on the way from a to b (bisection) that has joints near q_prev
+        (`joints`, the IK by default), and those joints; (a, None) if none."""
+        joints = joints or self._ik_near
         best, q_best = a, None
         lo, hi = 0.0, 1.0
         # near the wrist's singularity a tiny turn of the cockpit is a large one of A4 and A6:
@@ -393,7 +398,7 @@ class PlatformBlock:
                 break
             mid = 0.5 * (lo + hi)
             c = _blend(a, b, mid)
-            qm = self._ik_near(c, q_prev)
+            qm = joints(c, q_prev)
             if qm is None:
                 hi = mid
             else:
@@ -496,20 +501,7 @@ class PlatformBlock:
             self._last_ok = cmd
             return q, cmd, False
         self.projected_frames += 1
-        last, best, best_cmd = self._last_ok, None, self._last_ok
-        lo, hi = 0.0, 1.0
-        # a command far from the last one may be reachable only a tiny step from it: bisect
-        # further while nothing is found, up to 2 × PROJECTION_STEPS
-        for k in range(2 * PROJECTION_STEPS):
-            if k >= PROJECTION_STEPS and best is not None:
-                break
-            mid = 0.5 * (lo + hi)
-            c = _blend(last, cmd, mid)
-            qm = self._inside(c, q_prev)
-            if qm is None:
-                hi = mid
-            else:
-                lo, best, best_cmd = mid, qm, c
+        best_cmd, best = self._farthest(self._last_ok, cmd, q_prev, self._inside)
         self._last_ok = best_cmd
         # nothing on the way is reachable (the joints lag far behind the last target): hold
         # that target (not the joints' position, which the limiter would take for a moving one)
