@@ -161,16 +161,24 @@ commands = st.lists(
 def test_legs_stay_inside_their_limits_under_any_commands(ffs, seq):
     """Random command sequences, far outside the envelope and NaN included, each held for
     0.1 s: every leg inside its stroke, speed and acceleration limits every frame, no
-    collision."""
+    collision; and every target the envelope plans inside it: each leg 5 cm from both ends of
+    its stroke (`stroke_margin_m`) and each leg joint within its angle (40°)."""
     ffs.start_at(MotionCommand(np.zeros(3), np.zeros(3), 0.0))
     before = ffs.limit_violations, ffs.collisions
     lo, hi = ffs.lower - 1e-9, ffs.upper + 1e-9
+    act = ffs.spec.actuator
+    lo_env, hi_env = ffs.lower + act.stroke_margin_m - 1e-9, ffs.upper - act.stroke_margin_m + 1e-9
+    angle_max = math.radians(min(act.base_joint_max_deg, act.upper_joint_max_deg)) + 1e-9
     for values in seq:
         cmd = MotionCommand(np.array(values[:3]), np.array(values[3:]), 0.0)
         for _ in range(12):
             fr = ffs.step(cmd)
             assert np.all(fr.q >= lo) and np.all(fr.q <= hi)
             assert not fr.collision and fr.clearance_m >= 0.0
+            target = ffs.q_last_target
+            assert np.all(target >= lo_env) and np.all(target <= hi_env)
+            p, R = ffs.pose_of(target)
+            assert max(a.max() for a in ffs.geo.joint_angles(p, R)) <= angle_max
     assert (ffs.limit_violations, ffs.collisions) == before
 
 
@@ -275,3 +283,26 @@ def test_an_actuator_that_cannot_cover_its_stroke_is_named(tmp_path):
     (folder / "platform.yaml").write_text(bad)
     with pytest.raises(ConfigError, match=r"ffs2/platform.yaml: actuator: min_length_m: 2.2 must"):
         load_platform(folder)
+
+
+def test_every_planned_target_keeps_the_stroke_margin_and_the_joint_angles(ffs):
+    """Seeded random commands (±2 m, ±0.8 rad, each held 20–120 frames, about 2 000 frames):
+    the envelope plans its targets step by step, not only at the command, and every step
+    keeps each leg 5 cm from both ends of its stroke and each leg joint within 40°."""
+    act = ffs.spec.actuator
+    lo, hi = ffs.lower + act.stroke_margin_m - 1e-9, ffs.upper - act.stroke_margin_m + 1e-9
+    angle_max = math.radians(min(act.base_joint_max_deg, act.upper_joint_max_deg)) + 1e-9
+    rng = np.random.default_rng(1)
+    frames = 0
+    for _ in range(5):
+        ffs.reset(ffs.q_neutral)
+        for _ in range(6):
+            cmd = MotionCommand(rng.uniform(-2, 2, 3), rng.uniform(-0.8, 0.8, 3), 0.0)
+            for _ in range(int(rng.integers(20, 120))):
+                ffs.step(cmd)
+                frames += 1
+                target = ffs.q_last_target
+                assert np.all(target >= lo) and np.all(target <= hi), frames
+                p, R = ffs.pose_of(target)
+                assert max(a.max() for a in ffs.geo.joint_angles(p, R)) <= angle_max, frames
+    assert frames > 1500

@@ -647,3 +647,21 @@ def test_the_servos_lag_is_not_counted_off_track():
         assert s["tracking_lag_s"] == pytest.approx(0.0531, abs=1e-4)
     finally:
         p.close()
+
+
+def test_after_a_halt_the_joints_take_every_target_on_the_way_home(platform):
+    """Moving (sway, yaw and rail at once), then a halt of a few frames (what the protection
+    sets), then lifted as `come_home` lifts it: from the first frame after, the joints are on
+    every target the envelope plans, as before the halt."""
+    p = platform
+    p.reset(p.q_neutral)
+    moving = cmd(pos=(0.0, 0.5, 0.0), euler=(0.0, 0.0, 0.3), rail=0.5)
+    for _ in range(60):
+        p.step(moving)
+    p.halted = True
+    for _ in range(3):
+        p.step(moving)
+    p.halted = False
+    for _ in range(300):
+        f = p.step(cmd())
+        assert f.q == pytest.approx(p.q_last_target, abs=1e-9)

@@ -458,7 +458,7 @@ class PlatformBlock:
             for qi, si, (lo, hi, _, _, _) in zip(qn, stop, lims):
                 if not (lo <= qi <= hi and lo <= si <= hi):
                     return None
-            if not self._admissible(np.array(qn)):
+            if not (self._admissible(np.array(qn)) and self._admissible(np.array(stop))):
                 return None
             if self.envelope_m > 0.0:
                 for pose in (qn, stop):
@@ -661,6 +661,9 @@ class PlatformBlock:
         finite = _finite(cmd)
         if self.halted:
             q = lim.brake()
+            # the planned target is where the joints are, for when the halt is lifted
+            # (come_home): the limiter's own estimate of the target's speed starts there too
+            lim.last_target = lim.q.copy()
             self.q_last_target, self._tv = lim.q.copy(), lim.v.tolist()
             self._aim_prev = lim.q.tolist()
         else:

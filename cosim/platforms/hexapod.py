@@ -167,6 +167,18 @@ class Hexapod(PlatformBlock):
         self._remember(tuple(legs.tolist()), p, R)
         return legs
 
+    def _admissible(self, q: np.ndarray) -> bool:
+        """Legs (a planned step or where braking from it would stop) inside the envelope: every
+        leg 5 cm inside its stroke and every leg joint within its angle."""
+        if q.min() < self.leg_lo or q.max() > self.leg_hi:
+            return False
+        try:
+            p, R = self.pose_of(q)
+        except ValueError:
+            return False
+        base, upper = self.geo.joint_angles(p, R)
+        return base.max() <= self.joint_max[0] and upper.max() <= self.joint_max[1]
+
     def _clear_by_bound(self, q, margin: float) -> bool:
         """True if the legs q are certainly `margin` from every obstacle: the last frame's
         clearance less the most a distance between two bodies can have changed between the
