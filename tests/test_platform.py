@@ -533,6 +533,19 @@ def test_no_joint_chases_another_copy_of_the_wrist_near_its_singularity(platform
 _NUM = st.one_of(st.floats(-4, 4), st.just(float("nan")))
 
 
+# sequences of commands, each held for a number of frames
+_HELD_COMMANDS = st.lists(
+    st.tuples(
+        st.lists(_NUM, min_size=3, max_size=3),  # m, far outside the envelope too
+        st.lists(st.one_of(st.floats(-2, 2), st.just(float("nan"))), min_size=3, max_size=3),
+        _NUM,
+        st.integers(10, 120),  # frames the command is held
+    ),
+    min_size=1,
+    max_size=6,
+)
+
+
 @pytest.fixture(scope="module")
 def protected():
     """The shipped SIVOR (servo included), halting by its protection margin."""
@@ -544,18 +557,7 @@ def protected():
 @settings(
     max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
 )
-@given(
-    st.lists(
-        st.tuples(
-            st.lists(_NUM, min_size=3, max_size=3),  # m, far outside the envelope too
-            st.lists(st.one_of(st.floats(-2, 2), st.just(float("nan"))), min_size=3, max_size=3),
-            _NUM,
-            st.integers(10, 120),  # frames the command is held
-        ),
-        min_size=1,
-        max_size=6,
-    )
-)
+@given(_HELD_COMMANDS)
 def test_random_commands_never_touch_and_never_break_a_limit(protected, seq):
     """Commands inside and far outside the envelope, NaN included: no frame in contact, the
     cockpit never closer to an obstacle than zero, no joint past a limit (the invariants
@@ -574,18 +576,7 @@ def test_random_commands_never_touch_and_never_break_a_limit(protected, seq):
 @settings(
     max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
 )
-@given(
-    st.lists(
-        st.tuples(
-            st.lists(_NUM, min_size=3, max_size=3),  # m, far outside the envelope too
-            st.lists(st.one_of(st.floats(-2, 2), st.just(float("nan"))), min_size=3, max_size=3),
-            _NUM,
-            st.integers(10, 120),  # frames the command is held
-        ),
-        min_size=1,
-        max_size=6,
-    )
-)
+@given(_HELD_COMMANDS)
 def test_the_joints_take_every_target_the_envelope_gives_exactly(platform, seq):
     """Commands inside and far outside the envelope, NaN included, switched without warning:
     every target is a step the joints can take (speed, acceleration, braking before their

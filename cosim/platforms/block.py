@@ -76,18 +76,24 @@ WORKSPACE_FILL = 0.9  # the workspace limiter uses this share of each axis's mar
 SOFT_KNEE = 0.8  # ... linear up to this share of it, then easing in
 
 
+def _brake_frames(v: list[float], lims: list[tuple]) -> int:
+    """The fewest frames in which every joint, slowing down together, comes to rest within
+    its acceleration limit (lims: the joint limiter's per-joint tuples, a·dt fourth)."""
+    return math.ceil(max(abs(x) / lim[3] for x, lim in zip(v, lims)) - 1e-9)
+
+
 def _braked(v: list[float], lims: list[tuple]) -> list[float]:
     """Speeds one frame into a braking in which every joint slows down together, linearly to
-    rest in n frames, n the fewest the acceleration limits allow (from then on each frame
-    takes v/n off: where it stops does not move)."""
-    n = math.ceil(max(abs(x) / lim[3] for x, lim in zip(v, lims)) - 1e-9)
+    rest in n frames (`_brake_frames`; from then on each frame takes v/n off: where it stops
+    does not move)."""
+    n = _brake_frames(v, lims)
     return [x * (1.0 - 1.0 / n) for x in v] if n >= 1 else [0.0] * len(v)
 
 
 def _stop_point(q: list[float], v: list[float], lims: list[tuple], dt: float) -> list[float]:
     """Where joints at q with speeds v come to rest braking as `_braked` does: in n frames,
     v·dt·(n − 1)/2 further."""
-    n = math.ceil(max(abs(x) / lim[3] for x, lim in zip(v, lims)) - 1e-9)
+    n = _brake_frames(v, lims)
     return [x + vi * dt * max(n - 1, 0) / 2.0 for x, vi in zip(q, v)]
 
 
@@ -188,13 +194,7 @@ class PlatformBlock:
         self.q_neutral = q_neutral
         self._actual = (q_neutral.tolist(), 0.0)  # last frame's joints and clearance
         self.q_last_target = q_neutral.copy()
-        lim0 = self.limiter
-        self._plan_limits = [
-            (lo, hi, vm, a * self.dt_s, a * self.dt_s * self.dt_s)
-            for lo, hi, vm, a in zip(
-                *(x.tolist() for x in (lim0.lower, lim0.upper, lim0.vmax, lim0.amax))
-            )
-        ]
+        self._plan_limits = self.limiter.joints
         self._tv = [0.0] * len(q_neutral)
         self._aim_prev = q_neutral.tolist()
         p_sim, R_sim = self.eye_pose(q_neutral)  # the servo's lag looks back at rest here

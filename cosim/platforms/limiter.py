@@ -29,8 +29,9 @@ class JointLimiter:
         self.lower, self.upper = np.asarray(lower, float), np.asarray(upper, float)
         self.vmax, self.amax = np.asarray(vmax, float), np.asarray(amax, float)
         self.dt = dt_s
-        # per joint, as plain floats: lower, upper, vmax, a·dt, a·dt·dt
-        self._joints = [
+        # per joint, as plain floats: lower, upper, vmax, a·dt, a·dt·dt (the envelope plans
+        # its steps on the same)
+        self.joints = [
             (lo, hi, vm, a * dt_s, (a * dt_s) * dt_s)
             for lo, hi, vm, a in zip(
                 *(x.tolist() for x in (self.lower, self.upper, self.vmax, self.amax))
@@ -53,7 +54,7 @@ class JointLimiter:
         q_new, v_out, tgt_out = [], [], []
         targets = q_target.tolist() if isinstance(q_target, np.ndarray) else q_target
         for t, qi, vi, last, (lo, hi, vmax, adt, adt2) in zip(
-            targets, self.q.tolist(), self.v.tolist(), self.last_target.tolist(), self._joints
+            targets, self.q.tolist(), self.v.tolist(), self.last_target.tolist(), self.joints
         ):
             if not math.isfinite(t):  # a NaN never reaches the joints: hold the joint's target
                 t = last
