@@ -179,28 +179,53 @@ def test_ik_returns_up_to_eight_exact_solutions():
     assert set(counts) <= {4, 8} and 8 in counts and 4 in counts
 
 
-def test_ik_leaves_out_only_solutions_on_another_branch():
-    """`ik_all(only=branch)` builds fewer solutions, but every one on the branch (as `branch`
-    judges it, dead bands included) is there, the same doubles in the same order; poses are
-    drawn near the singularities too, where a side is within the dead band."""
+def _nearest_of_all(pose, rail, prev, keep_branch, wrist_min, max_step):
+    """`Chain.ik`'s documented choice, made here from every solution of `ik_all`."""
     from cosim.platforms.kinematics import _same_branch
 
+    lo, hi, w = CHAIN.lower, CHAIN.upper, (1.0, 1.0, 1.0, 1.0, 0.5, 1.0, 0.5)
+    best, best_d = None, math.inf
+    for q in CHAIN.ik_all(pose, rail):
+        for i in (1, 4, 6):
+            q[i] = prev[i] + ((q[i] - prev[i] + math.pi) % (2 * math.pi) - math.pi)
+            q[i] -= 2 * math.pi if q[i] > hi[i] else 0.0
+            q[i] += 2 * math.pi if q[i] < lo[i] else 0.0
+        if any(q[i] < lo[i] - 1e-12 or q[i] > hi[i] + 1e-12 for i in range(7)):
+            continue
+        if abs(q[5]) < wrist_min or any(abs(q[i] - prev[i]) > max_step for i in range(1, 7)):
+            continue
+        if keep_branch and not _same_branch(CHAIN.branch(q), CHAIN.branch(prev)):
+            continue
+        d = sum(w[i] * (q[i] - prev[i]) ** 2 for i in range(7))
+        if d < best_d:
+            best, best_d = q, d
+    return best
+
+
+def test_the_compiled_ik_chooses_the_nearest_of_every_solution():
+    """The compiled IK (which does not build the solutions certainly on another branch) gives
+    the solution `ik_all` and the documented choice give, to 1e-9 rad, and none exactly when
+    there is none; poses near the singularities too, where a side is within the dead band,
+    and previous joints near and far."""
     rng = np.random.default_rng(11)
-    pruned = full = 0
-    for k in range(1500):
+    found = 0
+    for k in range(3000):
         q = CHAIN.lower + (CHAIN.upper - CHAIN.lower) * rng.random(7)
         if k % 3 == 1:  # wrist near its singularity: A5 within the dead band or at its edge
             q[5] = rng.choice([-1, 1]) * rng.uniform(0.0, 0.06)
         if k % 3 == 2:  # elbow near stretched: A3 near e_delta, sin(phi) near the dead band
             q[3] = CHAIN.e_delta + rng.choice([-1, 1]) * rng.uniform(0.0, 0.06)
+        near = q + rng.normal(0.0, 0.05, 7)
+        prev = near if k % 2 else CHAIN.lower + (CHAIN.upper - CHAIN.lower) * rng.random(7)
         pose = CHAIN.eye(q)
-        prev = CHAIN.lower + (CHAIN.upper - CHAIN.lower) * rng.random(7)
-        b = CHAIN.branch(prev)
-        on = [s for s in CHAIN.ik_all(pose, q[0]) if _same_branch(CHAIN.branch(s), b)]
-        some = CHAIN.ik_all(pose, q[0], only=b)
-        assert [s for s in some if _same_branch(CHAIN.branch(s), b)] == on
-        pruned, full = pruned + len(some), full + len(CHAIN.ik_all(pose, q[0]))
-    assert pruned < full / 2
+        args = (bool(k % 5), (0.0, 0.05)[k % 2], 0.05 if k % 3 == 0 else math.inf)
+        got = CHAIN.ik(pose, q[0], prev, *args)
+        want = _nearest_of_all(pose, q[0], prev, *args)
+        assert (got is None) == (want is None), k
+        if want is not None:
+            found += 1
+            assert np.abs(got - np.array(want)).max() < 1e-9, k
+    assert found > 1000
 
 
 def test_fk_matches_pybullet_link_states(platform):

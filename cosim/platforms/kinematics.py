@@ -24,6 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.platforms.config import PlatformSpec
+from cosim.platforms.ik_kernel import SGN_EPS, ik_command, ik_nearest
 
 A4_X = 0.5  # where along the forearm the A4 joint sits (kinematically irrelevant)
 A6_X = 0.2  # where between wrist centre and flange the A6 joint sits (irrelevant too)
@@ -77,6 +78,20 @@ class Chain:
         self.amax = np.array([spec.rail.accel_mps2] + [math.radians(x.accel_dps2) for x in j])
         self._lower, self._upper = self.lower.tolist(), self.upper.tolist()
         self._flange_to_wrist_eye = (self.flange_to_eye + np.array([self.wf, 0.0, 0.0])).tolist()
+        # the chain as `ik_kernel` reads it (see its docstring for the order)
+        self.kernel_geometry = np.array(
+            [
+                self.rail_z,
+                self.off,
+                self.h2,
+                self.L2,
+                self.L3,
+                self.e_delta,
+                self.wrist_in_3[0],
+                self.wrist_in_3[2],
+                *self._flange_to_wrist_eye,
+            ]
+        )
 
     # ---- forward --------------------------------------------------------------------------
     def frames(self, q: np.ndarray) -> dict[str, Pose]:
@@ -145,16 +160,12 @@ class Chain:
         eye: Pose,
         rail_m: float,
         stretch: bool = False,
-        only: tuple[int, int, int] | None = None,
     ) -> list[list[float]]:
         """Every exact solution (before joint limits), each a 7-list with the given rail.
 
         With `stretch`, a wrist centre out of the arm's reach (or inside its inner limit) gets
         the arm stretched (or folded) toward it: the solutions of the nearest reachable wrist
-        centre on the same bearing, which move continuously with the target. With `only` (a
-        `branch`), the solutions certainly on another branch are not built: those whose
-        shoulder, elbow or wrist side is decided (beyond `_sgn`'s dead band, with a margin for
-        rounding) and opposite; the rest are, in the same order.
+        centre on the same bearing, which move continuously with the target.
         Plain floats, not numpy: on 3-vectors the interpreter is faster than array calls."""
         R = eye.R.tolist() if isinstance(eye.R, np.ndarray) else eye.R
         p = eye.p.tolist() if isinstance(eye.p, np.ndarray) else eye.p
@@ -166,11 +177,7 @@ class Chain:
         r_xy = math.hypot(wx, wy)
         az = math.atan2(wy, wx)
         L2, L3 = self.L2, self.L3
-        sh, el, wr = only or (0, 0, 0)
         for q1, r in ((-az, r_xy), (-az + math.pi, -r_xy)):
-            # the wrist centre's reach r is the shoulder's side (`branch`'s r, to rounding)
-            if sh and _decided(r) and (r > 0) != (sh > 0):
-                continue
             q1 = (q1 + math.pi) % TWO_PI - math.pi
             dx, dz = r - self.off, wz - self.h2
             c = (dx * dx + dz * dz - L2 * L2 - L3 * L3) / (2.0 * L2 * L3)
@@ -179,11 +186,7 @@ class Chain:
             c = min(1.0, max(-1.0, c))
             base = math.atan2(dz, dx)
             c1, s1 = math.cos(q1), math.sin(q1)
-            # the elbow's side: the sign of sin(phi), ±sqrt(1 − c²) for phi = ±acos(c)
-            elbow_decided = el and _decided(math.sqrt(max(0.0, 1.0 - c * c)))
             for phi in (math.acos(c), -math.acos(c)):
-                if elbow_decided and (phi > 0) != (el > 0):
-                    continue
                 e2 = base - math.atan2(L3 * math.sin(phi), L2 + L3 * math.cos(phi))
                 q2 = -e2
                 q3 = self.e_delta - phi
@@ -198,8 +201,6 @@ class Chain:
                     for t in (t0, t1, t2)
                 ]
                 for wrist in _wrist(M):
-                    if wr and _decided(wrist[1]) and (wrist[1] > 0) != (wr > 0):
-                        continue
                     sols.append([rail_m, q1, q2, q3, *wrist])
         return sols
 
@@ -222,6 +223,8 @@ class Chain:
         max_step_rad: float = math.inf,
     ) -> np.ndarray | None:
         """The solution within limits nearest the previous joints (A4, A6 wrapped), or None.
+        Compiled (`ik_kernel.ik_nearest`): of `ik_all`'s solutions, A1, A4 and A6 wrapped to the
+        2π copy nearest the previous joints, the one nearest them (weights 1, A4 and A6 ½).
 
         With `keep_branch`, only solutions in the previous joints' configuration count (see
         `branch`; either side of a singularity is allowed): frame to frame the arm stays on its
@@ -231,32 +234,51 @@ class Chain:
         `max_step_rad`, a solution with a joint (A1–A6) further than it from the previous
         joints does not count: the arm never jumps to another copy of its configuration (the
         wrist flipped through A4 ± 180°) but stops at the edge of the one it is in."""
-        best, best_d = None, math.inf
-        w = (1.0, 1.0, 1.0, 1.0, 0.5, 1.0, 0.5)
-        lo, hi = self._lower, self._upper
-        prev = q_prev.tolist() if isinstance(q_prev, np.ndarray) else list(q_prev)
-        prev_branch = self.branch(prev) if keep_branch else None
-        for q in self.ik_all(eye, rail_m, only=prev_branch):
-            for i in (1, 4, 6):  # angles that wrap: choose the 2π copy nearest the previous one
-                q[i] = prev[i] + ((q[i] - prev[i] + math.pi) % TWO_PI - math.pi)
-                if q[i] > hi[i]:
-                    q[i] -= TWO_PI
-                if q[i] < lo[i]:
-                    q[i] += TWO_PI
-            if any(q[i] < lo[i] - 1e-12 or q[i] > hi[i] + 1e-12 for i in range(7)):
-                continue
-            if abs(q[5]) < wrist_min_rad:
-                continue
-            if max_step_rad < math.inf and any(
-                abs(q[i] - prev[i]) > max_step_rad for i in range(1, 7)
-            ):
-                continue
-            if keep_branch and not _same_branch(self.branch(q), prev_branch):
-                continue
-            d = sum(w[i] * (q[i] - prev[i]) ** 2 for i in range(7))
-            if d < best_d:
-                best, best_d = q, d
-        return None if best is None else np.array(best)
+        out = np.empty(7)
+        found = ik_nearest(
+            np.ascontiguousarray(eye.p, dtype=float),
+            np.ascontiguousarray(eye.R, dtype=float),
+            float(rail_m),
+            np.ascontiguousarray(q_prev, dtype=float),
+            self.lower,
+            self.upper,
+            self.kernel_geometry,
+            keep_branch,
+            float(wrist_min_rad),
+            float(max_step_rad),
+            out,
+        )
+        return out if found else None
+
+    def ik_command(
+        self,
+        neutral_eye: np.ndarray,
+        pos_I_m: np.ndarray,
+        euler_rad: np.ndarray,
+        rail_m: float,
+        q_prev: np.ndarray,
+        keep_branch: bool = False,
+        wrist_min_rad: float = 0.0,
+        max_step_rad: float = math.inf,
+    ) -> np.ndarray | None:
+        """`ik` of an MCA's command (the eye's displacement from neutral_eye and the cockpit's
+        attitude, simulator frame; `sim_command_to_urdf`), the pose made in the kernel too."""
+        out = np.empty(7)
+        found = ik_command(
+            neutral_eye,
+            np.ascontiguousarray(pos_I_m, dtype=float),
+            np.ascontiguousarray(euler_rad, dtype=float),
+            float(rail_m),
+            np.ascontiguousarray(q_prev, dtype=float),
+            self.lower,
+            self.upper,
+            self.kernel_geometry,
+            keep_branch,
+            float(wrist_min_rad),
+            float(max_step_rad),
+            out,
+        )
+        return out if found else None
 
     def ik_clamped(self, eye: Pose, rail_m: float, q_prev: np.ndarray) -> np.ndarray:
         """A reachable stand-in for an unreachable pose: the arm stretched toward it and each
@@ -276,17 +298,8 @@ class Chain:
         return np.array(best) if best is not None else np.array(prev)
 
 
-SGN_EPS = 0.05  # `branch`'s dead band: a side within it is either side
-
-
 def _sgn(x: float, eps: float = SGN_EPS) -> int:
     return 0 if abs(x) < eps else (1 if x > 0 else -1)
-
-
-def _decided(x: float) -> bool:
-    """x's side is certain for `_sgn` even if `branch` computes it a little differently: the
-    same quantity through other roundings (errors ~1e-15, far below this 1e-6 margin)."""
-    return abs(x) >= SGN_EPS + 1e-6
 
 
 def _same_branch(a: tuple[int, int, int], b: tuple[int, int, int]) -> bool:

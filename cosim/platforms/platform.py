@@ -203,10 +203,12 @@ class Platform(PlatformBlock):
     def _ik_near(self, cmd: MotionCommand, q_prev: np.ndarray) -> np.ndarray | None:
         """The command's joints on q_prev's configuration, near it (MAX_TARGET_STEP_RAD), the
         wrist off its singularity by the margin; None if there are none."""
-        pose, rail = self.target_pose(cmd)
-        return self.chain.ik(
-            pose,
-            rail,
+        travel = self.spec.rail.travel_m
+        return self.chain.ik_command(
+            self.neutral_eye,
+            cmd.pos_I_m,
+            cmd.euler_rad,
+            min(max(cmd.rail_m, -travel), travel),
             q_prev,
             keep_branch=True,
             wrist_min_rad=self.wrist_min,
