@@ -240,32 +240,67 @@ class RunLines:
         pass
 
 
-PR_SET_PDEATHSIG = 1  # linux/prctl.h
+def die_with_parent(campaign_pid: int) -> None:
+    """In a worker: end (SIGTERM) as soon as the campaign process ends, killed included, so no
+    worker outlives it and writes into its folders; a worker whose campaign is already gone
+    exits. A thread waits for the end (Linux: on a pidfd of the campaign; elsewhere it polls).
+    The kernel's parent-death signal cannot do it: a worker's parent is the forkserver, which
+    lives as long as any of its children does."""
+    import threading
+
+    if not _alive(campaign_pid):
+        raise SystemExit(1)
+    threading.Thread(target=_end_with, args=(campaign_pid,), daemon=True).start()
 
 
-def die_with_parent(parent_pid: int) -> None:
-    """In a worker: ask Linux to send SIGTERM when the process that started it dies, so no
-    worker outlives a killed campaign and writes into its folders (elsewhere: a no-op)."""
-    import ctypes
+def _end_with(pid: int) -> None:
+    import select
+    import time
 
     try:
-        ctypes.CDLL("libc.so.6", use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
-    except (OSError, AttributeError):
-        pass
-    if os.getppid() != parent_pid:  # the parent died before the request was made
-        raise SystemExit(1)
+        fd = os.pidfd_open(pid)
+    except (AttributeError, OSError):  # not Linux, or already gone: poll
+        while _alive(pid):
+            time.sleep(0.2)
+    else:
+        select.select([fd], [], [])
+    os.kill(os.getpid(), signal.SIGTERM)
+
+
+def _alive(pid: int) -> bool:
+    """The process runs (a zombie, ended but not yet reaped, does not)."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except FileNotFoundError:
+        if Path("/proc/self/stat").exists():
+            return False
+        try:  # no /proc: ask the kernel
+            os.kill(pid, 0)
+        except ProcessLookupError:
+            return False
+        except PermissionError:
+            pass
+        return True
+    return stat.rsplit(")", 1)[1].split()[0] != "Z"
+
+
+# what the forkserver imports once, so each worker forked from it starts with the chain loaded
+WORKER_PRELOAD = ["cosim.jobs.campaign"]
 
 
 def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, started) -> None:
-    """Runs on a spawn process pool. A worker that dies (killed, out of memory) fails the runs
-    that were on the pool with the error; Ctrl-C cancels what has not started, stops the
-    workers and propagates, keeping every run already finished."""
+    """Runs on a process pool forked from a forkserver (a clean process that has imported the
+    chain once, `WORKER_PRELOAD`; in one Python process, every campaign's workers come from
+    the same one). A worker that dies (killed, out of memory) fails the runs that were on the
+    pool with the error; Ctrl-C cancels what has not started, stops the workers and
+    propagates, keeping every run already finished."""
     import multiprocessing as mp
     from concurrent.futures.process import BrokenProcessPool
 
-    ctx = mp.get_context("spawn")
+    ctx = mp.get_context("forkserver")
+    ctx.set_forkserver_preload(WORKER_PRELOAD)
     manager = SyncManager(ctx=ctx)
-    manager.start(die_with_parent, (os.getpid(),))  # the progress queue's server dies with us
+    manager.start(die_with_parent, (os.getpid(),))  # the progress queue's server ends with us
     with manager:
         queue = manager.Queue()
         pool = ProcessPoolExecutor(
