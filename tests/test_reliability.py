@@ -207,6 +207,13 @@ def _children(pid: int) -> list[int]:
     return kids
 
 
+def _cmdline(pid: int) -> bytes:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return b""
+
+
 def _cpu_ticks(pid: int) -> int:
     try:
         fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
@@ -215,7 +222,14 @@ def _cpu_ticks(pid: int) -> int:
     return int(fields[11]) + int(fields[12])  # utime + stime
 
 
+def _default_sigint() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _start(spec, out, workers=2):
+    """The campaign as a terminal starts it: with Ctrl-C's SIGINT at its default (a test
+    session started in the background, `make test &`, ignores SIGINT, and its children would
+    inherit that)."""
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     return subprocess.Popen(
         [
@@ -234,6 +248,7 @@ def _start(spec, out, workers=2):
         stdin=subprocess.DEVNULL,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
+        preexec_fn=_default_sigint,
     )
 
 
@@ -252,9 +267,11 @@ def test_killed_workers_fail_their_runs_keep_partial_logs_and_rerun_resumes(tmp_
     proc = _start(spec, out)
     assert _wait_for_partial_logs(out), "no run started"
     time.sleep(0.5)
-    # the busiest child is a worker flying a run (the others: an idle worker or the progress
-    # manager, and Python's resource tracker): SIGKILL it
-    busy = max(_children(proc.pid), key=_cpu_ticks)
+    # the busiest of the forkserver's children is a worker flying a run (the others: an idle
+    # worker or the progress manager): SIGKILL it
+    server = [p for p in _children(proc.pid) if b"forkserver" in _cmdline(p)]
+    assert len(server) == 1, "the pool's workers come from one forkserver"
+    busy = max(_children(server[0]), key=_cpu_ticks)
     os.kill(busy, signal.SIGKILL)
     _, err = proc.communicate(timeout=300)
     assert proc.returncode == 1, err.decode()
