@@ -228,6 +228,39 @@ def test_the_compiled_ik_chooses_the_nearest_of_every_solution():
     assert found > 1000
 
 
+def test_the_compiled_bisection_is_the_blocks_to_the_bit(platform):
+    """The arm's compiled bisection onto the envelope's boundary (`Platform._farthest`) gives
+    the command and joints the platform block's interpreted one gives, exactly: from reachable
+    commands toward commands far outside, for the IK and for the unclipped path's `_inside`
+    (within a frame's step of the last target), found and not found."""
+    from cosim.platforms.block import PlatformBlock
+
+    rng = np.random.default_rng(5)
+    found = {"ik": 0, "inside": 0}
+    q0 = platform.q_neutral.copy()
+    for k in range(400):
+        a = cmd(rng.normal(0, 0.3, 3), rng.normal(0, 0.15, 3), rng.normal(0, 0.5))
+        b = cmd(rng.normal(0, 2.0, 3), rng.normal(0, 1.0, 3), rng.normal(0, 3.0))
+        q_prev = platform.solve(a, q0)
+        if q_prev is None:
+            continue
+        platform.q_last_target = q_prev + rng.normal(0, 0.01, 7)
+        for kind, joints in (("ik", None), ("inside", platform._inside)):
+            got_c, got_q = platform._farthest(a, b, q_prev, joints)
+            want_c, want_q = PlatformBlock._farthest(platform, a, b, q_prev, joints)
+            assert (got_q is None) == (want_q is None), (k, kind)
+            if want_q is not None:
+                found[kind] += 1
+                assert got_q.tolist() == want_q.tolist(), (k, kind)
+                assert list(got_c.pos_I_m) == list(want_c.pos_I_m), (k, kind)
+                assert list(got_c.euler_rad) == list(want_c.euler_rad), (k, kind)
+                assert got_c.rail_m == want_c.rail_m, (k, kind)
+            else:
+                assert got_c is a
+    platform.reset(q0)
+    assert found["ik"] > 100 and found["inside"] > 10, found
+
+
 def test_fk_matches_pybullet_link_states(platform):
     rng = np.random.default_rng(7)
     for _ in range(200):

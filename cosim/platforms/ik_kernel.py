@@ -194,3 +194,60 @@ def ik_command(
     p[1] = neutral[1] - pos_I_m[1]
     p[2] = neutral[2] - pos_I_m[2]
     return ik_nearest(p, R, rail_m, prev, lo, hi, g, keep, wrist_min, max_step, out)
+
+
+_FARTHEST = (
+    f"boolean({_A}, {_A}, {_A}, float64, {_A}, {_A}, {_A}, {_A}, float64, float64, {_A}, {_A}, "
+    f"int64, {_A}, {_A})"
+)
+
+
+@njit(_FARTHEST, cache=True)
+def farthest(
+    neutral: np.ndarray,
+    a: np.ndarray,
+    b: np.ndarray,
+    travel_m: float,
+    prev: np.ndarray,
+    lo: np.ndarray,
+    hi: np.ndarray,
+    g: np.ndarray,
+    wrist_min: float,
+    max_step: float,
+    ref: np.ndarray,
+    step: np.ndarray,
+    steps: int,
+    out_cmd: np.ndarray,
+    out_q: np.ndarray,
+) -> bool:
+    """`PlatformBlock._farthest` with the arm's IK on the branch (`Platform._ik_near`): the
+    farthest command on the way from a to b (each 7 values: displacement, attitude, rail) that
+    has joints near prev and within `step` of `ref` per joint (inf: any), by bisection, `steps`
+    halvings, up to twice as many while none is found. The command and its joints are written
+    into out_cmd and out_q; False if there is none."""
+    s_lo, s_hi = 0.0, 1.0
+    found = False
+    c = np.empty(7)
+    pos, euler, q = np.empty(3), np.empty(3), np.empty(7)
+    for k in range(2 * steps):
+        if k >= steps and found:
+            break
+        mid = 0.5 * (s_lo + s_hi)
+        for i in range(7):
+            c[i] = a[i] + mid * (b[i] - a[i])
+        for i in range(3):
+            pos[i], euler[i] = c[i], c[3 + i]
+        rail = min(max(c[6], -travel_m), travel_m)
+        ok = ik_command(neutral, pos, euler, rail, prev, lo, hi, g, True, wrist_min, max_step, q)
+        if ok:
+            for i in range(7):
+                if abs(q[i] - ref[i]) > step[i]:
+                    ok = False
+        if ok:
+            s_lo = mid
+            found = True
+            out_cmd[:] = c
+            out_q[:] = q
+        else:
+            s_hi = mid
+    return found

@@ -16,9 +16,10 @@ import numpy as np
 
 from cosim.config import ConfigError
 from cosim.platforms import JointAxis
-from cosim.platforms.block import PlatformBlock, PlatformFrame, margins_cached
+from cosim.platforms.block import PROJECTION_STEPS, PlatformBlock, PlatformFrame, margins_cached
 from cosim.platforms.bullet import BulletPlatform
 from cosim.platforms.config import PlatformSpec
+from cosim.platforms.ik_kernel import farthest
 from cosim.platforms.kinematics import Chain, Pose, sim_command_to_urdf, urdf_to_sim_pose
 from cosim.platforms.limiter import JointLimiter
 from cosim.signals import MotionCommand
@@ -60,6 +61,8 @@ class Platform(PlatformBlock):
         self.rail_travel_m = spec.rail.travel_m
         self.wrist_min = math.radians(spec.safety.wrist_margin_deg)
         self.levers = self.chain.levers_m().tolist()
+        self._any_step = np.full(7, math.inf)
+        self._inside_step = np.array(self._target_step)
         self.neutral_eye = np.array(spec.neutral.eye_m, float)
         self._neutral = list(spec.neutral.eye_m)
         park = spec.park
@@ -215,7 +218,45 @@ class Platform(PlatformBlock):
             max_step_rad=MAX_TARGET_STEP_RAD,
         )
 
-    # ---- run ------------------------------------------------------------------------------------
+    def _farthest(
+        self,
+        a: MotionCommand,
+        b: MotionCommand,
+        q_prev: np.ndarray,
+        joints: Callable[[MotionCommand, np.ndarray], np.ndarray | None] | None = None,
+    ) -> tuple[MotionCommand, np.ndarray | None]:
+        """`PlatformBlock._farthest` compiled with the arm's IK (`ik_kernel.farthest`): the same
+        commands tried in the same order, the same result, for the IK (`_ik_near`) and for the
+        unclipped path's `_inside`."""
+        prev = np.ascontiguousarray(q_prev, dtype=float)
+        if joints is None or joints == self._ik_near:
+            ref, step = prev, self._any_step
+        elif joints == self._inside:  # within a frame's step of the last target
+            ref = np.ascontiguousarray(self.q_last_target, dtype=float)
+            step = self._inside_step
+        else:
+            return super()._farthest(a, b, q_prev, joints)
+        cmd, q = np.empty(7), np.empty(7)
+        found = farthest(
+            self.neutral_eye,
+            np.array([*a.pos_I_m, *a.euler_rad, a.rail_m], dtype=float),
+            np.array([*b.pos_I_m, *b.euler_rad, b.rail_m], dtype=float),
+            self.spec.rail.travel_m,
+            prev,
+            self.chain.lower,
+            self.chain.upper,
+            self.chain.kernel_geometry,
+            self.wrist_min,
+            MAX_TARGET_STEP_RAD,
+            ref,
+            step,
+            PROJECTION_STEPS,
+            cmd,
+            q,
+        )
+        if not found:
+            return a, None
+        return MotionCommand(cmd[:3].copy(), cmd[3:6].copy(), float(cmd[6])), q
 
 
 def joint_axes(spec: PlatformSpec) -> tuple[JointAxis, ...]:
