@@ -40,3 +40,7 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_cli):
     assert m["solves"] == -(-480 // m["solve_every_frames"])
     assert 0 < m["solve_ms_median"] <= m["solve_ms_p99"] <= m["solve_ms_max"]
     assert "QP solve" in text
+    # the kernels' warm-up, apart: compiling them takes longer than reading them from the cache
+    j = b["jit"]
+    assert 0 < j["kernel_load_s"] < j["kernel_compile_s"] / 2 and j["numba_import_s"] > 0
+    assert "compiled kernels, per process" in text

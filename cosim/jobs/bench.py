@@ -4,7 +4,9 @@ On one flight (by default the fighter plan, aggressive, MCA tuned, platform sivo
 aircraft, plan, profile, MCA and platform by BenchFlight): the full chain with a timer around
 every stage; then JSBSim alone, replaying the same pilot inputs; their ratio; the same flight
 with the MPC when the platform has an `mpc` preset (its QP solve times, median and p99, and
-the loop's speed); peak memory; and campaign throughput (runs per minute) on 1 worker and on
+the loop's speed); peak memory; what the compiled kernels cost a fresh process (numba's import,
+the kernels compiled, and read from numba's cache), apart from the steady state; and campaign
+throughput (runs per minute) on 1 worker and on
 all cores, on the default campaign or the one named (or its short version). Figures are ratios
 measured in the same run: machines are noisy.
 """
@@ -16,6 +18,8 @@ import gc
 import json
 import os
 import resource
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -127,6 +131,32 @@ def _throughput(workers: int, duration_s: float | None, campaign: str) -> float:
     return 60.0 * len(res.results) / wall
 
 
+_WARMUP = (
+    "import time; t0 = time.perf_counter(); import numba; t1 = time.perf_counter(); "
+    "import cosim.platforms.ik_kernel; print(t1 - t0, time.perf_counter() - t1)"
+)
+
+
+def _jit_warmup() -> dict:
+    """What the compiled kernels cost a fresh process, apart from the steady state: importing
+    numba, and the kernels compiled (an empty cache, a machine's first process) and then read
+    from numba's cache (every later one), each in a process of its own."""
+    root = str(Path(__file__).resolve().parents[2])
+    path = os.pathsep.join(p for p in (root, os.environ.get("PYTHONPATH")) if p)
+    with tempfile.TemporaryDirectory() as d:
+        env = {**os.environ, "NUMBA_CACHE_DIR": d, "PYTHONPATH": path}
+
+        def fresh() -> list[float]:
+            p = subprocess.run(
+                [sys.executable, "-c", _WARMUP], env=env, capture_output=True, text=True, check=True
+            )
+            return [float(x) for x in p.stdout.split()]
+
+        numba_s, compile_s = fresh()
+        _, load_s = fresh()
+    return {"numba_import_s": numba_s, "kernel_compile_s": compile_s, "kernel_load_s": load_s}
+
+
 def bench(
     json_path: str | Path | None = None,
     duration_s: float | None = None,
@@ -173,6 +203,7 @@ def bench(
         "peak_rss_mb_with_mpc_run": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
         "stages": stages,
         "mpc": mpc,
+        "jit": _jit_warmup(),
         "campaign_runs_per_min": {str(k): v for k, v in thr.items()},
         "campaign_speedup": thr.get(cores, thr[1]) / thr[1],
         "campaign": flight.campaign,
@@ -207,6 +238,12 @@ def format_bench(b: dict) -> str:
             f"  full co-simulation with it: {m['full_us_per_frame']:8.1f} us/frame  "
             f"{m['realtime_factor_full']:7.1f} x real time",
         ]
+    j = b["jit"]
+    lines.append(
+        f"compiled kernels, per process: numba import {j['numba_import_s']:.2f} s, "
+        f"kernels compiled {j['kernel_compile_s']:.2f} s (empty cache) or read from the cache "
+        f"{j['kernel_load_s']:.2f} s"
+    )
     length = "whole flights" if b["campaign_run_s"] is None else f"{b['campaign_run_s']:g} s runs"
     lines += [f"campaign throughput ({b['campaign']}, {length}):"]
     lines += [f"  {k} worker(s): {v:6.1f} runs/min" for k, v in b["campaign_runs_per_min"].items()]
