@@ -549,3 +549,20 @@ def test_workers_die_with_a_killed_campaign_and_write_nothing_after(tmp_path):
     snapshot = {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file()}
     time.sleep(3.0)
     assert {p: p.stat().st_mtime_ns for p in out.rglob("*") if p.is_file()} == snapshot
+
+
+def test_pool_workers_see_the_campaigns_environment_as_it_is_now(monkeypatch):
+    """The forkserver lives on between campaigns in one process, with the environment it
+    started with; each campaign's workers get the campaign's own (`--path` is in COSIM_PATH)."""
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    from cosim.jobs.campaign import WORKER_PRELOAD, die_with_parent
+
+    ctx = mp.get_context("forkserver")
+    ctx.set_forkserver_preload(WORKER_PRELOAD)
+    for value in ("first", "second"):
+        monkeypatch.setenv("COSIM_PATH", value)
+        env = (os.getpid(), dict(os.environ))
+        with ProcessPoolExecutor(1, mp_context=ctx, initializer=die_with_parent, initargs=env) as p:
+            assert p.submit(os.getenv, "COSIM_PATH").result() == value

@@ -240,14 +240,19 @@ class RunLines:
         pass
 
 
-def die_with_parent(campaign_pid: int) -> None:
-    """In a worker: end (SIGTERM) as soon as the campaign process ends, killed included, so no
-    worker outlives it and writes into its folders; a worker whose campaign is already gone
-    exits. A thread waits for the end (Linux: on a pidfd of the campaign; elsewhere it polls).
-    The kernel's parent-death signal cannot do it: a worker's parent is the forkserver, which
-    lives as long as any of its children does."""
+def die_with_parent(campaign_pid: int, environ: dict[str, str] | None = None) -> None:
+    """In a worker: the campaign's environment as it is now (the search path of `--path` is in
+    COSIM_PATH; a forkserver's children would otherwise have the one it started with), and an
+    end (SIGTERM) as soon as the campaign process ends, killed included, so no worker outlives
+    it and writes into its folders; a worker whose campaign is already gone exits. A thread
+    waits for the end (Linux: on a pidfd of the campaign; elsewhere it polls). The kernel's
+    parent-death signal cannot do it: a worker's parent is the forkserver, which lives as long
+    as any of its children does."""
     import threading
 
+    if environ is not None:
+        os.environ.clear()
+        os.environ.update(environ)
     if not _alive(campaign_pid):
         raise SystemExit(1)
     threading.Thread(target=_end_with, args=(campaign_pid,), daemon=True).start()
@@ -263,7 +268,9 @@ def _end_with(pid: int) -> None:
         while _alive(pid):
             time.sleep(0.2)
     else:
-        select.select([fd], [], [])
+        poll = select.poll()
+        poll.register(fd, select.POLLIN)
+        poll.poll()
     os.kill(os.getpid(), signal.SIGTERM)
 
 
@@ -274,14 +281,17 @@ def _alive(pid: int) -> bool:
     except FileNotFoundError:
         if Path("/proc/self/stat").exists():
             return False
-        try:  # no /proc: ask the kernel
-            os.kill(pid, 0)
-        except ProcessLookupError:
-            return False
-        except PermissionError:
-            pass
-        return True
-    return stat.rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:  # a /proc that hides other processes: ask the kernel below
+        pass
+    else:
+        return stat.rsplit(")", 1)[1].split()[0] != "Z"
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        pass
+    return True
 
 
 # what the forkserver imports once, so each worker forked from it starts with the chain loaded
@@ -300,14 +310,15 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, starte
     ctx = mp.get_context("forkserver")
     ctx.set_forkserver_preload(WORKER_PRELOAD)
     manager = SyncManager(ctx=ctx)
-    manager.start(die_with_parent, (os.getpid(),))  # the progress queue's server ends with us
+    env = dict(os.environ)
+    manager.start(die_with_parent, (os.getpid(), env))  # the progress queue's server ends with us
     with manager:
         queue = manager.Queue()
         pool = ProcessPoolExecutor(
             max_workers=workers,
             mp_context=ctx,
             initializer=die_with_parent,
-            initargs=(os.getpid(),),
+            initargs=(os.getpid(), env),
         )
         try:
             futures = {pool.submit(_worker, j, queue, onsets): j for j in todo}

@@ -265,7 +265,7 @@ class Chain:
         attitude, simulator frame; `sim_command_to_urdf`), the pose made in the kernel too."""
         out = np.empty(7)
         found = ik_command(
-            neutral_eye,
+            np.ascontiguousarray(neutral_eye, dtype=float),
             np.ascontiguousarray(pos_I_m, dtype=float),
             np.ascontiguousarray(euler_rad, dtype=float),
             float(rail_m),
