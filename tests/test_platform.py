@@ -179,10 +179,13 @@ def test_ik_returns_up_to_eight_exact_solutions():
     assert set(counts) <= {4, 8} and 8 in counts and 4 in counts
 
 
+def _same_branch(a: tuple[int, int, int], b: tuple[int, int, int]) -> bool:
+    """The same configuration, a side within its dead band (0) matching either."""
+    return all(x == y or x == 0 or y == 0 for x, y in zip(a, b))
+
+
 def _nearest_of_all(pose, rail, prev, keep_branch, wrist_min, max_step):
     """`Chain.ik`'s documented choice, made here from every solution of `ik_all`."""
-    from cosim.platforms.kinematics import _same_branch
-
     lo, hi, w = CHAIN.lower, CHAIN.upper, (1.0, 1.0, 1.0, 1.0, 0.5, 1.0, 0.5)
     best, best_d = None, math.inf
     for q in CHAIN.ik_all(pose, rail):

@@ -239,14 +239,7 @@ class Chain:
             np.ascontiguousarray(eye.p, dtype=float),
             np.ascontiguousarray(eye.R, dtype=float),
             float(rail_m),
-            np.ascontiguousarray(q_prev, dtype=float),
-            self.lower,
-            self.upper,
-            self.kernel_geometry,
-            keep_branch,
-            float(wrist_min_rad),
-            float(max_step_rad),
-            out,
+            *self._choice(q_prev, keep_branch, wrist_min_rad, max_step_rad, out),
         )
         return out if found else None
 
@@ -269,16 +262,18 @@ class Chain:
             np.ascontiguousarray(pos_I_m, dtype=float),
             np.ascontiguousarray(euler_rad, dtype=float),
             float(rail_m),
-            np.ascontiguousarray(q_prev, dtype=float),
-            self.lower,
-            self.upper,
-            self.kernel_geometry,
-            keep_branch,
-            float(wrist_min_rad),
-            float(max_step_rad),
-            out,
+            *self._choice(q_prev, keep_branch, wrist_min_rad, max_step_rad, out),
         )
         return out if found else None
+
+    def _choice(
+        self, q_prev, keep_branch: bool, wrist_min_rad: float, max_step_rad: float, out: np.ndarray
+    ) -> tuple:
+        """The kernels' arguments after the pose: what the solution is chosen by, and where it
+        is written."""
+        prev = np.ascontiguousarray(q_prev, dtype=float)
+        geometry = (self.lower, self.upper, self.kernel_geometry)
+        return (prev, *geometry, keep_branch, float(wrist_min_rad), float(max_step_rad), out)
 
     def ik_clamped(self, eye: Pose, rail_m: float, q_prev: np.ndarray) -> np.ndarray:
         """A reachable stand-in for an unreachable pose: the arm stretched toward it and each
@@ -300,10 +295,6 @@ class Chain:
 
 def _sgn(x: float, eps: float = SGN_EPS) -> int:
     return 0 if abs(x) < eps else (1 if x > 0 else -1)
-
-
-def _same_branch(a: tuple[int, int, int], b: tuple[int, int, int]) -> bool:
-    return all(x == y or x == 0 or y == 0 for x, y in zip(a, b))
 
 
 def _wrist(M) -> list[tuple[float, float, float]]:
