@@ -273,8 +273,6 @@ def _delay_test(args: argparse.Namespace) -> int:
 
 
 def _session(args: argparse.Namespace) -> int:
-    from cosim.jobs.session import session
-
     if not args.gui and not sys.stdin.isatty():
         raise UsageError("cosim session: the terminal front end needs a terminal (or use --gui)")
     if args.gui:
@@ -283,6 +281,8 @@ def _session(args: argparse.Namespace) -> int:
             raise UsageError(
                 f"cosim session --gui: {problem}; run it under xvfb-run, or without --gui"
             )
+    from cosim.jobs.session import session
+
     session(
         aircraft=args.aircraft,
         platform=args.platform,

@@ -3,15 +3,20 @@
 A filter is written as its paper prints it (a python-control `TransferFunction`), discretized
 once at the run's dt with a named method, and stepped frame by frame with the stored matrices.
 Bode plots and offline filtering use the same objects, so what is plotted is what runs.
+
+python-control and scipy.signal (together 1.5 s to import) are imported when the first filter is
+built, here and only here: a command that stops at a mistake in its input answers without them.
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
-import control as ct
 import numpy as np
-from scipy import signal as sps
+
+if TYPE_CHECKING:
+    import control as ct
 
 # first-order (triangle) hold: the input is taken as linear between frames. Of the methods
 # scipy offers it is the one whose gain stays within 1 % of every printed filter below a tenth of
@@ -19,23 +24,30 @@ from scipy import signal as sps
 DISCRETIZATION = "foh"
 
 
+def tf(num: Sequence[float], den: Sequence[float]) -> ct.TransferFunction:
+    """The python-control transfer function num(s) / den(s), coefficients highest power first."""
+    import control
+
+    return control.tf(num, den)
+
+
 def s_tf() -> ct.TransferFunction:
-    return ct.tf("s")
+    return tf([1.0, 0.0], [1.0])
 
 
 def hp2(zeta: float, wn: float) -> ct.TransferFunction:
     """The SIVOR study's eq. (3): second-order high-pass s² / (s² + 2ζωn s + ωn²)."""
-    return ct.tf([1.0, 0.0, 0.0], [1.0, 2.0 * zeta * wn, wn * wn])
+    return tf([1.0, 0.0, 0.0], [1.0, 2.0 * zeta * wn, wn * wn])
 
 
 def hp1(wn: float) -> ct.TransferFunction:
     """The SIVOR study's eq. (4): first-order high-pass s / (s + ωn)."""
-    return ct.tf([1.0, 0.0], [1.0, wn])
+    return tf([1.0, 0.0], [1.0, wn])
 
 
 def lp2(zeta: float, wn: float) -> ct.TransferFunction:
     """The SIVOR study's eq. (5): second-order low-pass ωn² / (s² + 2ζωn s + ωn²)."""
-    return ct.tf([wn * wn], [1.0, 2.0 * zeta * wn, wn * wn])
+    return tf([wn * wn], [1.0, 2.0 * zeta * wn, wn * wn])
 
 
 def integrated(g: ct.TransferFunction, times: int) -> ct.TransferFunction:
@@ -47,7 +59,7 @@ def integrated(g: ct.TransferFunction, times: int) -> ct.TransferFunction:
             den = np.polymul(den, [1.0, 0.0])
         else:
             num = num[:-1]
-    return ct.tf(num, den)
+    return tf(num, den)
 
 
 class DiscreteSS:
@@ -58,6 +70,8 @@ class DiscreteSS:
     """
 
     def __init__(self, tf: ct.TransferFunction, dt_s: float, method: str = DISCRETIZATION) -> None:
+        from scipy import signal as sps
+
         self.tf = tf
         self.dt_s = dt_s
         self.method = method
@@ -97,6 +111,8 @@ class DiscreteSS:
 
     def freqresp(self, omega_rps: np.ndarray) -> np.ndarray:
         """Complex response of the discrete filter at the given frequencies."""
+        from scipy import signal as sps
+
         z = np.exp(1j * np.asarray(omega_rps) * self.dt_s)
         num, den = sps.ss2tf(self.A, self.B[:, None], self.C[None, :], np.array([[self.D]]))
         return np.polyval(num[0], z) / np.polyval(den, z)

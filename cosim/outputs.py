@@ -10,7 +10,6 @@ import platform as _platform
 import sys
 from pathlib import Path
 
-import control
 import jsbsim
 import numpy as np
 import scipy
@@ -25,6 +24,8 @@ from cosim.run import VEST_COLUMNS, Run, RunResult, run_hash, run_status
 
 
 def versions() -> dict[str, str]:
+    import control  # imported by the filters already (cosim.lti)
+
     return {
         "cosim": cosim.__version__,
         "jsbsim": jsbsim.__version__,

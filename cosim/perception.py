@@ -17,22 +17,25 @@ freedom are named, and mapped to cosim's body axes (x forward, y right, z down) 
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control as ct
 import numpy as np
 
-from cosim.lti import AxisFilters, DiscreteSS
+from cosim.lti import AxisFilters, DiscreteSS, s_tf, tf
+
+if TYPE_CHECKING:
+    import control as ct
 
 OTOLITH_THRESHOLD_MPS2 = 0.08
 SCC_THRESHOLD_DPS = 3.0
 
 
 def otolith_tf() -> ct.TransferFunction:
-    return ct.tf([4.0, 0.4], [0.08, 5.016, 1.0])
+    return tf([4.0, 0.4], [0.08, 5.016, 1.0])
 
 
 def scc_tf() -> ct.TransferFunction:
-    return ct.tf([458.4, 0.0, 0.0], [458.4, 85.73, 1.0])
+    return tf([458.4, 0.0, 0.0], [458.4, 85.73, 1.0])
 
 
 class Vestibular:
@@ -80,7 +83,7 @@ class DofModel:
     unit: str
 
     def tf(self) -> ct.TransferFunction:
-        return ct.tf([self.a0], [1.0, self.a1, self.a2])
+        return tf([self.a0], [1.0, self.a1, self.a2])
 
 
 # Kabanyachyi & Hrytsan, eq. (3), (4), Table 1 and Table 2
@@ -112,7 +115,7 @@ class YoungMeiry:
         self.dof = dof
         self.dt_s = dt_s
         self.pos = DiscreteSS(dof.tf(), dt_s)
-        self.rate = DiscreteSS(dof.tf() * ct.tf([1.0, 0.0], [1.0]), dt_s)
+        self.rate = DiscreteSS(dof.tf() * s_tf(), dt_s)
 
     def reset(self, u0: float = 0.0) -> None:
         self.pos.reset(u0)

@@ -1,4 +1,8 @@
-"""Tables and figures. Figures are PNG files written with matplotlib's Agg backend."""
+"""Tables and figures. Figures are PNG files written with matplotlib's Agg backend.
+
+matplotlib (0.5 s to import) is imported by `pyplot()` when the first figure is drawn: a command
+that stops at a mistake in its input answers without it.
+"""
 
 from __future__ import annotations
 
@@ -7,22 +11,18 @@ import io
 from collections.abc import Mapping
 from pathlib import Path
 
-import matplotlib
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-
-from cosim.config import ConfigError  # noqa: E402
-from cosim.cueing import capabilities, load_preset, mca_label  # noqa: E402
-from cosim.lti import DiscreteSS, continuous_response  # noqa: E402
+from cosim.config import ConfigError
+from cosim.cueing import capabilities, load_preset, mca_label
+from cosim.lti import DiscreteSS, continuous_response
 from cosim.metrics import CHANNELS, high_frequency_share, masked_error
 from cosim.perception import ONSET_CRITERION_S
-from cosim.pilots.stats import segment_runs  # noqa: E402
+from cosim.pilots.stats import segment_runs
 from cosim.platforms import collision_checks, joint_axes, load_platform
-from cosim.published import side_by_side_section, study_section  # noqa: E402
-from cosim.recorder import Recorder, atomic_path, read_csv, write_atomic  # noqa: E402
-from cosim.run import COMPLETED  # noqa: E402
+from cosim.published import side_by_side_section, study_section
+from cosim.recorder import Recorder, atomic_path, read_csv, write_atomic
+from cosim.run import COMPLETED
 
 # the SIVOR study's Figure 3 colours: 180° turn pink, 360° turn blue, loop green, Immelmann orange
 SEGMENT_COLOURS = {
@@ -35,8 +35,19 @@ SEGMENT_COLOURS = {
 _OTHER = ["#9467bd", "#8c564b", "#17becf", "#bcbd22", "#d62728", "#7f7f7f"]
 
 
+def pyplot():
+    """matplotlib.pyplot on the Agg backend (no display is needed or used)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
 def save_figure(fig, path: str | Path, dpi: int = 100) -> Path:
     """Lay out, write as PNG (atomically: never a half-written image) and close a figure."""
+    plt = pyplot()
     fig.tight_layout()
     path = Path(path)
     try:
@@ -63,6 +74,7 @@ def plot_flight_path(
     log: Recorder | Mapping[str, np.ndarray], path: str | Path, title: str = ""
 ) -> Path:
     """3-D track (east, north, altitude) coloured by maneuver, like the SIVOR study's Figure 3."""
+    plt = pyplot()
     c = _cols(log)
     e, n, h = (np.asarray(c[k], float) / 1000.0 for k in ("east_m", "north_m", "alt_m"))
     fig = plt.figure(figsize=(8, 6.5))
@@ -97,6 +109,7 @@ def plot_flight_path(
 def plot_bode(rows: list[tuple], path: str | Path, title: str = "") -> Path:
     """Magnitude and phase of each channel and axis, one column per channel (the SIVOR study, Fig.
     9)."""
+    plt = pyplot()
     channels = ["translational", "rotational", "tilt", "rail"]
     short = {"translational": "T", "rotational": "R", "tilt": "Tilt", "rail": "Rail"}
     mcas = list(dict.fromkeys(r[0] for r in rows))
@@ -361,6 +374,7 @@ def campaign_report(
 def plot_workspace(c: dict, joints, path: str | Path, run: str) -> Path:
     """Each joint of a run (the platform's `joint_axes`) against its limits, collision frames
     ticked."""
+    plt = pyplot()
     fig, axes = plt.subplots(len(joints), 1, figsize=(11, 1.57 * len(joints)), sharex=True)
     for ax, j in zip(axes, joints):
         k = j.scale
@@ -440,6 +454,7 @@ def flight_section(spec, out: Path, fl: str, results: list[dict]) -> dict:
 def _flight_figures(
     spec, out: Path, fl, run, c, logs, read_log, status: dict
 ) -> list[tuple[str, str]]:
+    plt = pyplot()
     import shutil
 
     mcas = [mca_label(m) for m in spec.mcas]

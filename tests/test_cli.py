@@ -49,6 +49,33 @@ def test_bad_input_gives_one_line_and_exit_2(cosim_cli, tmp_path, args, needle):
     assert not (tmp_path / "o").exists()
 
 
+def test_a_mistake_in_the_input_is_answered_before_the_filter_and_plot_libraries_load(tmp_path):
+    """python-control, scipy.signal and matplotlib (2 s of imports) load when a filter or figure
+    is first made: a usage error is answered without them."""
+    probe = (
+        "import sys\n"
+        "from cosim.cli import main\n"
+        "code = main(sys.argv[1:])\n"
+        "heavy = ('control', 'scipy.signal', 'matplotlib')\n"
+        "print(code, [m for m in heavy if m in sys.modules])\n"
+    )
+    for argv in (
+        ["fly", "--out", "o", "--rate", "0"],
+        ["fly", "--out", "o", "--aircraft", "concorde"],
+        ["replay", str(tmp_path / "none.csv"), "--mca", "tuned", "--out", "r"],
+        ["campaign", str(tmp_path / "none.yaml"), "--out", "c"],
+    ):
+        p = subprocess.run(
+            [sys.executable, "-c", probe, *argv],
+            capture_output=True,
+            text=True,
+            cwd=tmp_path,
+            env={**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parent.parent)},
+            timeout=120,
+        )
+        assert p.stdout.strip() == "2 []", (argv, p.stdout, p.stderr)
+
+
 def test_fly_writes_a_physical_log_and_summary(cosim_cli, tmp_path):
     code, out, err = cosim_cli("fly", "--aircraft", "f16", "--duration", "30", "--out", "run")
     assert code == 0, err

@@ -26,9 +26,8 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
-import control as ct
 import numpy as np
 import scipy.sparse as sps
 from scipy.linalg import expm
@@ -37,6 +36,9 @@ from cosim.config import num
 from cosim.frames import G0_MPS2
 from cosim.perception import otolith_tf, scc_tf
 from cosim.signals import Cue, MotionCommand
+
+if TYPE_CHECKING:
+    import control as ct
 
 
 @dataclass(frozen=True)
@@ -90,7 +92,9 @@ class MPCParams:
 
 
 def _ss(tf: ct.TransferFunction) -> tuple[np.ndarray, ...]:
-    s = ct.tf2ss(tf)
+    import control
+
+    s = control.tf2ss(tf)
     return np.asarray(s.A), np.asarray(s.B), np.asarray(s.C), np.asarray(s.D)
 
 

@@ -44,15 +44,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
-import control as ct
 import numpy as np
 
 from cosim.config import num
 from cosim.frames import G0_MPS2, R_nb
 from cosim.lti import AxisFilters, DiscreteSS, hp1, hp2, integrated, lp2
 from cosim.signals import Cue, MotionCommand
+
+if TYPE_CHECKING:
+    import control as ct
 
 Vec3 = tuple[float, float, float]
 

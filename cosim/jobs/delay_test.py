@@ -31,7 +31,7 @@ import numpy as np
 from cosim.perception import onset_delays
 from cosim.pilots.plan import Plan, build_plan
 from cosim.recorder import write_atomic
-from cosim.report import save_figure
+from cosim.report import pyplot, save_figure
 from cosim.run import Run, RunSpec
 from cosim.signals import Cue
 
@@ -304,11 +304,7 @@ def _report(doc: dict, axes: list[str]) -> str:
 
 
 def _plot(traces, path: Path, doc: dict) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     fig, axes = plt.subplots(len(traces), 1, figsize=(10, 3.2 * len(traces)), squeeze=False)
     for ax, (axis, (by, nor, t_tick, t_sim, t_ac, t_sim_n)) in zip(axes[:, 0], traces.items()):
         ctl, _, ac_col, sim_col = AXES[axis]

@@ -25,7 +25,7 @@ from cosim.delay import DelayLine, transport_pipeline
 from cosim.frames import G0_MPS2
 from cosim.platforms import build_platform, load_platform
 from cosim.recorder import write_atomic
-from cosim.report import save_figure
+from cosim.report import pyplot, save_figure
 from cosim.signals import Cue
 
 OMEGAS_RPS = tuple(round(0.1 * 1.5849**k, 4) for k in range(12))  # 0.1 … 15.85 rad/s
@@ -140,11 +140,7 @@ def omct(platform: str, mca: str, out_dir: str | Path, omegas=OMEGAS_RPS) -> Pat
 
 
 def _plot(rows, path: Path, title: str) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     fig, axes = plt.subplots(2, 2, figsize=(13, 8), sharex=True)
     groups = [TESTS[:6], TESTS[6:]]
     for col, names in enumerate(groups):
