@@ -45,10 +45,39 @@ def pyplot():
     return plt
 
 
-def save_figure(fig, path: str | Path, dpi: int = 100) -> Path:
-    """Lay out, write as PNG (atomically: never a half-written image) and close a figure."""
+# the margins of the figures drawn for every run and campaign: what matplotlib's tight layout
+# gives them, with room for a tick label a character longer
+FLIGHT_PATH_MARGINS = {"left": 0.02, "right": 0.98, "bottom": 0.03, "top": 0.94}
+WORKSPACE_MARGINS = {"left": 0.08, "right": 0.985, "bottom": 0.055, "top": 0.955, "hspace": 0.16}
+BODE_MARGINS = {
+    "left": 0.055,
+    "right": 0.99,
+    "bottom": 0.095,
+    "top": 0.89,
+    "wspace": 0.22,
+    "hspace": 0.1,
+}
+GRID_MARGINS = {  # a 3 × 2 grid of time series or spectrograms
+    "left": 0.062,
+    "right": 0.985,
+    "bottom": 0.075,
+    "top": 0.925,
+    "wspace": 0.145,
+    "hspace": 0.135,
+}
+
+
+def save_figure(fig, path: str | Path, dpi: int = 100, margins: dict | None = None) -> Path:
+    """Lay out, write as PNG (atomically: never a half-written image) and close a figure.
+
+    `margins` (fig.subplots_adjust's) place the axes at once; without them matplotlib's tight
+    layout measures every label first, a third of the figure's time. The figures every run or
+    campaign draws give margins that fit their labels."""
     plt = pyplot()
-    fig.tight_layout()
+    if margins is None:
+        fig.tight_layout()
+    else:
+        fig.subplots_adjust(**margins)
     path = Path(path)
     try:
         with atomic_path(path) as tmp:
@@ -103,7 +132,7 @@ def plot_flight_path(
     ax.set_ylim(n.mean() - span, n.mean() + span)
     ax.legend(loc="upper left", fontsize=8)
     ax.set_title(title or "flight path")
-    return save_figure(fig, path, dpi=110)
+    return save_figure(fig, path, dpi=110, margins=FLIGHT_PATH_MARGINS)
 
 
 def plot_bode(rows: list[tuple], path: str | Path, title: str = "") -> Path:
@@ -133,7 +162,7 @@ def plot_bode(rows: list[tuple], path: str | Path, title: str = "") -> Path:
     axes[0, 0].set_ylabel("magnitude [dB]")
     axes[1, 0].set_ylabel("phase [deg]")
     fig.suptitle(title or "MCA channels")
-    return save_figure(fig, path, dpi=100)
+    return save_figure(fig, path, dpi=100, margins=BODE_MARGINS)
 
 
 # ---- campaign report ----------------------------------------------------------------------
@@ -392,7 +421,7 @@ def plot_workspace(c: dict, joints, path: str | Path, run: str) -> Path:
             a.plot(c["t"][col], np.full(len(col), a.get_ylim()[0]), "|", color="r", ms=6)
     axes[-1].set_xlabel("t [s]")
     fig.suptitle(f"Workspace use, {run} (red: limits; ticks: collision frames)")
-    return save_figure(fig, path, dpi=80)
+    return save_figure(fig, path, dpi=80, margins=WORKSPACE_MARGINS)
 
 
 def _shade_segments(ax, t, seg, names: bool = False):
@@ -476,7 +505,7 @@ def _flight_figures(
     axes[-1, 1].set_xlabel("t [s]")
     fig.suptitle(f"Perceived motion in the aircraft, {fl} (vestibular model, Figs 7/8)")
     name = f"perceived_{fl}.png"
-    save_figure(fig, out / name, dpi=90)
+    save_figure(fig, out / name, dpi=90, margins=GRID_MARGINS)
     figs.append((f"Perceived motion, {fl}", name))
     # perception error per MCA (Figs 10, 11)
     fig, axes = plt.subplots(3, 2, figsize=(13, 8), sharex=True)
@@ -497,7 +526,7 @@ def _flight_figures(
     axes[0, 0].legend(fontsize=8)
     fig.suptitle(f"Perception error (masked by the thresholds), {fl} (Figs 10/11)")
     name = f"error_{fl}.png"
-    save_figure(fig, out / name, dpi=90)
+    save_figure(fig, out / name, dpi=90, margins=GRID_MARGINS)
     figs.append((f"Perception error, {fl}", name))
     # spectrograms of the MCA inputs (Figs 4, 5)
     from scipy import signal as sps
@@ -519,7 +548,7 @@ def _flight_figures(
         ax.set_ylabel(f"{key} f [Hz]", fontsize=8)
     fig.suptitle(f"Spectrograms of the MCA inputs, {fl} (dB; dashed: 6 Hz; Figs 4/5)")
     name = f"spectrogram_{fl}.png"
-    save_figure(fig, out / name, dpi=90)
+    save_figure(fig, out / name, dpi=90, margins=GRID_MARGINS)
     figs.append((f"Spectrograms, {fl}", name))
     return figs
 

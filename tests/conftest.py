@@ -66,6 +66,33 @@ SHARED_FIXTURES = (
 )
 
 
+# the longest tests and fixture groups (make test --durations), handed to the xdist workers
+# first: started last, one of them would keep one worker busy after the other has run dry
+LONGEST_FIRST = (
+    "fighter_short",
+    "small",
+    "test_bench_writes_the_promised_keys",
+    "reference",
+    "test_short_transport_threshold_campaign_reports_onsets",
+    "fighter",
+    "test_one_worker_flies_a_subset_to_the_same_rows_and_resume_skips_it",
+    "test_sigterm_stops_a_campaign_like_ctrl_c_and_leaves_no_process",
+    "test_a_campaign_with_the_mpc_writes_its_report_and_figures",
+    "default",
+    "ffs_delay",
+    "test_short_transport_ffs_campaign_on_the_hexapod",
+    "test_a_failing_run_is_recorded_and_the_others_complete",
+    "test_workers_die_with_a_killed_campaign_and_write_nothing_after",
+    "pty_session",
+    "replayed",
+)
+
+
+def _rank(item) -> int:
+    names = (*getattr(item, "fixturenames", ()), item.originalname)
+    return next((k for k, n in enumerate(LONGEST_FIRST) if n in names), len(LONGEST_FIRST))
+
+
 def pytest_collection_modifyitems(config, items):
     for item in items:
         for name in SHARED_FIXTURES:
@@ -73,3 +100,4 @@ def pytest_collection_modifyitems(config, items):
                 group = f"{item.module.__name__}:{name}"  # a name means one file's fixture
                 item.add_marker(pytest.mark.xdist_group(group))
                 break
+    items.sort(key=_rank)  # stable: the same order on every worker

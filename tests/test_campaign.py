@@ -630,7 +630,7 @@ def test_partial_log_flushed_in_pieces_is_the_recorded_log(tmp_path):
 def test_resume_flies_again_a_run_whose_log_was_truncated(tmp_path):
     """A finished run whose log.csv lost its tail (a copy cut short, a disk that filled) is not
     'already done': the resume flies it again, and the report is made from whole logs."""
-    spec = short_spec(tmp_path, "fighter-washout", 2.0, figures=True, mcas=["baseline", "tuned"])
+    spec = short_spec(tmp_path, "fighter-washout", 2.0, mcas=["baseline", "tuned"])
     first = run_campaign(spec, tmp_path / "out", workers=1, show_progress=False)
     assert not first.failed
     log = tmp_path / "out" / "runs" / "f16-fighter-smooth__tuned" / "log.csv"
@@ -643,17 +643,18 @@ def test_resume_flies_again_a_run_whose_log_was_truncated(tmp_path):
 
 
 def test_another_campaign_into_the_same_out_is_refused_unless_forced(tmp_path, cosim_cli):
+    """Refused from the command line (one line, exit 2, nothing written); the campaigns that
+    fly are run in this process (the command line's own campaign is another test's)."""
     spec = short_spec(tmp_path, "checkout", 1.0)
-    code, out, err = cosim_cli("campaign", str(spec), "--out", "o", "--quiet", "--workers", "1")
-    assert code == 0, err
+    assert not run_campaign(spec, tmp_path / "o", workers=1, show_progress=False).failed
     before = (tmp_path / "o" / "metrics.csv").read_bytes()
     other = short_spec(tmp_path, "fighter-washout", 1.0, mcas=["baseline"])
     code, out, err = cosim_cli("campaign", str(other), "--out", "o", "--quiet", "--workers", "1")
     assert code == 2 and err.count("\n") == 1, err
     assert "holds campaign 'checkout', not 'fighter-washout'" in err and "--force" in err
     assert (tmp_path / "o" / "metrics.csv").read_bytes() == before
-    code, out, err = cosim_cli(
-        "campaign", str(other), "--out", "o", "--quiet", "--workers", "1", "--force"
-    )
-    assert code == 0, err
+    with pytest.raises(ConfigError, match="holds campaign 'checkout'"):
+        run_campaign(other, tmp_path / "o", workers=1, show_progress=False)
+    res = run_campaign(other, tmp_path / "o", workers=1, show_progress=False, force=True)
+    assert not res.failed
     assert "fighter-washout" in (tmp_path / "o" / "campaign.yaml").read_text()

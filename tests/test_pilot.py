@@ -237,8 +237,8 @@ def test_step_is_an_exact_edge_on_one_axis_at_its_delay(checkout):
 @pytest.mark.parametrize(
     "aircraft, profile",
     [
-        ("global5000", "smooth"),
-        ("b737", "smooth"),
+        ("global5000", "smooth"),  # the quick tier flies each jet once
+        pytest.param("b737", "smooth", marks=pytest.mark.slow),
         ("b737", "aggressive"),
         pytest.param("global5000", "aggressive", marks=pytest.mark.slow),
     ],

@@ -295,9 +295,10 @@ def _assert_kept_and_resumed(spec, out: Path, reference: bytes) -> None:
     assert (out / "metrics.csv").read_bytes() == reference
 
 
-@pytest.mark.parametrize("workers", [1, 2])
+@pytest.mark.parametrize("workers", [pytest.param(1, marks=pytest.mark.slow), 2])
 def test_ctrl_c_keeps_finished_runs_and_rerun_gives_the_same_metrics(tmp_path, reference, workers):
-    """On 1 worker and on 2 (what `make campaign` uses): exit 130, no traceback."""
+    """On 1 worker and on 2 (what `make campaign` uses, the quick tier's): exit 130, no
+    traceback."""
     spec = _short_spec(tmp_path)
     out = tmp_path / "out"
     proc = _start(spec, out, workers=workers)
