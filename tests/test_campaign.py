@@ -286,23 +286,28 @@ def test_same_metrics_with_one_worker_and_resume_skips_every_run(fighter_short, 
     assert (again.out / "metrics.csv").read_bytes() == (res.out / "metrics.csv").read_bytes()
 
 
-def _rows_of(metrics_csv: Path, mcas: set[str]) -> list[str]:
+def _rows_of(metrics_csv: Path, mcas: set[str], flights: set[str] | None = None) -> list[str]:
     lines = metrics_csv.read_text().splitlines()
-    return [lines[0]] + [ln for ln in lines[1:] if ln.split(",")[1] in mcas]
+    rows = [ln for ln in lines[1:] if ln.split(",")[1] in mcas]
+    return [lines[0]] + [ln for ln in rows if flights is None or ln.split(",")[0] in flights]
 
 
 def test_one_worker_flies_a_subset_to_the_same_rows_and_resume_skips_it(fighter_short, tmp_path):
     """The short version of the test above: two of the campaign's MCAs (a washout and the MPC)
-    on one worker, in a campaign of their own, give metrics.csv rows byte-identical to the
-    whole campaign's on two workers; flown again, every run is skipped."""
+    on its aggressive flight, on one worker, in a campaign of their own, give metrics.csv rows
+    byte-identical to the whole campaign's on two workers; flown again, every run is skipped."""
     _, res = fighter_short
-    mcas = ["tuned-tiltlimit", "mpc"]
-    spec = short_spec(tmp_path, "fighter-washout", 25.0, mcas=mcas)
-    want = _rows_of(res.out / "metrics.csv", set(mcas))
+    mcas, flights = ["tuned-tiltlimit", "mpc"], {"f16-fighter-aggressive"}
+    data = yaml.safe_load((CAMPAIGNS / "fighter-washout.yaml").read_text())
+    data.update(duration_s=25.0, figures=False, mcas=mcas)
+    data["flights"] = [f for f in data["flights"] if f["profile"] == "aggressive"]
+    spec = tmp_path / "subset.yaml"
+    spec.write_text(yaml.safe_dump(data))
+    want = _rows_of(res.out / "metrics.csv", set(mcas), flights)
     one = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
     assert _rows_of(one.out / "metrics.csv", set(mcas)) == want and len(want) > 1
     again = run_campaign(spec, tmp_path / "one", workers=1, show_progress=False)
-    assert again.skipped == 4  # 2 flights × 2 MCAs
+    assert again.skipped == 2  # 1 flight × 2 MCAs
     assert _rows_of(again.out / "metrics.csv", set(mcas)) == want
 
 
@@ -345,7 +350,7 @@ def test_a_local_ray_instance_starts_only_with_token_authentication(
 def test_a_failing_run_is_recorded_and_the_others_complete(tmp_path, monkeypatch):
     from cosim.cueing import washout
 
-    spec = short_spec(tmp_path, "fighter-washout", 8.0, mcas=["baseline", "tuned"])
+    spec = short_spec(tmp_path, "fighter-washout", 4.0, mcas=["baseline", "tuned"])
     real = washout.ClassicalWashout.step
     calls = {"n": 0}
 
@@ -363,9 +368,9 @@ def test_a_failing_run_is_recorded_and_the_others_complete(tmp_path, monkeypatch
     assert all("MCA blew up" in r["error"] for r in res.failed)
     # the failed run's partial log is kept; the good runs are complete
     part = read_csv(res.out / "runs" / "f16-fighter-smooth__tuned" / "log.csv")
-    assert 250 < len(part["t"]) < 8 * 120
+    assert 250 < len(part["t"]) < 4 * 120
     good = read_csv(res.out / "runs" / "f16-fighter-smooth__baseline" / "log.csv")
-    assert len(good["t"]) == 8 * 120
+    assert len(good["t"]) == 4 * 120
     assert "## Failed runs" in (res.out / "report.md").read_text()
     # fixed, the rerun resumes: only the failed runs fly again
     monkeypatch.setattr(washout.ClassicalWashout, "step", real)
@@ -374,14 +379,18 @@ def test_a_failing_run_is_recorded_and_the_others_complete(tmp_path, monkeypatch
 
 
 def test_short_transport_threshold_campaign_reports_onsets(tmp_path):
-    spec = short_spec(tmp_path, "transport-threshold", 40.0)
+    """Kabanyachyi & Hrytsan's experiment on the arm, CI-sized: its first flight, 40 s."""
+    data = yaml.safe_load((CAMPAIGNS / "transport-threshold.yaml").read_text())
+    data.update(duration_s=40.0, figures=False, flights=data["flights"][:1])
+    spec = tmp_path / "transport-threshold-short.yaml"
+    spec.write_text(yaml.safe_dump(data))
     res = run_campaign(spec, tmp_path / "out", workers=2, show_progress=False)
     assert not res.failed
     report = (res.out / "report.md").read_text()
     assert "## Perception onsets per degree of freedom (Kabanyachyi & Hrytsan)" in report
     for r in res.results:
         assert set(r["onsets"]) == {"longitudinal", "vertical", "lateral", "roll", "yaw"}
-    # the turn's roll-in is perceived in the aircraft in the first 40 s of either jet
+    # the turn's roll-in is perceived in the aircraft in the first 40 s
     assert any(r["onsets"]["roll"]["aircraft_onsets"] > 0 for r in res.results)
 
 

@@ -286,11 +286,11 @@ def test_killed_workers_fail_their_runs_keep_partial_logs_and_rerun_resumes(tmp_
 
 
 def _assert_kept_and_resumed(spec, out: Path, reference: bytes) -> None:
-    """A stopped campaign kept only finished, ok runs; resuming flies the rest to the
-    uninterrupted metrics."""
+    """A stopped campaign kept only finished, ok runs; resuming (on two workers) flies the rest
+    to the uninterrupted metrics (flown on one)."""
     done = [json.loads(p.read_text()) for p in out.glob("runs/*/result.json")]
     assert 1 <= len(done) < RUNS and all(r["status"] == "ok" for r in done)
-    res = run_campaign(spec, out, workers=1, show_progress=False)
+    res = run_campaign(spec, out, workers=2, show_progress=False)
     assert not res.failed and res.skipped == len(done)
     assert (out / "metrics.csv").read_bytes() == reference
 

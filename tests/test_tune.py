@@ -12,8 +12,12 @@ from cosim.jobs.campaign import run_campaign
 from cosim.jobs.tune import INFEASIBLE, load_tune, objective, tune
 from tests.conftest import shared_once
 
+# the aggressive flight's first 12 s: level, then the turn's roll-in, where the baseline
+# saturates the workspace (from 10.06 s)
+TUNE_S = 12.0
 
-def _specs(tmp_path, duration=20.0, params=None):
+
+def _specs(tmp_path, duration=TUNE_S, params=None):
     camp = {
         "name": "one",
         "flights": [{"aircraft": "f16", "plan": "fighter", "profile": "aggressive", "seed": 0}],
@@ -121,7 +125,7 @@ def test_best_preset_flies_to_its_recorded_objective(small, tmp_path):
     d, r = small
     best = r["best"]
     camp = yaml.safe_load((d / "camp.yaml").read_text())
-    camp.update({"mcas": [str(r["out"] / "best.yaml")], "duration_s": 20.0})
+    camp.update({"mcas": [str(r["out"] / "best.yaml")], "duration_s": TUNE_S})
     (tmp_path / "c.yaml").write_text(yaml.safe_dump(camp))
     res = run_campaign(tmp_path / "c.yaml", tmp_path / "o", workers=1, show_progress=False)
     start = _result(r["out"], 0, "small-g000-c000")

@@ -294,8 +294,10 @@ def _alive(pid: int) -> bool:
     return True
 
 
-# what the forkserver imports once, so each worker forked from it starts with the chain loaded
-WORKER_PRELOAD = ["cosim.jobs.campaign"]
+# what the forkserver imports once, so each worker forked from it starts with the chain loaded:
+# python-control (and the scipy.signal and matplotlib it imports) too, which cosim imports only
+# when the first filter is built
+WORKER_PRELOAD = ["cosim.jobs.campaign", "control"]
 
 
 def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, started) -> None:
