@@ -15,6 +15,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from cosim.lti_kernel import simulate
+
 if TYPE_CHECKING:
     import control as ct
 
@@ -104,10 +106,11 @@ class DiscreteSS:
         x0 = np.zeros(self.n)
         if u0 is not None and self.n:
             x0 = np.linalg.solve(np.eye(self.n) - self.A, self.B * u0)
-        u = np.asarray(u, float)
+        u = np.ascontiguousarray(u, float)
         if self.n == 0:
             return self.D * u
-        return _simulate(self.A, self.B, self.C, self.D, u, x0)
+        A, B, C = (np.ascontiguousarray(a, float) for a in (self.A, self.B, self.C))
+        return simulate(A, B, C, float(self.D), u, np.ascontiguousarray(x0, float))
 
     def freqresp(self, omega_rps: np.ndarray) -> np.ndarray:
         """Complex response of the discrete filter at the given frequencies."""
@@ -116,27 +119,6 @@ class DiscreteSS:
         z = np.exp(1j * np.asarray(omega_rps) * self.dt_s)
         num, den = sps.ss2tf(self.A, self.B[:, None], self.C[None, :], np.array([[self.D]]))
         return np.polyval(num[0], z) / np.polyval(den, z)
-
-
-def _simulate(
-    A: np.ndarray, B: np.ndarray, C: np.ndarray, D: float, u: np.ndarray, x0: np.ndarray
-) -> np.ndarray:
-    """scipy.signal.dlsim's arithmetic, to the bit, at 2.5× its speed: of its four products a
-    step, B·u and D·u are single products (exact in any order), computed for the whole signal;
-    only A·x and C·x stay in the loop, with the same np.dot calls (a batched product would round
-    differently)."""
-    n = len(u)
-    Bu = u[:, None] * B[None, :]
-    cx = np.empty(n)
-    Cm = C[None, :]
-    dot = np.dot
-    x = np.asarray(x0, float)
-    for i in range(n - 1):
-        cx[i] = dot(Cm, x)[0]
-        x = dot(A, x) + Bu[i]
-    if n:
-        cx[n - 1] = dot(Cm, x)[0]
-    return cx + D * u
 
 
 class AxisFilters:

@@ -21,7 +21,7 @@ PKG = ROOT / "cosim"
 FLOORS = [
     (
         "core",
-        r"cosim(\.(config|resources|signals|frames|lti|scheduler|recorder))?",
+        r"cosim(\.(config|resources|signals|frames|lti|lti_kernel|scheduler|recorder))?",
     ),
     (
         "blocks",

@@ -421,15 +421,29 @@ def test_onset_delays_measure_a_known_simulator_lag_per_degree_of_freedom():
     assert rep["longitudinal"]["aircraft_onsets"] == 0
 
 
-def test_offline_filtering_is_scipy_dlsim_to_the_bit():
-    """DiscreteSS.run replaces scipy's dlsim for speed; every output bit must stay the same."""
+def test_offline_filtering_is_scipy_dlsim_and_the_frame_by_frame_filter():
+    """DiscreteSS.run (compiled) replaces scipy's dlsim for speed: the same outputs to 1e-12 of
+    the signal (the sums' roundings differ), on the vestibular filters and on washout filters
+    of orders 1 to 3, and those of stepping the filter frame by frame."""
     from scipy import signal as sps
 
+    from cosim.lti import hp1, hp2, integrated, lp2
+    from cosim.lti_kernel import simulate_loop
+
     rng = np.random.default_rng(7)
-    for tf in (otolith_tf(), scc_tf()):
+    tfs = (otolith_tf(), scc_tf(), hp1(0.5), lp2(1.0, 3.0), integrated(hp2(0.9, 1.5) * hp1(0.5), 2))
+    assert {DiscreteSS(tf, 1 / 120).n for tf in tfs} == {1, 2, 3}
+    for tf in tfs:
         f = DiscreteSS(tf, 1 / 120)
         u = np.cumsum(rng.normal(size=5000)) * 0.1
         x0 = np.linalg.solve(np.eye(f.n) - f.A, f.B * u[0])
         sys = (f.A, f.B[:, None], f.C[None, :], np.array([[f.D]]), f.dt_s)
         _, ref, _ = sps.dlsim(sys, u, x0=x0)
-        assert np.array_equal(f.run(u, u0=u[0]), ref[:, 0])
+        got = f.run(u, u0=u[0])
+        scale = np.abs(ref).max()
+        assert np.abs(got - ref[:, 0]).max() <= 1e-12 * scale, tf
+        f.reset(u[0])
+        stepped = np.array([f.step(x) for x in u])
+        assert np.abs(got - stepped).max() <= 1e-12 * scale, tf
+        # compiled without reassociation: the interpreter's loop, to the bit
+        assert np.array_equal(got, simulate_loop(f.A, f.B, f.C, f.D, u, x0)), tf
