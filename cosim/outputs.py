@@ -102,12 +102,16 @@ DESIGN_ORDER = (
 )
 
 
-def write_outputs(result: RunResult, out_dir: str | Path, run: Run | None = None) -> Path:
+def write_outputs(
+    result: RunResult, out_dir: str | Path, run: Run | None = None, figures: bool = True
+) -> Path:
+    """log.csv, summary.json, the least-clearance picture and (with `figures`, on a plan) the
+    flight path figure; a campaign with `figures: false` draws no figure."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     result.log = log_table(result)
     write_atomic_chunks(out / "log.csv", csv_chunks(result.log))
-    if result.spec.plan is not None and len(result.recorder):
+    if figures and result.spec.plan is not None and len(result.recorder):
         plot_flight_path(result.recorder, out / "flight_path.png", title=_title(result))
     if run is not None and run.platform is not None:
         run.platform.snapshot_least_clearance(out / "least_clearance.png")

@@ -145,6 +145,9 @@ def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short)
         "workspace_f16-fighter-smooth__tuned.png",
     ):
         assert (out / fig).read_bytes()[:4] == b"\x89PNG", fig
+    for r in res.results:  # each run's own figures, with `figures: true`
+        for fig in ("flight_path.png", "workspace.png", "least_clearance.png"):
+            assert (out / "runs" / r["run"] / fig).read_bytes()[:4] == b"\x89PNG", fig
 
 
 def test_short_campaign_sets_the_published_table_beside_each_reading(fighter_short):
@@ -642,6 +645,10 @@ def test_resume_flies_again_a_run_whose_log_was_truncated(tmp_path):
     spec = short_spec(tmp_path, "fighter-washout", 2.0, mcas=["baseline", "tuned"])
     first = run_campaign(spec, tmp_path / "out", workers=1, show_progress=False)
     assert not first.failed
+    # `figures: false`: no figure drawn, the collision review's picture still taken
+    runs = tmp_path / "out" / "runs"
+    assert not list(runs.glob("*/flight_path.png")) and not list(runs.glob("*/workspace.png"))
+    assert len(list(runs.glob("*/least_clearance.png"))) == len(first.results)
     log = tmp_path / "out" / "runs" / "f16-fighter-smooth__tuned" / "log.csv"
     whole = log.read_bytes()
     log.write_bytes(whole[: len(whole) // 2])

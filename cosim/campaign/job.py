@@ -49,7 +49,7 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
                 progress(job.name, t)
 
         res = run.execute(progress=on_progress)
-        write_outputs(res, out, run)
+        write_outputs(res, out, run, figures=job.figures)
         partial.remove()
         cols = res.log  # what log.csv holds (numbers round-trip exactly), not parsed back
         result["log_rows"] = len(cols["t"])  # a resume checks log.csv is whole
