@@ -258,6 +258,16 @@ def die_with_parent(campaign_pid: int, environ: dict[str, str] | None = None) ->
     threading.Thread(target=_end_with, args=(campaign_pid,), daemon=True).start()
 
 
+def start_worker(campaign_pid: int, environ: dict[str, str] | None = None) -> None:
+    """A pool worker's start: `die_with_parent`, then what it has imported set aside from the
+    garbage collector (gc.freeze), so the collection after each run walks the run's objects
+    only (0.07 -> 0.02 s)."""
+    import gc
+
+    die_with_parent(campaign_pid, environ)
+    gc.freeze()
+
+
 def _end_with(pid: int) -> None:
     import select
     import time
@@ -319,7 +329,7 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, starte
         pool = ProcessPoolExecutor(
             max_workers=workers,
             mp_context=ctx,
-            initializer=die_with_parent,
+            initializer=start_worker,
             initargs=(os.getpid(), env),
         )
         try:
