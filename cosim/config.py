@@ -7,7 +7,9 @@ Ranges live in the dataclass field metadata: `field(metadata=limits(lo, hi))`.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
+import functools
 import hashlib
 import json
 import math
@@ -99,7 +101,7 @@ def load_yaml(path: str | Path) -> Any:
     except UnicodeDecodeError as e:
         raise ConfigError(f"{path}: not UTF-8 text (byte {e.start})") from None
     try:
-        return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader
+        return copy.deepcopy(_parse(text))  # a copy: the caller may change what it is given
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f" at line {mark.line + 1}" if mark is not None else ""
@@ -107,6 +109,13 @@ def load_yaml(path: str | Path) -> Any:
         raise ConfigError(f"{path}: YAML syntax error{where}: {problem}") from None
     except RecursionError:
         raise ConfigError(f"{path}: YAML nested too deeply") from None
+
+
+@functools.lru_cache(maxsize=128)
+def _parse(text: str) -> Any:
+    """A YAML text parsed, remembered by its text: a run reads the same few files (platform,
+    presets, aircraft, plan) a dozen times, and the pure-Python parser takes 10-20 ms each."""
+    return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader
 
 
 def load(cls: type[T], path: str | Path, overrides: dict | None = None) -> T:

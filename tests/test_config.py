@@ -149,3 +149,18 @@ def test_hostile_yaml_is_one_short_line(tmp_path, cosim_cli, content, needle):
     assert err.count("\n") == 1 and len(err) < 600 and "spec.yaml" in err, err[:600]
     assert needle in err and "internal error" not in err
     assert not (tmp_path / "o").exists()
+
+
+def test_a_yaml_file_is_read_anew_each_time_and_given_as_a_copy(tmp_path):
+    """Parsed trees are remembered by their text: a file rewritten at once (within the
+    filesystem's timestamp granularity, same size) gives its new contents, and changing what
+    one load returned changes nothing another returns."""
+    from cosim.config import load_yaml
+
+    p = tmp_path / "a.yaml"
+    p.write_text("x: [1, 2]\n")
+    first = load_yaml(p)
+    first["x"].append(3)
+    assert load_yaml(p) == {"x": [1, 2]}
+    p.write_text("x: [7, 2]\n")
+    assert load_yaml(p) == {"x": [7, 2]}
