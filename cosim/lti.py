@@ -5,7 +5,7 @@ once at the run's dt with a named method, and stepped frame by frame with the st
 Bode plots and offline filtering use the same objects, so what is plotted is what runs.
 
 python-control and scipy.signal (together 1.5 s to import) are imported when the first filter is
-built, here and only here: a command that stops at a mistake in its input answers without them.
+built: a command that stops at a mistake in its input answers without them.
 """
 
 from __future__ import annotations
@@ -106,11 +106,12 @@ class DiscreteSS:
         x0 = np.zeros(self.n)
         if u0 is not None and self.n:
             x0 = np.linalg.solve(np.eye(self.n) - self.A, self.B * u0)
-        u = np.ascontiguousarray(u, float)
+        u = np.asarray(u, float)
         if self.n == 0:
             return self.D * u
-        A, B, C = (np.ascontiguousarray(a, float) for a in (self.A, self.B, self.C))
-        return simulate(A, B, C, float(self.D), u, np.ascontiguousarray(x0, float))
+        # the kernel takes C-contiguous, writable float64 arrays (a read-only one is copied)
+        A, B, C, u, x0 = (np.require(a, float, ("C", "W")) for a in (self.A, self.B, self.C, u, x0))
+        return simulate(A, B, C, float(self.D), u, x0)
 
     def freqresp(self, omega_rps: np.ndarray) -> np.ndarray:
         """Complex response of the discrete filter at the given frequencies."""

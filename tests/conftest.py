@@ -75,8 +75,6 @@ LONGEST_FIRST = (
     "reference",
     "test_short_transport_threshold_campaign_reports_onsets",
     "fighter",
-    "test_one_worker_flies_a_subset_to_the_same_rows_and_resume_skips_it",
-    "test_sigterm_stops_a_campaign_like_ctrl_c_and_leaves_no_process",
     "test_a_campaign_with_the_mpc_writes_its_report_and_figures",
     "default",
     "ffs_delay",
@@ -89,7 +87,7 @@ LONGEST_FIRST = (
 
 
 def _rank(item) -> int:
-    names = (*getattr(item, "fixturenames", ()), item.originalname)
+    names = (*getattr(item, "fixturenames", ()), getattr(item, "originalname", item.name))
     return next((k for k, n in enumerate(LONGEST_FIRST) if n in names), len(LONGEST_FIRST))
 
 

@@ -381,10 +381,12 @@ def test_a_failing_run_is_recorded_and_the_others_complete(tmp_path, monkeypatch
     assert not again.failed and again.skipped == 2
 
 
-def test_short_transport_threshold_campaign_reports_onsets(tmp_path):
-    """Kabanyachyi & Hrytsan's experiment on the arm, CI-sized: its first flight, 40 s."""
+@pytest.mark.parametrize("flights", [1, pytest.param(2, marks=pytest.mark.slow)])
+def test_short_transport_threshold_campaign_reports_onsets(tmp_path, flights):
+    """Kabanyachyi & Hrytsan's experiment on the arm, 40 s: the business jet (the quick tier),
+    and the transport too."""
     data = yaml.safe_load((CAMPAIGNS / "transport-threshold.yaml").read_text())
-    data.update(duration_s=40.0, figures=False, flights=data["flights"][:1])
+    data.update(duration_s=40.0, figures=False, flights=data["flights"][:flights])
     spec = tmp_path / "transport-threshold-short.yaml"
     spec.write_text(yaml.safe_dump(data))
     res = run_campaign(spec, tmp_path / "out", workers=2, show_progress=False)
@@ -659,8 +661,8 @@ def test_resume_flies_again_a_run_whose_log_was_truncated(tmp_path):
 
 
 def test_another_campaign_into_the_same_out_is_refused_unless_forced(tmp_path, cosim_cli):
-    """Refused from the command line (one line, exit 2, nothing written); the campaigns that
-    fly are run in this process (the command line's own campaign is another test's)."""
+    """Refused from the command line (one line, exit 2, nothing written), flown there with
+    --force; the first campaign is flown in this process."""
     spec = short_spec(tmp_path, "checkout", 1.0)
     assert not run_campaign(spec, tmp_path / "o", workers=1, show_progress=False).failed
     before = (tmp_path / "o" / "metrics.csv").read_bytes()
@@ -669,8 +671,8 @@ def test_another_campaign_into_the_same_out_is_refused_unless_forced(tmp_path, c
     assert code == 2 and err.count("\n") == 1, err
     assert "holds campaign 'checkout', not 'fighter-washout'" in err and "--force" in err
     assert (tmp_path / "o" / "metrics.csv").read_bytes() == before
-    with pytest.raises(ConfigError, match="holds campaign 'checkout'"):
-        run_campaign(other, tmp_path / "o", workers=1, show_progress=False)
-    res = run_campaign(other, tmp_path / "o", workers=1, show_progress=False, force=True)
-    assert not res.failed
+    code, out, err = cosim_cli(
+        "campaign", str(other), "--out", "o", "--quiet", "--workers", "1", "--force"
+    )
+    assert code == 0, err
     assert "fighter-washout" in (tmp_path / "o" / "campaign.yaml").read_text()

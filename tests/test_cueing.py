@@ -440,6 +440,9 @@ def test_offline_filtering_is_scipy_dlsim_and_the_frame_by_frame_filter():
         sys = (f.A, f.B[:, None], f.C[None, :], np.array([[f.D]]), f.dt_s)
         _, ref, _ = sps.dlsim(sys, u, x0=x0)
         got = f.run(u, u0=u[0])
+        read_only = u.copy()
+        read_only.setflags(write=False)  # e.g. a log read with np.load(mmap_mode="r")
+        assert np.array_equal(f.run(read_only, u0=u[0]), got)
         scale = np.abs(ref).max()
         assert np.abs(got - ref[:, 0]).max() <= 1e-12 * scale, tf
         f.reset(u[0])

@@ -127,7 +127,7 @@ class RunJob:
     run_spec: dict
     out_dir: str
     hash: str
-    figures: bool = False  # the run's own figure of its workspace use (drawn by its worker)
+    figures: bool = False  # the run's own figures (workspace use, flight path), by its worker
 
     @property
     def name(self) -> str:

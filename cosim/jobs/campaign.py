@@ -305,9 +305,15 @@ def _alive(pid: int) -> bool:
 
 
 # what the forkserver imports once, so each worker forked from it starts with the chain loaded:
-# python-control (and the scipy.signal and matplotlib it imports) too, which cosim imports only
-# when the first filter is built
-WORKER_PRELOAD = ["cosim.jobs.campaign", "control"]
+# the platform kinds (PyBullet, numba and the arm's compiled IK, which the job modules import only
+# when a platform is built) and python-control (with the scipy.signal and matplotlib it imports,
+# which cosim imports only when the first filter is built)
+WORKER_PRELOAD = [
+    "cosim.jobs.campaign",
+    "cosim.platforms.platform",
+    "cosim.platforms.hexapod",
+    "control",
+]
 
 
 def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, started) -> None:
