@@ -660,6 +660,23 @@ def test_resume_flies_again_a_run_whose_log_was_truncated(tmp_path):
     assert (again.out / "metrics.csv").read_bytes() == (first.out / "metrics.csv").read_bytes()
 
 
+def test_a_resume_that_asks_for_figures_flies_again_the_runs_flown_without(tmp_path):
+    """Flown with `figures: false`, a run has neither figures nor the ideal-platform
+    comparison; resumed with `figures: true` it is flown again to have them (the report would
+    otherwise lack them), and resumed without, a run that has them is kept."""
+    bare = short_spec(tmp_path, "checkout", 1.0)
+    out = tmp_path / "o"
+    assert not run_campaign(bare, out, workers=1, show_progress=False).failed
+    run = next((out / "runs").iterdir())
+    assert not (run / "flight_path.png").exists()
+    drawn = short_spec(tmp_path, "checkout", 1.0, figures=True)
+    again = run_campaign(drawn, out, workers=1, show_progress=False)
+    assert again.skipped == 0 and (run / "flight_path.png").exists()
+    assert "ideal_metrics" in json.loads((run / "result.json").read_text())
+    assert run_campaign(drawn, out, workers=1, show_progress=False).skipped == 1
+    assert run_campaign(bare, out, workers=1, show_progress=False).skipped == 1
+
+
 def test_another_campaign_into_the_same_out_is_refused_unless_forced(tmp_path, cosim_cli):
     """Refused from the command line (one line, exit 2, nothing written), flown there with
     --force; the first campaign is flown in this process."""

@@ -37,6 +37,7 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
     t0 = time.perf_counter()
     out = Path(job.out_dir)
     result = {"run": job.name, "flight": job.flight, "mca": job.mca, "hash": job.hash}
+    result["figures"] = job.figures  # a resume that asks for figures flies a run without them
     partial = None
     try:
         spec = config.build(RunSpec, job.run_spec, job.name)
@@ -171,14 +172,17 @@ class PartialLog:
 
 
 def cached_result(job: RunJob) -> dict | None:
-    """The finished result of this job in its folder, if it has one for the same hash and its
-    log.csv is whole (a header and one row per frame): what a resume may skip."""
+    """The finished result of this job in its folder, if it has one for the same hash, with the
+    figures and comparisons the job asks for (`figures`), and its log.csv is whole (a header and
+    one row per frame): what a resume may skip."""
     folder = Path(job.out_dir)
     try:
         r = json.loads((folder / "result.json").read_text())
     except (OSError, ValueError):
         return None
     if r.get("hash") != job.hash or r.get("status") not in COMPLETED:
+        return None
+    if job.figures and not r.get("figures", "ideal_metrics" in r):  # flown with figures: false
         return None
     frames = r.get("log_rows")
     try:
