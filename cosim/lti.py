@@ -83,8 +83,10 @@ class DiscreteSS:
             raise ValueError(f"improper transfer function {tf}")
         A, B, C, D = sps.tf2ss(num, den)
         Ad, Bd, Cd, Dd, _ = sps.cont2discrete((A, B, C, D), dt_s, method=method)
-        self.A, self.B = np.asarray(Ad), np.asarray(Bd)[:, 0]
-        self.C, self.D = np.asarray(Cd)[0], float(np.asarray(Dd)[0, 0])
+        # C-contiguous float64, as the offline kernel (`simulate`) takes them
+        self.A = np.ascontiguousarray(Ad, float)
+        self.B = np.ascontiguousarray(np.asarray(Bd)[:, 0], float)
+        self.C, self.D = np.ascontiguousarray(np.asarray(Cd)[0], float), float(np.asarray(Dd)[0, 0])
         self.n = self.A.shape[0]
         self.x = np.zeros(self.n)
 
@@ -110,8 +112,8 @@ class DiscreteSS:
         if self.n == 0:
             return self.D * u
         # the kernel takes C-contiguous, writable float64 arrays (a read-only one is copied)
-        A, B, C, u, x0 = (np.require(a, float, ("C", "W")) for a in (self.A, self.B, self.C, u, x0))
-        return simulate(A, B, C, float(self.D), u, x0)
+        u, x0 = (np.require(a, float, ("C", "W")) for a in (u, x0))
+        return simulate(self.A, self.B, self.C, self.D, u, x0)
 
     def freqresp(self, omega_rps: np.ndarray) -> np.ndarray:
         """Complex response of the discrete filter at the given frequencies."""

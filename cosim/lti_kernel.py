@@ -11,6 +11,7 @@ rounds its sums otherwise, so the two agree to about 1e-12 of the signal, not to
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Callable
 
 import numpy as np
@@ -18,7 +19,6 @@ import numpy as np
 _SIGNATURE = (
     "float64[::1](float64[:, ::1], float64[::1], float64[::1], float64, float64[::1], float64[::1])"
 )
-_compiled: list[Callable] = []
 
 
 def simulate(
@@ -26,11 +26,14 @@ def simulate(
 ) -> np.ndarray:
     """y of the filter (A, B, C, D) for the input u, from the state x0 (C-contiguous float64
     arrays)."""
-    if not _compiled:
-        from numba import njit
+    return _kernel()(A, B, C, D, u, x0)
 
-        _compiled.append(njit(_SIGNATURE, cache=True)(simulate_loop))
-    return _compiled[0](A, B, C, D, u, x0)
+
+@functools.cache
+def _kernel() -> Callable:
+    from numba import njit
+
+    return njit(_SIGNATURE, cache=True)(simulate_loop)
 
 
 def simulate_loop(

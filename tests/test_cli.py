@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from cosim.recorder import read_csv
+from tests.conftest import ROOT
 
 FIRST_COLUMNS = (
     "t,segment,ac_fx,ac_fy,ac_fz,ac_p,ac_q,ac_r,alt_m,heading_deg,pitch_deg,roll_deg,nz_g"
@@ -70,7 +71,7 @@ def test_a_mistake_in_the_input_is_answered_before_the_filter_and_plot_libraries
             capture_output=True,
             text=True,
             cwd=tmp_path,
-            env={**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parent.parent)},
+            env={**os.environ, "PYTHONPATH": str(ROOT)},
             timeout=120,
         )
         assert p.stdout.strip() == "2 []", (argv, p.stdout, p.stderr)
