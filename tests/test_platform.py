@@ -647,16 +647,51 @@ def test_the_joints_take_every_target_the_envelope_gives_exactly(platform, seq):
     p = platform
     p.reset(p.q_neutral)
     off = p.tracking_frames
+    elbow = p.chain.branch(p.q_neutral)[1]
     for pos, eul, rail, frames in seq:
         c = cmd(pos, eul, rail)
         for _ in range(frames):
             f = p.step(c)
             assert f.q == pytest.approx(p.q_last_target, abs=1e-9)
+            assert p.chain.branch(f.q)[1] == elbow  # never across the stretched elbow
             lim = [*f.lim.pos_I_m, *f.lim.euler_rad]
             assert f.pose[:3] == pytest.approx(lim[:3], abs=1e-6)
             assert f.clearance_m >= p.envelope_m - 1e-6
     assert p.tracking_frames == off
     assert p.limit_violations == 0
+
+
+# commands far outside the envelope (m, rad, rail m, frames held) that once took the elbow
+# through its stretched pose, after which no pose on the way back to neutral had joints
+_ACROSS_THE_ELBOW = [
+    ((2.79, -1.53, -2.18), (0.98, 0.71, -0.21), 1.18, 106),
+    ((2.05, 0.41, 2.45), (1.65, 1.08, -1.53), 0.49, 228),
+    ((0.64, 2.28, 0.1), (0.45, 0.86, -1.66), -3.55, 107),
+]
+
+
+def test_the_elbow_stays_on_the_neutrals_side_and_the_platform_comes_back(platform):
+    """A3's range ends 5° short of the stretched elbow on the neutral's side, so commands that
+    pull the arm out and around never take the elbow across (the arm's other configuration,
+    from which A2 at its limit left no way back): the joints stay on the neutral's elbow side
+    and, commanded to neutral, are there (2 cm, 2°) within 10 s."""
+    p = platform
+    lo, hi = p.a3_range
+    assert lo == pytest.approx(p.chain.e_delta + math.radians(5.0), abs=1e-12)
+    assert p.q_neutral[3] > lo
+    p.reset(p.q_neutral)
+    elbow = p.chain.branch(p.q_neutral)[1]
+    a3 = []
+    for pos, eul, rail, frames in _ACROSS_THE_ELBOW:
+        for _ in range(frames):
+            f = p.step(cmd(pos, eul, rail))
+            assert p.chain.branch(f.q)[1] == elbow
+            a3.append(f.q[3])
+    assert min(a3) < lo + math.radians(1.0)  # the commands do press the elbow to its end
+    for _ in range(int(10.0 / DT)):
+        f = p.step(cmd())
+    assert max(abs(x) for x in f.pose[:3]) < 0.02
+    assert max(abs(x) for x in f.pose[3:]) < math.radians(2.0)
 
 
 def test_an_unreachable_neutral_is_one_line_naming_platform_yaml(tmp_path):

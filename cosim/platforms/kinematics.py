@@ -221,6 +221,7 @@ class Chain:
         keep_branch: bool = False,
         wrist_min_rad: float = 0.0,
         max_step_rad: float = math.inf,
+        limits: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> np.ndarray | None:
         """The solution within limits nearest the previous joints (A4, A6 wrapped), or None.
         Compiled (`ik_kernel.ik_nearest`): of `ik_all`'s solutions, A1, A4 and A6 wrapped to the
@@ -233,13 +234,14 @@ class Chain:
         A6 line up and a small turn of the cockpit needs a large, fast turn of both. With
         `max_step_rad`, a solution with a joint (A1–A6) further than it from the previous
         joints does not count: the arm never jumps to another copy of its configuration (the
-        wrist flipped through A4 ± 180°) but stops at the edge of the one it is in."""
+        wrist flipped through A4 ± 180°) but stops at the edge of the one it is in. `limits`
+        (lower, upper), if given, replace the joints' own (a platform's narrower ranges)."""
         out = np.empty(7)
         found = ik_nearest(
             np.ascontiguousarray(eye.p, dtype=float),
             np.ascontiguousarray(eye.R, dtype=float),
             float(rail_m),
-            *self._choice(q_prev, keep_branch, wrist_min_rad, max_step_rad, out),
+            *self._choice(q_prev, keep_branch, wrist_min_rad, max_step_rad, limits, out),
         )
         return out if found else None
 
@@ -253,6 +255,7 @@ class Chain:
         keep_branch: bool = False,
         wrist_min_rad: float = 0.0,
         max_step_rad: float = math.inf,
+        limits: tuple[np.ndarray, np.ndarray] | None = None,
     ) -> np.ndarray | None:
         """`ik` of an MCA's command (the eye's displacement from neutral_eye and the cockpit's
         attitude, simulator frame; `sim_command_to_urdf`), the pose made in the kernel too."""
@@ -262,17 +265,24 @@ class Chain:
             np.ascontiguousarray(pos_I_m, dtype=float),
             np.ascontiguousarray(euler_rad, dtype=float),
             float(rail_m),
-            *self._choice(q_prev, keep_branch, wrist_min_rad, max_step_rad, out),
+            *self._choice(q_prev, keep_branch, wrist_min_rad, max_step_rad, limits, out),
         )
         return out if found else None
 
     def _choice(
-        self, q_prev, keep_branch: bool, wrist_min_rad: float, max_step_rad: float, out: np.ndarray
+        self,
+        q_prev,
+        keep_branch: bool,
+        wrist_min_rad: float,
+        max_step_rad: float,
+        limits: tuple[np.ndarray, np.ndarray] | None,
+        out: np.ndarray,
     ) -> tuple:
         """The kernels' arguments after the pose: what the solution is chosen by, and where it
         is written."""
         prev = np.ascontiguousarray(q_prev, dtype=float)
-        geometry = (self.lower, self.upper, self.kernel_geometry)
+        lower, upper = (self.lower, self.upper) if limits is None else limits
+        geometry = (lower, upper, self.kernel_geometry)
         return (prev, *geometry, keep_branch, float(wrist_min_rad), float(max_step_rad), out)
 
     def ik_clamped(self, eye: Pose, rail_m: float, q_prev: np.ndarray) -> np.ndarray:

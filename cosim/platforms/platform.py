@@ -34,6 +34,10 @@ def _rail_of(frame: PlatformFrame) -> float:
 # across the workspace), and another copy of the configuration (~180° away) is never chosen
 MAX_TARGET_STEP_RAD = math.radians(3.0)
 A3_SELF_MARGIN_RAD = math.radians(8.0)
+# the elbow stays this far on the neutral's side of its stretched pose (A3 at `Chain.e_delta`):
+# across it the arm is in its other configuration, from which, A2 at its limit, there may be no
+# way back to the command's pose; 5° costs 2.4 mm of reach
+ELBOW_MARGIN_RAD = math.radians(5.0)
 URDF_TOL = 1e-4  # m or rad: a URDF writes six significant digits
 # joint positions, as fractions of each joint's range, where the URDF's eye must be the chain's
 FK_CHECKS = (
@@ -76,11 +80,13 @@ class Platform(PlatformBlock):
             )
         self.q_neutral = q_neutral
         self._check_model()
-        self.a3_range = self._a3_free_range()
+        self.a3_range = self._a3_range()
         # the limiter keeps A3 inside that range as it keeps every joint inside its limits
-        # (its braking envelope: no overshoot past it, whatever the targets do)
+        # (its braking envelope: no overshoot past it, whatever the targets do), and the IK
+        # chooses only solutions inside it
         lower, upper = ch.lower.copy(), ch.upper.copy()
         lower[3], upper[3] = self.a3_range
+        self.ik_limits = (lower, upper)
         self.limiter = JointLimiter(lower, upper, ch.vmax, ch.amax, dt_s)
         self.box = margins_cached(spec, self)
         self._init_neutral(q_neutral)
@@ -131,7 +137,14 @@ class Platform(PlatformBlock):
         self, cmd: MotionCommand, q_prev: np.ndarray, pos_scale: float = 1.0, ang_scale: float = 1.0
     ) -> np.ndarray | None:
         pose, rail = self.target_pose(cmd, pos_scale, ang_scale)
-        return self.chain.ik(pose, rail, q_prev, keep_branch=True, wrist_min_rad=self.wrist_min)
+        return self.chain.ik(
+            pose,
+            rail,
+            q_prev,
+            keep_branch=True,
+            wrist_min_rad=self.wrist_min,
+            limits=getattr(self, "ik_limits", None),  # None while the neutral is found
+        )
 
     def _check_model(self) -> None:
         """The URDF is the machine platform.yaml describes (joint limits, the chain to the eye,
@@ -184,12 +197,18 @@ class Platform(PlatformBlock):
                 )
         return None
 
-    def _a3_free_range(self) -> tuple[float, float]:
-        """A3's range without the arm touching itself (the upper arm against the forearm when
-        the elbow folds; it depends on A3 alone), followed from neutral in steps of 0.5°,
-        less A3_SELF_MARGIN_RAD: the clearance bound covers the cockpit, not link against link."""
+    def _a3_range(self) -> tuple[float, float]:
+        """A3's range: on the neutral's side of the stretched elbow (ELBOW_MARGIN_RAD from it),
+        and without the arm touching itself (the upper arm against the forearm when the elbow
+        folds; it depends on A3 alone), followed from neutral in steps of 0.5°, less
+        A3_SELF_MARGIN_RAD: the clearance bound covers the cockpit, not link against link."""
         out = []
         lo, hi = self.chain.lower[3], self.chain.upper[3]
+        stretched = self.chain.e_delta
+        if self.q_neutral[3] > stretched:
+            lo = max(lo, stretched + ELBOW_MARGIN_RAD)
+        else:
+            hi = min(hi, stretched - ELBOW_MARGIN_RAD)
         for sign, end in ((-1.0, lo), (1.0, hi)):
             q = self.q_neutral.copy()
             edge = end
@@ -216,6 +235,7 @@ class Platform(PlatformBlock):
             keep_branch=True,
             wrist_min_rad=self.wrist_min,
             max_step_rad=MAX_TARGET_STEP_RAD,
+            limits=self.ik_limits,
         )
 
     def _farthest(
@@ -243,8 +263,7 @@ class Platform(PlatformBlock):
             np.array([*b.pos_I_m, *b.euler_rad, b.rail_m], dtype=float),
             self.spec.rail.travel_m,
             prev,
-            self.chain.lower,
-            self.chain.upper,
+            *self.ik_limits,
             self.chain.kernel_geometry,
             self.wrist_min,
             MAX_TARGET_STEP_RAD,
