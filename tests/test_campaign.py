@@ -519,10 +519,9 @@ def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(
         assert summ["collisions"] == 0 and detail["collision_frames"] == 0, detail
         assert detail["limit_violations"] == 0, detail
     # every run inside the motion envelope: no collision, no joint past a limit, the pose on
-    # the limited command on every frame (the servo's lag aside), and no joint sweeping 270° or
-    # more in 5 s: a wrist chasing another copy of itself sweeps 360° or more. A4 and A6 turning
-    # against each other near A5 = 0, on the command, reach 247° (docs/design.md, known
-    # limitations)
+    # the limited command on every frame (the servo's lag aside), the wrist 10° off its
+    # singularity, and no joint sweeping 180° or more in 5 s (a wrist chasing another copy of
+    # itself sweeps 360°; A4 and A6 turning against each other near A5 = 0 reached 247°)
     status = {r["run"]: r["status"] for r in res.results}
     assert set(status.values()) == {"ok"}, status
     for r in res.results:
@@ -535,7 +534,8 @@ def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(
         q = np.stack([log[c] for c in log if c.startswith("q_a")], axis=1)
         w = 5 * 120
         sweep = max(np.abs(q[k + w] - q[k]).max() for k in range(0, len(q) - w, 60))
-        assert np.degrees(sweep) < 270.0, (r["run"], np.degrees(sweep))
+        assert np.degrees(sweep) < 180.0, (r["run"], np.degrees(sweep))
+        assert np.degrees(np.abs(log["q_a5_rad"]).min()) >= 10.0 - 1e-6, r["run"]
 
 
 def test_a_campaign_with_the_mpc_writes_its_report_and_figures(tmp_path):

@@ -1,7 +1,6 @@
 """Model-predictive cueing: its box is reachable, its constraints hold, it cues what it should,
 and its known future is the flight's."""
 
-import itertools
 import math
 
 import numpy as np
@@ -13,7 +12,7 @@ from cosim.cueing.mpc import channel_inputs
 from cosim.frames import G0_MPS2
 from cosim.platforms.block import SOFT_KNEE, WORKSPACE_FILL
 from cosim.run import Run, RunSpec
-from cosim.signals import Cue, MotionCommand
+from cosim.signals import Cue
 
 DT = 1 / 120
 G = np.array([0.0, 0.0, G0_MPS2])
@@ -39,7 +38,7 @@ def params():
 
 
 def test_presets_load_and_a_bad_future_is_named(params, tmp_path):
-    assert params.kind == "mpc" and params.future == "hold" and params.x.p_m == 0.3
+    assert params.kind == "mpc" and params.future == "hold" and params.x.p_m == 0.2
     assert load_preset("sivor", "mpc-known").future == "known"
     bad = tmp_path / "bad.yaml"
     bad.write_text("name: bad\nkind: mpc\nfuture: psychic\n")
@@ -48,22 +47,18 @@ def test_presets_load_and_a_bad_future_is_named(params, tmp_path):
 
 
 def test_every_corner_of_the_box_is_reachable_and_clear(params, sivor):
-    """The box the MPC keeps the cockpit in: each of its 128 corners (rail at either end, the
-    arm's six axes at either bound) within joint limits and at least 5 cm clear."""
+    """The box the MPC keeps the cockpit in lies inside the platform's motion envelope: each of
+    its 128 corners (rail at either end, the arm's six axes at either bound) reached from neutral
+    the way the envelope gets there (its configuration, the wrist off its singularity, A3's
+    range) and the envelope's 0.20 m clear of everything; a box 10 % larger on every arm axis
+    does not fit (it is not needlessly small)."""
+    from cosim.platforms.neutral import Box, box_fits
+
     p = params
-    half = [p.rail.p_m, p.x.p_m, p.y.p_m, p.z.p_m]
-    ang = [math.radians(d.p_deg) for d in (p.roll, p.pitch, p.yaw)]
-    least = math.inf
-    for s in itertools.product((-1.0, 1.0), repeat=7):
-        rail = s[0] * half[0]
-        pos = np.array([rail + s[1] * half[1], s[2] * half[2], s[3] * half[3]])
-        cmd = MotionCommand(pos, np.array(s[4:]) * ang, rail)
-        q = sivor.solve(cmd, sivor.q_neutral)
-        assert q is not None, f"corner {s} out of reach"
-        sivor.bullet.set_joints(q)
-        least = min(least, sivor.bullet.contact().clearance_m)
-    sivor.bullet.set_joints(sivor.q_neutral)
-    assert least >= 0.05
+    box = Box(p.rail.p_m, (p.x.p_m, p.y.p_m, p.z.p_m), (p.roll.p_deg, p.pitch.p_deg, p.yaw.p_deg))
+    assert sivor.envelope_m == pytest.approx(0.20)
+    assert box_fits(sivor, box)
+    assert not box_fits(sivor, box, 1.1)
     # and inside the workspace limiter's linear range: it never changes an MPC command
     lin = SOFT_KNEE * WORKSPACE_FILL
     m = sivor.box

@@ -282,7 +282,7 @@ def _hold(platform, c, seconds):
     return out
 
 
-@pytest.mark.parametrize("theta_deg", [-15.0, 10.0, 25.0])
+@pytest.mark.parametrize("theta_deg", [-15.0, 10.0, 20.0])  # inside the soft clip's linear range
 def test_tilted_cockpit_held_still_feels_g_sin_theta(platform, theta_deg):
     th = math.radians(theta_deg)
     out = _hold(platform, cmd(euler=(0.0, th, 0.0)), 6.0)
@@ -654,6 +654,7 @@ def test_the_joints_take_every_target_the_envelope_gives_exactly(platform, seq):
             f = p.step(c)
             assert f.q == pytest.approx(p.q_last_target, abs=1e-9)
             assert p.chain.branch(f.q)[1] == elbow  # never across the stretched elbow
+            assert abs(f.q[5]) >= p.wrist_min - 1e-9  # the wrist off its singularity
             lim = [*f.lim.pos_I_m, *f.lim.euler_rad]
             assert f.pose[:3] == pytest.approx(lim[:3], abs=1e-6)
             assert f.clearance_m >= p.envelope_m - 1e-6
@@ -664,9 +665,9 @@ def test_the_joints_take_every_target_the_envelope_gives_exactly(platform, seq):
 # commands far outside the envelope (m, rad, rail m, frames held) that once took the elbow
 # through its stretched pose, after which no pose on the way back to neutral had joints
 _ACROSS_THE_ELBOW = [
-    ((2.79, -1.53, -2.18), (0.98, 0.71, -0.21), 1.18, 106),
-    ((2.05, 0.41, 2.45), (1.65, 1.08, -1.53), 0.49, 228),
-    ((0.64, 2.28, 0.1), (0.45, 0.86, -1.66), -3.55, 107),
+    ((-1.7, -1.07, 0.25), (-0.4, -0.6, 1.9), -2.64, 171),
+    ((-2.77, -2.45, -1.74), (1.97, 0.91, 1.47), -3.6, 158),
+    ((1.09, -0.36, -0.5), (0.83, -0.77, 0.05), -1.91, 180),
 ]
 
 
@@ -694,9 +695,43 @@ def test_the_elbow_stays_on_the_neutrals_side_and_the_platform_comes_back(platfo
     assert max(abs(x) for x in f.pose[3:]) < math.radians(2.0)
 
 
+# the box the neutral search asks to fit (scripts/neutral_search.py's default)
+_REQUIRED_BOX = dict(rail_m=2.5, xyz_m=(0.3, 0.6, 0.3), rpy_deg=(30.0, 20.0, 10.0))
+
+
+def test_the_neutral_keeps_the_wrist_off_its_singularity_with_the_searchs_score():
+    """The shipped neutral, scored as the search scores it (cosim/platforms/neutral.py): the
+    wrist 10° or more off its singularity there and at every pose of the envelope, 73 % of the
+    required box fits (its score, to the bisection's 1/64) and every margin is at least 0.95 of
+    its reference travel (1 m, 30°)."""
+    from cosim.platforms.neutral import Box, evaluate, margins_score
+
+    assert SPEC.safety.wrist_margin_deg == 10.0
+    c = evaluate(SPEC, tuple(SPEC.neutral.eye_m), Box(**_REQUIRED_BOX))
+    assert c.why == ""
+    assert abs(c.q_neutral_deg[4]) > 40.0  # A5, far from 0
+    assert c.box_share == pytest.approx(47 / 64)
+    assert c.score == c.box_share
+    assert margins_score(c.margins) >= 0.95
+
+
+@pytest.mark.slow
+def test_the_neutral_is_the_best_of_its_grid_neighbours():
+    """The search's result holds: each neutral 0.1 m away along x, y or z scores no better."""
+    from cosim.platforms.neutral import Box, evaluate
+
+    box = Box(**_REQUIRED_BOX)
+    here = evaluate(SPEC, tuple(SPEC.neutral.eye_m), box).score
+    for axis in range(3):
+        for d in (-0.1, 0.1):
+            eye = list(SPEC.neutral.eye_m)
+            eye[axis] = round(eye[axis] + d, 3)
+            assert evaluate(SPEC, tuple(eye), box).score <= here, eye
+
+
 def test_an_unreachable_neutral_is_one_line_naming_platform_yaml(tmp_path):
-    folder = _edited_sivor(tmp_path, "eye_m: [3.6, 0.0, 2.25]", "eye_m: [30.0, 0.0, 2.25]")
-    with pytest.raises(ConfigError, match=r"platform.yaml: neutral: eye_m \[30.0, 0.0, 2.25\] is"):
+    folder = _edited_sivor(tmp_path, "eye_m: [2.9, 1.3, 2.6]", "eye_m: [30.0, 1.3, 2.6]")
+    with pytest.raises(ConfigError, match=r"platform.yaml: neutral: eye_m \[30.0, 1.3, 2.6\] is"):
         Platform(load_platform(folder), DT).close()
 
 

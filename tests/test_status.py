@@ -1,6 +1,6 @@
 """A run that collides or halts is never reported ok: summary.json, the campaign's result and
 report, and the CLI say so. The platform is the real SIVOR arm in PyBullet with its neutral
-eye point lowered from 2.25 m to 0.9 m, so the cockpit is in the floor from the first frame
+eye point lowered from 2.6 m to 0.9 m, so the cockpit is in the floor from the first frame
 (a user's platform, found through the search path)."""
 
 from __future__ import annotations
@@ -22,9 +22,9 @@ def low_platform(tmp_path):
     folder = data / "platforms" / "low"
     shutil.copytree(ROOT / "platforms" / "sivor", folder)
     text = (folder / "platform.yaml").read_text()
-    assert "name: sivor\n" in text and "eye_m: [3.6, 0.0, 2.25]" in text
+    assert "name: sivor\n" in text and "eye_m: [2.9, 1.3, 2.6]" in text
     text = text.replace("name: sivor\n", "name: low\n")
-    (folder / "platform.yaml").write_text(text.replace("[3.6, 0.0, 2.25]", "[3.6, 0.0, 0.9]"))
+    (folder / "platform.yaml").write_text(text.replace("[2.9, 1.3, 2.6]", "[2.9, 1.3, 0.9]"))
     return data
 
 

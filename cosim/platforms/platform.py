@@ -98,7 +98,8 @@ class Platform(PlatformBlock):
         return float(q[0])
 
     def _admissible(self, q: np.ndarray) -> bool:
-        return self.a3_range[0] <= q[3] <= self.a3_range[1]
+        # the aim's IK keeps both; a step toward it, or where braking from it stops, must too
+        return self.a3_range[0] <= q[3] <= self.a3_range[1] and abs(q[5]) >= self.wrist_min
 
     # ---- the MotionPlatform protocol's reporting side ---------------------------------------
     @property

@@ -31,8 +31,11 @@ cockpit:
   eye_m: [0.85, 0.0, 0.30]    # pilot's eye from the flange, cockpit axes (x fwd, y left, z up)
   seat_m: [0.85, 0.0, -0.25]  # seat centre, same axes
 neutral:                      # the eye's neutral position on the rail at 0, cockpit upright
-  eye_m: [3.6, 0.0, 2.25]     # URDF frame; its margins: docs/design.md (Platform.margins())
-  clearance_m: 0.45           # at least this clear of everything at neutral (tested; 0.51 measured)
+  # URDF frame, beside the rail line (the arm reaches to its left, so the forearm does not line up
+  # with the flange when the cockpit is upright: the wrist's singularity): the best of a grid by
+  # scripts/neutral_search.py; its margins: docs/design.md (Platform.margins())
+  eye_m: [2.9, 1.3, 2.6]
+  clearance_m: 0.45           # at least this clear of everything at neutral (tested; 0.453 measured)
 park:                         # where the platform waits (boarding), joints in deg, rail in m
   rail_m: 0.0
   joints_deg: [0.0, -90.0, 110.0, 0.0, -20.0, 0.0]
@@ -42,7 +45,8 @@ safety:
   park_to_neutral_s: 8.0
   protection_margin_m: 0.10   # halt once braking from now would end closer (0: at contact)
   envelope_clearance_m: 0.20  # every target pose clears every obstacle by this much
-  wrist_margin_deg: 0.0       # and keeps A5 this far from its singularity (0: no margin)
+  wrist_margin_deg: 10.0      # and keeps A5 this far from its singularity: A4 then turns at most
+                              # 1/sin 10° = 5.8 times as fast as the cockpit for the wrist to follow
 pipeline:                     # transport-delay stages, pilot's control -> felt motion
   input_sampling_ms: 8.333    # the host reads the controls once a frame (120 Hz)
   host_frame_ms: 8.333        # and outputs the frame's result one frame later

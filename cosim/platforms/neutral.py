@@ -1,0 +1,161 @@
+"""The arm's neutral pose, chosen by a search: the eye's neutral position (cockpit upright, rail
+at 0) on a grid, each candidate scored by its motion envelope with the wrist kept off its
+singularity (`safety.wrist_margin_deg`), the best one kept.
+
+A candidate's score is the smallest of thirteen shares, each 1 where it is ample:
+- its twelve margins (`Platform.margins`, each signed axis) over a reference travel, 1 m for x,
+  y, z and 30° for roll, pitch, yaw;
+- the share of a required box of commands that fits (the MPC's in practice: it plans inside its
+  box, so the envelope must hold all of it): the largest s ≤ 1 such that every corner of the box
+  scaled by s (the rail at either end, each arm axis at either bound) is reached from neutral the
+  way the platform would get there (`box_fits`) and clears every obstacle by the envelope's
+  `envelope_clearance_m`.
+A neutral less than `neutral.clearance_m` clear of everything does not count.
+`scripts/neutral_search.py` runs it; docs/design.md gives its result.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.config import ConfigError
+from cosim.platforms.config import PlatformSpec
+from cosim.platforms.platform import Platform
+from cosim.signals import MotionCommand
+
+REF_M, REF_DEG = 1.0, 30.0  # the travel a margin is measured against, per axis
+AXES = ("x", "y", "z", "roll", "pitch", "yaw")
+
+
+@dataclass(frozen=True)
+class Box:
+    """Half-widths of a box of commands around neutral: rail, x, y, z (m); roll, pitch, yaw
+    (deg)."""
+
+    rail_m: float
+    xyz_m: tuple[float, float, float]
+    rpy_deg: tuple[float, float, float]
+
+
+@dataclass(frozen=True)
+class Candidate:
+    eye_m: tuple[float, float, float]
+    score: float  # the smallest margin over its reference; -inf where the candidate fails
+    margins: dict[str, float]
+    q_neutral_deg: tuple[float, ...]  # A1..A6
+    box_share: float  # the largest share of the required box that fits (nan: not asked)
+    why: str = ""  # why it does not count, if it does not
+
+
+def margins_score(margins: dict[str, float]) -> float:
+    """The smallest of the twelve signed margins, each over its reference travel."""
+    return min(margins[s + a] / (REF_M if a in "xyz" else REF_DEG) for a in AXES for s in "+-")
+
+
+CORNER_STEPS = 100  # a corner is followed from neutral in this many equal steps
+BOX_BISECTIONS = 6  # the box's share that fits, to 1/64
+
+
+def box_fits(platform: Platform, box: Box, share: float = 1.0) -> bool:
+    """Every corner of the box (its arm axes scaled by share, the rail at its own ends) is
+    reached and clears every obstacle by the envelope's clearance. Each corner is followed
+    from neutral along the straight way in CORNER_STEPS steps, each step's joints from the
+    last's as the envelope finds them (its configuration, the wrist margin, A3's range, at
+    most 3° a joint)."""
+    rpy = np.radians(box.rpy_deg) * share
+    xyz = np.array(box.xyz_m) * share
+    try:
+        for s in itertools.product((-1.0, 1.0), repeat=7):
+            rail = s[0] * box.rail_m  # the rail's own travel, not shared
+            pos = np.array([rail + s[1] * xyz[0], s[2] * xyz[1], s[3] * xyz[2]])
+            euler = np.array(s[4:]) * rpy
+            q = platform.q_neutral
+            for k in range(1, CORNER_STEPS + 1):
+                f = k / CORNER_STEPS
+                q = platform._ik_near(MotionCommand(f * pos, f * euler, f * rail), q)
+                if q is None or not platform._admissible(q):
+                    return False
+            platform.bullet.set_joints(q)
+            if platform.bullet.contact().clearance_m < platform.envelope_m:
+                return False
+        return True
+    finally:
+        platform.bullet.set_joints(platform.q_neutral)
+
+
+def box_share(platform: Platform, box: Box) -> float:
+    """The largest share of the box that fits (`box_fits`), by bisection to 1/64."""
+    if box_fits(platform, box):
+        return 1.0
+    lo, hi = 0.0, 1.0
+    for _ in range(BOX_BISECTIONS):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if box_fits(platform, box, mid) else (lo, mid)
+    return lo
+
+
+def evaluate(
+    spec: PlatformSpec, eye_m: tuple[float, float, float], box: Box | None = None
+) -> Candidate:
+    """One candidate: the platform built with its neutral eye at eye_m; the box's share only
+    if a box is given (score then includes it)."""
+    s = dataclasses.replace(spec, neutral=dataclasses.replace(spec.neutral, eye_m=tuple(eye_m)))
+    try:
+        p = Platform(s, 1.0 / 120.0, on_collision="continue")
+    except ConfigError as e:
+        return Candidate(tuple(eye_m), -math.inf, {}, (), math.nan, str(e))
+    try:
+        m = dict(p.box)
+        q_deg = tuple(round(math.degrees(v), 2) for v in p.q_neutral[1:])
+        share = box_share(p, box) if box is not None else math.nan
+    finally:
+        p.close()
+    if m["clearance_m"] < spec.neutral.clearance_m:
+        why = f"neutral {m['clearance_m']:.2f} m clear, under {spec.neutral.clearance_m} m"
+        return Candidate(tuple(eye_m), -math.inf, m, q_deg, share, why)
+    value = margins_score(m) if box is None else min(margins_score(m), share)
+    return Candidate(tuple(eye_m), value, m, q_deg, share)
+
+
+def grid(centre: tuple[float, ...], half: tuple[float, ...], step_m: float) -> list[tuple]:
+    """Points on a grid of step_m around centre, within half on each axis, y ≥ 0 (the arm is
+    symmetric about its rail: a neutral at −y is the mirror image of one at +y)."""
+    axes = []
+    for c, h in zip(centre, half):
+        n = int(round(h / step_m))
+        axes.append([round(c + k * step_m, 3) for k in range(-n, n + 1)])
+    return [e for e in itertools.product(*axes) if e[1] >= 0.0]
+
+
+def search(
+    spec: PlatformSpec,
+    box: Box,
+    centre: tuple[float, float, float],
+    half: tuple[float, float, float],
+    steps_m: tuple[float, ...] = (0.2, 0.1),
+) -> list[Candidate]:
+    """The candidates with the box's share, best first. The margins of a grid of the first
+    step over the region, then of each next step around the best so far (within two of the
+    previous steps); then the box's share, best margins first, while a candidate's margins
+    could still beat the best score (the score is at most the margins')."""
+    seen: dict[tuple, Candidate] = {}
+    points = grid(centre, half, steps_m[0])
+    for k, step in enumerate(steps_m):
+        if k:
+            best = max(seen.values(), key=lambda c: c.score).eye_m
+            points = grid(best, (2 * steps_m[k - 1],) * 3, step)
+        for e in points:
+            if e not in seen:
+                seen[e] = evaluate(spec, e)
+    out: list[Candidate] = []
+    for c in sorted(seen.values(), key=lambda c: c.score, reverse=True):
+        if c.why or (out and c.score <= out[0].score):
+            break
+        out.append(evaluate(spec, c.eye_m, box))
+        out.sort(key=lambda c: c.score, reverse=True)
+    return out
