@@ -695,6 +695,49 @@ def test_the_elbow_stays_on_the_neutrals_side_and_the_platform_comes_back(platfo
     assert max(abs(x) for x in f.pose[3:]) < math.radians(2.0)
 
 
+# commands far outside the envelope after which the way back to neutral along the command's
+# own path crosses the wrist's margin around its singularity (A4 half a turn from neutral's)
+_AROUND_THE_WRIST = [
+    ((-1.36, 2.63, -2.85), (-1.26, -1.03, 0.93), 0.21, 234),
+    ((-1.66, 1.54, -2.3), (-1.01, 1.23, -0.2), 3.01, 127),
+    ((0.61, 1.74, -1.88), (-0.74, -0.49, -0.02), -0.22, 215),
+    ((-1.96, 2.11, 2.33), (-1.7, -1.96, -0.83), -0.79, 202),
+    ((2.82, -2.57, 1.69), (-0.1, -1.48, -0.54), -0.95, 30),
+    ((-1.23, -0.48, 2.77), (-0.16, 1.8, -1.88), -3.47, 81),
+]
+
+
+def test_a_held_projection_goes_the_joints_way_to_the_command(platform):
+    """Where the envelope's projection holds still for 0.5 s with its command elsewhere (the way
+    along the command's path blocked by the wrist's margin), the target goes the joints' way to
+    the command's own joints, counted (`joint_space_frames`), every frame still a step the
+    joints take exactly, clear by the envelope's clearance, the wrist off its singularity: the
+    platform comes back to neutral, where without it it stays 0.7 m away."""
+    p = platform
+    held_limit = p._held_limit
+
+    def home_error(limit):
+        p._held_limit = limit
+        p.reset(p.q_neutral)
+        for pos, eul, rail, frames in _AROUND_THE_WRIST + [((0, 0, 0), (0, 0, 0), 0.0, 1200)]:
+            for _ in range(frames):
+                f = p.step(cmd(pos, eul, rail))
+                assert f.q == pytest.approx(p.q_last_target, abs=1e-9)
+                assert f.clearance_m >= p.envelope_m - 1e-6
+                assert abs(f.q[5]) >= p.wrist_min - 1e-9
+        return max(max(abs(x) for x in f.pose[:3]), max(abs(x) for x in f.pose[3:]))
+
+    try:
+        before = p.joint_space_frames
+        assert home_error(held_limit) < 1e-3
+        assert p.joint_space_frames - before > 100
+        before = p.joint_space_frames
+        assert home_error(10**9) > 0.5  # never going the joints' way: held away from neutral
+        assert p.joint_space_frames == before
+    finally:
+        p._held_limit = held_limit
+
+
 # the box the neutral search asks to fit (scripts/neutral_search.py's default)
 _REQUIRED_BOX = dict(rail_m=2.5, xyz_m=(0.3, 0.6, 0.3), rpy_deg=(30.0, 20.0, 10.0))
 

@@ -31,6 +31,9 @@ FIRST_TARGET_RAMP = 200  # steps of the first command's ramp from neutral (0.5 %
 FIRST_TARGET_STEPS = 2000  # at most this many steps to the first command: 16 s at 120 Hz
 PROJECTION_STEPS = 8  # bisection steps onto the envelope's boundary: 1/256 of a frame's step
 TRACK_M, TRACK_RAD = 0.02, math.radians(2.0)  # a pose off its command by more is counted
+# the envelope's projection held this long without moving, its command elsewhere, the target
+# goes the joints' way to the command's own joints (`_ik_far`) where there are any
+HELD_S = 0.5
 WORKSPACE_FILL = 0.9  # the workspace limiter uses this share of each axis's margin
 SOFT_KNEE = 0.8  # ... linear up to this share of it, then easing in
 
@@ -46,6 +49,14 @@ def _blend(a: MotionCommand, b: MotionCommand, s: float) -> MotionCommand:
         np.asarray(a.euler_rad) + s * (np.asarray(b.euler_rad) - np.asarray(a.euler_rad)),
         a.rail_m + s * (b.rail_m - a.rail_m),
     )
+
+
+def _same_command(a: MotionCommand, b: MotionCommand | None) -> bool:
+    """a and b the same command to 1e-9 (m, rad) on every axis."""
+    if b is None:
+        return False
+    pairs = zip((*a.pos_I_m, *a.euler_rad, a.rail_m), (*b.pos_I_m, *b.euler_rad, b.rail_m))
+    return all(abs(x - y) <= 1e-9 for x, y in pairs)
 
 
 def _euler_321(R: np.ndarray) -> tuple[float, float, float]:
@@ -180,6 +191,13 @@ class PlatformBlock:
         self._lim = None
         self._target_step = (self.vmax * dt_s * (1.0 + 1e-9)).tolist()
         self.braking_frames = 0  # frames the envelope braked the target: no step was inside
+        # frames the target went the joints' way to the command's own joints, the projection
+        # having held still for HELD_S (the way along the command's own path blocked, e.g. by
+        # the wrist margin around its singularity)
+        self.joint_space_frames = 0
+        self._held_frames = 0
+        self._held_limit = max(1, round(HELD_S / dt_s))
+        self._going_far = False
         # the servo's lag at low frequency (2ζ/ωn of its second-order response: a delay the
         # delay test measures, not a motion of another shape), in frames
         self.servo_lag_s = 0.0
@@ -218,6 +236,11 @@ class PlatformBlock:
         """The eye's position and the cockpit's attitude, simulator frame, from joints q."""
         raise NotImplementedError
 
+    def _ik_far(self, cmd: MotionCommand, q_prev: np.ndarray) -> np.ndarray | None:
+        """The command's joints on q_prev's configuration however far from it, or None (a kind
+        whose IK has no configurations to keep gives None: `_ik_near` already has them)."""
+        return None
+
     def _admissible(self, q: np.ndarray) -> bool:
         return True
 
@@ -241,6 +264,7 @@ class PlatformBlock:
             "envelope_projected_frames": self.projected_frames,
             "tracking_frames": self.tracking_frames,
             "envelope_braking_frames": self.braking_frames,
+            "joint_space_frames": self.joint_space_frames,
             "tracking_lag_s": self.servo_lag_s,
             "untimed_tracking_frames": self.untimed_tracking_frames,
             "margin_frames": self.margin_frames,
@@ -368,6 +392,18 @@ class PlatformBlock:
                 if qc is not None:
                     aim, q_aim = c, qc
         aim_q = self._aim_prev if q_aim is None else q_aim.tolist()
+        held = projected and _same_command(aim, self._last_ok)
+        self._held_frames = self._held_frames + 1 if held else 0
+        going_far = False
+        if projected and (self._going_far or self._held_frames >= self._held_limit):
+            q_far = self._ik_far(limited, q_prev)
+            if q_far is not None:
+                going_far = True
+                self.joint_space_frames += 1
+                aim, q_aim, aim_q = limited, q_far, q_far.tolist()
+                if not self._going_far:
+                    self._aim_prev = aim_q  # a new aim, not a moving one: its speed is 0
+        self._going_far = going_far
         reached = self._step_target(aim_q)
         projected = projected or not reached
         self.projected_frames += int(projected)
@@ -649,6 +685,7 @@ class PlatformBlock:
         self.q_last_target = q.copy()
         self._tv = [0.0] * len(q)
         self._aim_prev = np.asarray(q, float).tolist()
+        self._held_frames, self._going_far = 0, False
         self.halted = False
         self.bullet.set_joints(q)
         self._actual = (np.asarray(q, float).tolist(), self.bullet.contact().clearance_m)

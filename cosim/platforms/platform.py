@@ -239,6 +239,21 @@ class Platform(PlatformBlock):
             limits=self.ik_limits,
         )
 
+    def _ik_far(self, cmd: MotionCommand, q_prev: np.ndarray) -> np.ndarray | None:
+        """The command's joints on q_prev's configuration, the wrist off its singularity,
+        however far from q_prev (no step window); None if there are none."""
+        travel = self.spec.rail.travel_m
+        return self.chain.ik_command(
+            self.neutral_eye,
+            cmd.pos_I_m,
+            cmd.euler_rad,
+            min(max(cmd.rail_m, -travel), travel),
+            q_prev,
+            keep_branch=True,
+            wrist_min_rad=self.wrist_min,
+            limits=self.ik_limits,
+        )
+
     def _farthest(
         self,
         a: MotionCommand,
