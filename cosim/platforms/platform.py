@@ -226,22 +226,15 @@ class Platform(PlatformBlock):
     def _ik_near(self, cmd: MotionCommand, q_prev: np.ndarray) -> np.ndarray | None:
         """The command's joints on q_prev's configuration, near it (MAX_TARGET_STEP_RAD), the
         wrist off its singularity by the margin; None if there are none."""
-        travel = self.spec.rail.travel_m
-        return self.chain.ik_command(
-            self.neutral_eye,
-            cmd.pos_I_m,
-            cmd.euler_rad,
-            min(max(cmd.rail_m, -travel), travel),
-            q_prev,
-            keep_branch=True,
-            wrist_min_rad=self.wrist_min,
-            max_step_rad=MAX_TARGET_STEP_RAD,
-            limits=self.ik_limits,
-        )
+        return self._ik_on_branch(cmd, q_prev, MAX_TARGET_STEP_RAD)
 
     def _ik_far(self, cmd: MotionCommand, q_prev: np.ndarray) -> np.ndarray | None:
-        """The command's joints on q_prev's configuration, the wrist off its singularity,
-        however far from q_prev (no step window); None if there are none."""
+        """As `_ik_near`, however far from q_prev (no step window)."""
+        return self._ik_on_branch(cmd, q_prev, math.inf)
+
+    def _ik_on_branch(
+        self, cmd: MotionCommand, q_prev: np.ndarray, max_step_rad: float
+    ) -> np.ndarray | None:
         travel = self.spec.rail.travel_m
         return self.chain.ik_command(
             self.neutral_eye,
@@ -251,6 +244,7 @@ class Platform(PlatformBlock):
             q_prev,
             keep_branch=True,
             wrist_min_rad=self.wrist_min,
+            max_step_rad=max_step_rad,
             limits=self.ik_limits,
         )
 
