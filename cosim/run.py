@@ -23,7 +23,7 @@ import numpy as np
 import cosim
 from cosim import config, resources
 from cosim.aircraft import Aircraft, AircraftConfig, EnvelopeWatch, load_config, model_files
-from cosim.config import num
+from cosim.config import ConfigError, num
 from cosim.cueing import build_mca, capabilities, load_preset, preset_path
 from cosim.delay import DelayLine, transport_pipeline
 from cosim.frames import FT_TO_M
@@ -31,6 +31,7 @@ from cosim.pilot_station import cue_at_eye
 from cosim.pilots import HandsOff, Pilot
 from cosim.pilots.plan import Plan, ScriptedPilot, check_for_aircraft, load_plan
 from cosim.platforms import build_platform, load_platform
+from cosim.platforms.block import Box, box_fits_cached
 from cosim.platforms.config import PlatformSpec
 from cosim.recorder import Recorder
 from cosim.scheduler import Clock, FastClock, FrameStats, Scheduler, Task
@@ -347,6 +348,7 @@ class Run:
         self.mca_params = mca_params or load_preset(spec.platform, spec.mca)
         self.mca = build_mca(self.mca_params, dt)
         self.platform = build_platform(self.platform_spec, dt, on_collision=spec.on_collision)
+        self._check_planning_box()
         tp = transport_pipeline(self.platform_spec.pipeline, dt, spec.extra_latency_ms)
         self.pipeline = list(tp.budget)
         self.ctl_delay = DelayLine(tp.controls_frames)
@@ -366,6 +368,25 @@ class Run:
         self.park_info = self.platform.park_to(cmd0)
         self.frame.cmd = cmd0
         self._block_steps = {"mca": self.mca.step, "platform": self.platform.step}
+
+    def _check_planning_box(self) -> None:
+        """An MCA that plans inside a box of its own (the MPC) must have it inside the
+        platform's motion envelope: the envelope is what the platform can do, and a plan
+        outside it is changed by the envelope on every frame it reaches there."""
+        box_of = getattr(self.mca_params, "planning_box", None)
+        if box_of is None:
+            return
+        rail_m, xyz_m, rpy_deg = box_of()
+        box = Box(rail_m, tuple(xyz_m), tuple(rpy_deg))
+        if not box_fits_cached(self.platform, box):
+            self.platform.close()
+            raise ConfigError(
+                f"{preset_path(self.spec.platform, self.spec.mca)}: its box (rail {rail_m} m, "
+                f"x y z {list(xyz_m)} m, roll pitch yaw {list(rpy_deg)} deg) is not inside "
+                f"platform {self.platform_spec.name}'s motion envelope; allowed a box every "
+                f"corner of which the platform reaches {self.platform.envelope_m:g} m clear "
+                "(scripts/neutral_search.py prints the share of a box that fits)"
+            )
 
     def _step_pilot(self, k: int) -> None:
         self.frame.controls = self.pilot.step(self.frame.state)

@@ -13,6 +13,7 @@ from cosim.frames import G0_MPS2
 from cosim.platforms.block import SOFT_KNEE, WORKSPACE_FILL
 from cosim.run import Run, RunSpec
 from cosim.signals import Cue
+from tests.conftest import ROOT
 
 DT = 1 / 120
 G = np.array([0.0, 0.0, G0_MPS2])
@@ -52,7 +53,7 @@ def test_every_corner_of_the_box_is_reachable_and_clear(params, sivor):
     the way the envelope gets there (its configuration, the wrist off its singularity, A3's
     range) and the envelope's 0.20 m clear of everything; a box 10 % larger on every arm axis
     does not fit (it is not needlessly small)."""
-    from cosim.platforms.neutral import Box, box_fits
+    from cosim.platforms.block import Box, box_fits
 
     p = params
     box = Box(p.rail.p_m, (p.x.p_m, p.y.p_m, p.z.p_m), (p.roll.p_deg, p.pitch.p_deg, p.yaw.p_deg))
@@ -67,6 +68,22 @@ def test_every_corner_of_the_box_is_reachable_and_clear(params, sivor):
         assert d.p_m <= lin * min(m[f"+{a}"], m[f"-{a}"])
     for d, a in ((p.roll, "roll"), (p.pitch, "pitch"), (p.yaw, "yaw")):
         assert d.p_deg <= lin * min(m[f"+{a}"], m[f"-{a}"])
+
+
+def test_an_mpc_whose_box_is_outside_the_envelope_is_refused_naming_its_file(tmp_path, cosim_cli):
+    """The envelope is the one source of truth: a run refuses an MPC preset whose box the
+    platform cannot hold (here the shipped box with 40° of pitch), in one line naming the
+    preset's file, exit 2, before anything flies."""
+    text = (ROOT / "platforms" / "sivor" / "mpc.yaml").read_text()
+    assert "pitch: {p_deg: 15.0," in text
+    big = tmp_path / "big.yaml"
+    big.write_text(text.replace("pitch: {p_deg: 15.0,", "pitch: {p_deg: 40.0,"))
+    code, out, err = cosim_cli("fly", "--duration", "1", "--mca", str(big), "--out", "o")
+    assert code == 2, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"cosim: error: {big}: its box ("), lines
+    assert "is not inside platform sivor's motion envelope" in lines[0]
+    assert not (tmp_path / "o" / "log.csv").exists()
 
 
 def test_sustained_surge_is_tilted_into_and_the_cockpit_pulled_back(params):

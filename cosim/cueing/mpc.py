@@ -90,6 +90,15 @@ class MPCParams:
         # a QP, no transfer function: its frequency response is `cosim omct`'s
         return frozenset({"heavy", "needs_future"} if self.future == "known" else {"heavy"})
 
+    def planning_box(self) -> tuple[float, tuple[float, ...], tuple[float, ...]]:
+        """The box it plans in, as the platform checks it (`cosim.platforms.block.Box`): the
+        rail's and x, y, z half-widths (m), roll, pitch, yaw (deg)."""
+        return (
+            self.rail.p_m,
+            (self.x.p_m, self.y.p_m, self.z.p_m),
+            (self.roll.p_deg, self.pitch.p_deg, self.yaw.p_deg),
+        )
+
 
 def _ss(tf: ct.TransferFunction) -> tuple[np.ndarray, ...]:
     import control

@@ -14,6 +14,7 @@ each joint, or None to query PyBullet every time), and `bullet` (set_joints, con
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections import deque
 from collections.abc import Callable
@@ -848,3 +849,54 @@ def margins_cached(spec, platform: PlatformBlock) -> dict[str, float]:
     if key not in _MARGINS:
         _MARGINS[key] = platform.margins()
     return _MARGINS[key]
+
+
+@dataclass(frozen=True)
+class Box:
+    """Half-widths of a box of commands around neutral: rail, x, y, z (m); roll, pitch, yaw
+    (deg)."""
+
+    rail_m: float
+    xyz_m: tuple[float, float, float]
+    rpy_deg: tuple[float, float, float]
+
+
+CORNER_STEPS = 100  # a box's corner is followed from neutral in this many equal steps
+
+
+def box_fits(platform: PlatformBlock, box: Box, share: float = 1.0) -> bool:
+    """Every corner of the box (its platform axes scaled by share, the rail at its own ends) is
+    reached and clears every obstacle by the envelope's clearance. Each corner is followed
+    from neutral along the straight way in CORNER_STEPS steps, each step's joints from the
+    last's as the envelope finds them (`_ik_near`, `_admissible`: on the arm its
+    configuration, the wrist margin, A3's range, at most 3° a joint)."""
+    rpy = np.radians(box.rpy_deg) * share
+    xyz = np.array(box.xyz_m) * share
+    try:
+        for s in itertools.product((-1.0, 1.0), repeat=7):
+            rail = s[0] * box.rail_m if platform.rail_travel_m > 0 else 0.0
+            pos = np.array([rail + s[1] * xyz[0], s[2] * xyz[1], s[3] * xyz[2]])
+            euler = np.array(s[4:]) * rpy
+            q = platform.q_neutral
+            for k in range(1, CORNER_STEPS + 1):
+                f = k / CORNER_STEPS
+                q = platform._ik_near(MotionCommand(f * pos, f * euler, f * rail), q)
+                if q is None or not platform._admissible(q):
+                    return False
+            platform.bullet.set_joints(q)
+            if platform.bullet.contact().clearance_m < platform.envelope_m:
+                return False
+        return True
+    finally:
+        platform.bullet.set_joints(platform.q_neutral)
+
+
+_FITS: dict[tuple, bool] = {}
+
+
+def box_fits_cached(platform: PlatformBlock, box: Box) -> bool:
+    """`box_fits` of a platform spec and box, computed once per process."""
+    key = (config_hash(platform.spec), box)
+    if key not in _FITS:
+        _FITS[key] = box_fits(platform, box)
+    return _FITS[key]

@@ -21,25 +21,13 @@ import itertools
 import math
 from dataclasses import dataclass
 
-import numpy as np
-
 from cosim.config import ConfigError
+from cosim.platforms.block import Box, box_fits
 from cosim.platforms.config import PlatformSpec
 from cosim.platforms.platform import Platform
-from cosim.signals import MotionCommand
 
 REF_M, REF_DEG = 1.0, 30.0  # the travel a margin is measured against, per axis
 AXES = ("x", "y", "z", "roll", "pitch", "yaw")
-
-
-@dataclass(frozen=True)
-class Box:
-    """Half-widths of a box of commands around neutral: rail, x, y, z (m); roll, pitch, yaw
-    (deg)."""
-
-    rail_m: float
-    xyz_m: tuple[float, float, float]
-    rpy_deg: tuple[float, float, float]
 
 
 @dataclass(frozen=True)
@@ -57,35 +45,7 @@ def margins_score(margins: dict[str, float]) -> float:
     return min(margins[s + a] / (REF_M if a in "xyz" else REF_DEG) for a in AXES for s in "+-")
 
 
-CORNER_STEPS = 100  # a corner is followed from neutral in this many equal steps
 BOX_BISECTIONS = 6  # the box's share that fits, to 1/64
-
-
-def box_fits(platform: Platform, box: Box, share: float = 1.0) -> bool:
-    """Every corner of the box (its arm axes scaled by share, the rail at its own ends) is
-    reached and clears every obstacle by the envelope's clearance. Each corner is followed
-    from neutral along the straight way in CORNER_STEPS steps, each step's joints from the
-    last's as the envelope finds them (its configuration, the wrist margin, A3's range, at
-    most 3° a joint)."""
-    rpy = np.radians(box.rpy_deg) * share
-    xyz = np.array(box.xyz_m) * share
-    try:
-        for s in itertools.product((-1.0, 1.0), repeat=7):
-            rail = s[0] * box.rail_m  # the rail's own travel, not shared
-            pos = np.array([rail + s[1] * xyz[0], s[2] * xyz[1], s[3] * xyz[2]])
-            euler = np.array(s[4:]) * rpy
-            q = platform.q_neutral
-            for k in range(1, CORNER_STEPS + 1):
-                f = k / CORNER_STEPS
-                q = platform._ik_near(MotionCommand(f * pos, f * euler, f * rail), q)
-                if q is None or not platform._admissible(q):
-                    return False
-            platform.bullet.set_joints(q)
-            if platform.bullet.contact().clearance_m < platform.envelope_m:
-                return False
-        return True
-    finally:
-        platform.bullet.set_joints(platform.q_neutral)
 
 
 def box_share(platform: Platform, box: Box) -> float:
