@@ -19,7 +19,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from cosim.config import ConfigError  # noqa: E402
 from cosim.platforms import load_platform  # noqa: E402
-from cosim.platforms.neutral import AXES, Box, Candidate, evaluate, search  # noqa: E402
+from cosim.platforms.neutral import AXES, REQUIRED_BOX, Box, Candidate, evaluate, search  # noqa: E402
 
 
 def _row(c: Candidate) -> str:
@@ -36,9 +36,10 @@ def _row(c: Candidate) -> str:
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("platform", help="platform name or folder")
-    ap.add_argument("--rail-m", type=float, default=2.5, help="the box's rail half-width")
-    ap.add_argument("--box-m", type=float, nargs=3, default=(0.3, 0.6, 0.3), help="x y z")
-    ap.add_argument("--box-deg", type=float, nargs=3, default=(30.0, 20.0, 10.0), help="r p y")
+    req = REQUIRED_BOX
+    ap.add_argument("--rail-m", type=float, default=req.rail_m, help="the box's rail half-width")
+    ap.add_argument("--box-m", type=float, nargs=3, default=req.xyz_m, help="x y z")
+    ap.add_argument("--box-deg", type=float, nargs=3, default=req.rpy_deg, help="roll pitch yaw")
     ap.add_argument("--top", type=int, default=5, help="how many of the best to print")
     args = ap.parse_args()
     try:
@@ -54,7 +55,7 @@ def main() -> int:
         return 2
     box = Box(args.rail_m, tuple(args.box_m), tuple(args.box_deg))
     print(f"wrist margin {spec.safety.wrist_margin_deg}°, box {box}")
-    found = search(spec, box, centre=(3.1, 1.0, 2.3), half=(0.7, 1.0, 0.7))
+    found = search(spec, box)
     print(f"{len(found)} candidates scored with the box, the best first:")
     for c in found[: args.top]:
         print("  " + _row(c))

@@ -47,7 +47,8 @@ def test_presets_load_and_a_bad_future_is_named(params, tmp_path):
         load_preset("sivor", str(bad))
 
 
-def test_every_corner_of_the_box_is_reachable_and_clear(params, sivor):
+@pytest.mark.parametrize("preset", ["mpc", "mpc-known"])
+def test_every_corner_of_the_box_is_reachable_and_clear(preset, sivor):
     """The box the MPC keeps the cockpit in lies inside the platform's motion envelope: each of
     its 128 corners (rail at either end, the arm's six axes at either bound) reached from neutral
     the way the envelope gets there (its configuration, the wrist off its singularity, A3's
@@ -55,7 +56,7 @@ def test_every_corner_of_the_box_is_reachable_and_clear(params, sivor):
     does not fit (it is not needlessly small)."""
     from cosim.platforms.block import Box, box_fits
 
-    p = params
+    p = load_preset("sivor", preset)
     box = Box(p.rail.p_m, (p.x.p_m, p.y.p_m, p.z.p_m), (p.roll.p_deg, p.pitch.p_deg, p.yaw.p_deg))
     assert sivor.envelope_m == pytest.approx(0.20)
     assert box_fits(sivor, box)

@@ -738,19 +738,15 @@ def test_a_held_projection_goes_the_joints_way_to_the_command(platform):
         p._held_limit = held_limit
 
 
-# the box the neutral search asks to fit (scripts/neutral_search.py's default)
-_REQUIRED_BOX = dict(rail_m=2.5, xyz_m=(0.3, 0.6, 0.3), rpy_deg=(30.0, 20.0, 10.0))
-
-
 def test_the_neutral_keeps_the_wrist_off_its_singularity_with_the_searchs_score():
     """The shipped neutral, scored as the search scores it (cosim/platforms/neutral.py): the
     wrist 10° or more off its singularity there and at every pose of the envelope, 73 % of the
     required box fits (its score, to the bisection's 1/64) and every margin is at least 0.95 of
     its reference travel (1 m, 30°)."""
-    from cosim.platforms.neutral import Box, evaluate, margins_score
+    from cosim.platforms.neutral import REQUIRED_BOX, evaluate, margins_score
 
     assert SPEC.safety.wrist_margin_deg == 10.0
-    c = evaluate(SPEC, tuple(SPEC.neutral.eye_m), Box(**_REQUIRED_BOX))
+    c = evaluate(SPEC, tuple(SPEC.neutral.eye_m), REQUIRED_BOX)
     assert c.why == ""
     assert abs(c.q_neutral_deg[4]) > 40.0  # A5, far from 0
     assert c.box_share == pytest.approx(47 / 64)
@@ -761,15 +757,39 @@ def test_the_neutral_keeps_the_wrist_off_its_singularity_with_the_searchs_score(
 @pytest.mark.slow
 def test_the_neutral_is_the_best_of_its_grid_neighbours():
     """The search's result holds: each neutral 0.1 m away along x, y or z scores no better."""
-    from cosim.platforms.neutral import Box, evaluate
+    from cosim.platforms.neutral import REQUIRED_BOX, evaluate
 
-    box = Box(**_REQUIRED_BOX)
+    box = REQUIRED_BOX
     here = evaluate(SPEC, tuple(SPEC.neutral.eye_m), box).score
     for axis in range(3):
         for d in (-0.1, 0.1):
             eye = list(SPEC.neutral.eye_m)
             eye[axis] = round(eye[axis] + d, 3)
             assert evaluate(SPEC, tuple(eye), box).score <= here, eye
+
+
+def test_the_searchs_grid_covers_its_region_on_the_arms_one_side():
+    """The coarse grid: x 2.5–3.7 m, y 0–2.0 m (y ≥ 0 only: the arm is symmetric about its
+    rail), z 1.7–2.9 m, 0.2 m apart (7 × 11 × 7 points); the refinement 0.1 m apart within 0.4 m
+    of a point (9 × 9 × 9, fewer where y would be negative)."""
+    from cosim.platforms.neutral import CENTRE_M, HALF_M, grid
+
+    pts = grid(CENTRE_M, HALF_M, 0.2)
+    xs, ys, zs = (sorted({p[i] for p in pts}) for i in range(3))
+    assert (xs[0], xs[-1], len(xs)) == (2.5, 3.7, 7)
+    assert (ys[0], ys[-1], len(ys)) == (0.0, 2.0, 11)
+    assert (zs[0], zs[-1], len(zs)) == (1.7, 2.9, 7)
+    assert len(pts) == 7 * 11 * 7
+    fine = grid((2.9, 0.2, 2.6), (0.4, 0.4, 0.4), 0.1)
+    assert len(fine) == 9 * 7 * 9 and min(p[1] for p in fine) == 0.0
+
+
+def test_a_neutral_with_the_elbow_near_stretched_is_one_line_naming_platform_yaml(tmp_path):
+    folder = _edited_sivor(tmp_path, "eye_m: [2.9, 1.3, 2.6]", "eye_m: [4.2, 0.0, 2.85]")
+    with pytest.raises(
+        ConfigError, match=r"platform.yaml: neutral: eye_m \[4.2, 0.0, 2.85\] puts A3"
+    ):
+        Platform(load_platform(folder), DT).close()
 
 
 def test_an_unreachable_neutral_is_one_line_naming_platform_yaml(tmp_path):

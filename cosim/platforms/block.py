@@ -84,10 +84,6 @@ def _off_track(cmd: MotionCommand, p_sim: np.ndarray, R_sim: np.ndarray) -> bool
     return cos_angle < math.cos(TRACK_RAD)
 
 
-WORKSPACE_FILL = 0.9  # the workspace limiter uses this share of each axis's margin
-SOFT_KNEE = 0.8  # ... linear up to this share of it, then easing in
-
-
 def _brake_frames(v: list[float], lims: list[tuple]) -> int:
     """The fewest frames in which every joint, slowing down together, comes to rest within
     its acceleration limit (lims: the joint limiter's per-joint tuples, a·dt fourth)."""
@@ -196,9 +192,8 @@ class PlatformBlock:
         # having held still for HELD_S (the way along the command's own path blocked, e.g. by
         # the wrist margin around its singularity)
         self.joint_space_frames = 0
-        self._held_frames = 0
         self._held_limit = max(1, round(HELD_S / dt_s))
-        self._going_far = False
+        self._clear_held()
         # the servo's lag at low frequency (2ζ/ωn of its second-order response: a delay the
         # delay test measures, not a motion of another shape), in frames
         self.servo_lag_s = 0.0
@@ -236,6 +231,10 @@ class PlatformBlock:
     def eye_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The eye's position and the cockpit's attitude, simulator frame, from joints q."""
         raise NotImplementedError
+
+    def _clear_held(self) -> None:
+        """No hold counted, not going the joints' way (a reset, a halt)."""
+        self._held_frames, self._going_far, self._far_blocked = 0, False, False
 
     def _ik_far(self, cmd: MotionCommand, q_prev: np.ndarray) -> np.ndarray | None:
         """The command's joints on q_prev's configuration however far from it, or None (a kind
@@ -393,17 +392,22 @@ class PlatformBlock:
                 if qc is not None:
                     aim, q_aim = c, qc
         aim_q = self._aim_prev if q_aim is None else q_aim.tolist()
-        held = projected and _same_command(aim, self._last_ok)
-        self._held_frames = self._held_frames + 1 if held else 0
+        if not projected:
+            self._far_blocked = False  # the command's own path is open again
         going_far = False
-        if projected and (self._going_far or self._held_frames >= self._held_limit):
-            q_far = self._ik_far(limited, q_prev)
-            if q_far is not None:
-                going_far = True
-                self.joint_space_frames += 1
-                aim, q_aim, aim_q = limited, q_far, q_far.tolist()
-                if not self._going_far:
-                    self._aim_prev = aim_q  # a new aim, not a moving one: its speed is 0
+        held = self._held_frames >= self._held_limit
+        if projected and not self._far_blocked and (self._going_far or held):
+            if self._going_far and held:  # the joints' way is blocked too: stay on the path
+                self._far_blocked = True
+            else:
+                q_far = self._ik_far(limited, q_prev)
+                if q_far is not None:
+                    going_far = True
+                    self.joint_space_frames += 1
+                    aim, q_aim, aim_q = limited, q_far, q_far.tolist()
+        if going_far != self._going_far:
+            self._held_frames = 0
+            self._aim_prev = aim_q  # a new aim, not a moving one: its speed is 0
         self._going_far = going_far
         reached = self._step_target(aim_q)
         projected = projected or not reached
@@ -413,6 +417,9 @@ class PlatformBlock:
             lim = aim
         else:  # the target is short of the aim: the command it realizes is its own pose
             lim = self._pose_command(q)
+        # held: short of the command and not moving, whether the projection or a step stopped
+        still = projected and _same_command(lim, self._last_ok)
+        self._held_frames = self._held_frames + 1 if still else 0
         self._last_ok = lim
         return q.copy(), lim, changed or projected
 
@@ -593,7 +600,12 @@ class PlatformBlock:
         target settles), so that a run starts at rest on its first command instead of catching
         up with it (a false motion cue in its first frames); and whether it settled. The
         counters are left as they were; the caller resets the platform at the target."""
-        counters = (self.projected_frames, self.target_queries, self.braking_frames)
+        counters = (
+            self.projected_frames,
+            self.target_queries,
+            self.braking_frames,
+            self.joint_space_frames,
+        )
         self.reset(self.q_neutral)
         q = self.q_neutral.copy()
         finite = _finite(cmd0)
@@ -609,7 +621,12 @@ class PlatformBlock:
                 if s >= 1.0 and moved < 1e-9:
                     settled = True
                     break
-        self.projected_frames, self.target_queries, self.braking_frames = counters
+        (
+            self.projected_frames,
+            self.target_queries,
+            self.braking_frames,
+            self.joint_space_frames,
+        ) = counters
         return q, settled
 
     def park_to(self, cmd0: MotionCommand) -> dict:
@@ -686,7 +703,7 @@ class PlatformBlock:
         self.q_last_target = q.copy()
         self._tv = [0.0] * len(q)
         self._aim_prev = np.asarray(q, float).tolist()
-        self._held_frames, self._going_far = 0, False
+        self._clear_held()
         self.halted = False
         self.bullet.set_joints(q)
         self._actual = (np.asarray(q, float).tolist(), self.bullet.contact().clearance_m)
@@ -704,6 +721,7 @@ class PlatformBlock:
             lim.last_target = lim.q.copy()
             self.q_last_target, self._tv = lim.q.copy(), lim.v.tolist()
             self._aim_prev = lim.q.tolist()
+            self._clear_held()
         else:
             if finite:
                 # the IK's reference is where the joints are, so a target never runs ahead of

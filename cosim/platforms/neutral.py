@@ -2,14 +2,14 @@
 at 0) on a grid, each candidate scored by its motion envelope with the wrist kept off its
 singularity (`safety.wrist_margin_deg`), the best one kept.
 
-A candidate's score is the smallest of thirteen shares, each 1 where it is ample:
+A candidate's score is the smallest of thirteen shares:
 - its twelve margins (`Platform.margins`, each signed axis) over a reference travel, 1 m for x,
-  y, z and 30° for roll, pitch, yaw;
-- the share of a required box of commands that fits (the MPC's in practice: it plans inside its
-  box, so the envelope must hold all of it): the largest s ≤ 1 such that every corner of the box
-  scaled by s (the rail at either end, each arm axis at either bound) is reached from neutral the
-  way the platform would get there (`box_fits`) and clears every obstacle by the envelope's
-  `envelope_clearance_m`.
+  y, z and 30° for roll, pitch, yaw (not capped: a margin beyond its reference counts more);
+- the share of a required box of commands that fits, at most 1 (the MPC's in practice: it plans
+  inside its box, so the envelope must hold all of it): the largest s ≤ 1 such that every corner
+  of the box, its platform axes scaled by s and the rail at either end, is reached from neutral
+  the way the envelope gets there and is `envelope_clearance_m` clear (`box_fits`; clearance is
+  checked at the corners).
 A neutral less than `neutral.clearance_m` clear of everything does not count.
 `scripts/neutral_search.py` runs it; docs/design.md gives its result.
 """
@@ -27,6 +27,9 @@ from cosim.platforms.config import PlatformSpec
 from cosim.platforms.platform import Platform
 
 REF_M, REF_DEG = 1.0, 30.0  # the travel a margin is measured against, per axis
+# where the search looks (m, URDF frame: x along the rail, y to its left, z up) and the box it
+# asks to fit: the MPC's box as it was before it was fitted to the envelope
+CENTRE_M, HALF_M, STEPS_M = (3.1, 1.0, 2.3), (0.6, 1.0, 0.6), (0.2, 0.1)
 AXES = ("x", "y", "z", "roll", "pitch", "yaw")
 
 
@@ -46,6 +49,7 @@ def margins_score(margins: dict[str, float]) -> float:
 
 
 BOX_BISECTIONS = 6  # the box's share that fits, to 1/64
+REQUIRED_BOX = Box(2.5, (0.3, 0.6, 0.3), (30.0, 20.0, 10.0))
 
 
 def box_share(platform: Platform, box: Box) -> float:
@@ -87,22 +91,22 @@ def grid(centre: tuple[float, ...], half: tuple[float, ...], step_m: float) -> l
     symmetric about its rail: a neutral at −y is the mirror image of one at +y)."""
     axes = []
     for c, h in zip(centre, half):
-        n = int(round(h / step_m))
+        n = int(math.floor(h / step_m + 1e-9))
         axes.append([round(c + k * step_m, 3) for k in range(-n, n + 1)])
     return [e for e in itertools.product(*axes) if e[1] >= 0.0]
 
 
 def search(
     spec: PlatformSpec,
-    box: Box,
-    centre: tuple[float, float, float],
-    half: tuple[float, float, float],
-    steps_m: tuple[float, ...] = (0.2, 0.1),
+    box: Box = REQUIRED_BOX,
+    centre: tuple[float, float, float] = CENTRE_M,
+    half: tuple[float, float, float] = HALF_M,
+    steps_m: tuple[float, ...] = STEPS_M,
 ) -> list[Candidate]:
     """The candidates with the box's share, best first. The margins of a grid of the first
-    step over the region, then of each next step around the best so far (within two of the
-    previous steps); then the box's share, best margins first, while a candidate's margins
-    could still beat the best score (the score is at most the margins')."""
+    step over the region, then of each next step around the best by margins so far (within
+    two of the previous steps); then the box's share, best margins first, while a candidate's
+    margins could still beat the best score (the score is at most the margins')."""
     seen: dict[tuple, Candidate] = {}
     points = grid(centre, half, steps_m[0])
     for k, step in enumerate(steps_m):

@@ -76,11 +76,23 @@ class Platform(PlatformBlock):
             self.close()
             raise ConfigError(
                 f"{spec.folder / 'platform.yaml'}: neutral: eye_m {list(spec.neutral.eye_m)} is "
-                "not reachable by the arm with its cockpit upright"
+                "not reachable by the arm with its cockpit upright, within the joint limits and "
+                f"the wrist (A5) {spec.safety.wrist_margin_deg:g}° or more off its singularity "
+                "(safety: wrist_margin_deg)"
             )
         self.q_neutral = q_neutral
         self._check_model()
         self.a3_range = self._a3_range()
+        if not self.a3_range[0] <= q_neutral[3] <= self.a3_range[1]:
+            self.close()
+            lo, hi = np.degrees(self.a3_range)
+            raise ConfigError(
+                f"{spec.folder / 'platform.yaml'}: neutral: eye_m {list(spec.neutral.eye_m)} "
+                f"puts A3 at {math.degrees(q_neutral[3]):.1f}°, outside its range "
+                f"[{lo:.1f}°, {hi:.1f}°] (at least {math.degrees(ELBOW_MARGIN_RAD):g}° short of "
+                "the stretched elbow, free of self contact); allowed an eye point with the "
+                "elbow bent"
+            )
         # the limiter keeps A3 inside that range as it keeps every joint inside its limits
         # (its braking envelope: no overshoot past it, whatever the targets do), and the IK
         # chooses only solutions inside it
