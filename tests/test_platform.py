@@ -516,7 +516,10 @@ def test_the_arm_implements_every_member_of_the_platform_protocol():
         assert dict(p.extra_columns)["rail_m"](fr) == fr.q[0]
         # home: to rest at neutral, then parked, within the limits
         home = p.come_home(fr.q)
-        assert home["parked"]
+        assert home["parked"] and home["reached_neutral"]
+        # the way to park checked pose by pose, as the way from park is
+        assert home["park_collisions"] == 0 and home["park_poses_checked"] >= 60
+        assert home["park_min_clearance_m"] > 0.0
         assert home["peak_speed_ratio"] <= 1 + 1e-6 and home["peak_accel_ratio"] <= 1 + 1e-6
     finally:
         p.close()

@@ -311,22 +311,46 @@ class PlatformBlock:
         zero = MotionCommand(np.zeros(3), np.zeros(3), 0.0)
         qs = [lim.q.copy() if q_now is None else np.asarray(q_now, float).copy()]
         self.halted = False
+        at_neutral = False
         for _ in range(int(max_s / self.dt_s)):
             fr = self.step(zero)
             qs.append(fr.q)
             if np.abs(lim.v).max() < 1e-6 and np.abs(fr.q - self.q_neutral).max() < 1e-6:
+                at_neutral = True
                 break
-        qs += list(self.park_from(lim.q.copy()))
-        qs = np.array(qs)
+        to_park = self.park_from(lim.q.copy())
+        hits, checked, least, nearest = self._check_path(to_park)
+        qs = np.array(qs + list(to_park))
         v = np.diff(qs, axis=0) / self.dt_s
         a = np.diff(v, axis=0) / self.dt_s
         self.bullet.set_joints(qs[-1])
         return {
-            "parked": bool(np.abs(qs[-1] - self.q_park).max() < 1e-9),
+            # at park, by a way that touched nothing
+            "parked": bool(np.abs(qs[-1] - self.q_park).max() < 1e-9) and hits == 0,
+            "reached_neutral": at_neutral,  # within max_s; else it went to park from where it was
             "duration_s": len(qs) * self.dt_s,
             "peak_speed_ratio": float(np.max(np.abs(v) / self.vmax)) if len(v) else 0.0,
             "peak_accel_ratio": float(np.max(np.abs(a) / self.amax)) if len(a) else 0.0,
+            "park_collisions": hits,
+            "park_poses_checked": checked,
+            "park_min_clearance_m": float(least),
+            "park_min_clearance_to": nearest,
         }
+
+    def _check_path(self, traj: np.ndarray) -> tuple[int, int, float, str]:
+        """About 60 poses of a joint path through PyBullet: poses in contact, poses checked,
+        the least clearance and what it was to."""
+        n = len(traj) - 1
+        hits = checked = 0
+        least, nearest = math.inf, ""
+        for q in traj[:: max(1, n // 60)]:
+            self.bullet.set_joints(q)
+            c = self.bullet.contact()
+            hits += int(c.colliding)
+            checked += 1
+            if c.clearance_m < least:
+                least, nearest = c.clearance_m, c.nearest
+        return hits, checked, least, nearest
 
     # ---- the motion envelope and protection ------------------------------------------------
     def limit_command(self, cmd: MotionCommand) -> tuple[MotionCommand, bool]:
@@ -638,15 +662,7 @@ class PlatformBlock:
         v = np.diff(traj, axis=0) / self.dt_s
         a = np.diff(v, axis=0) / self.dt_s
         n = len(traj) - 1
-        hits = checked = 0
-        least, nearest = math.inf, ""
-        for q in traj[:: max(1, n // 60)]:
-            self.bullet.set_joints(q)
-            c = self.bullet.contact()
-            hits += int(c.colliding)
-            checked += 1
-            if c.clearance_m < least:
-                least, nearest = c.clearance_m, c.nearest
+        hits, checked, least, nearest = self._check_path(traj)
         self.reset(q1)
         return {
             "duration_s": n * self.dt_s,
