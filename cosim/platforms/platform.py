@@ -36,7 +36,7 @@ MAX_TARGET_STEP_RAD = math.radians(3.0)
 A3_SELF_MARGIN_RAD = math.radians(8.0)
 # the elbow stays this far on the neutral's side of its stretched pose (A3 at `Chain.e_delta`):
 # across it the arm is in its other configuration, from which, A2 at its limit, there may be no
-# way back to the command's pose; 5° costs 2.4 mm of reach
+# way back to the command's pose; 5° costs 2.5 mm of reach
 ELBOW_MARGIN_RAD = math.radians(5.0)
 URDF_TOL = 1e-4  # m or rad: a URDF writes six significant digits
 # joint positions, as fractions of each joint's range, where the URDF's eye must be the chain's
