@@ -27,6 +27,38 @@ def cosim_cli(tmp_path):
     return run
 
 
+@pytest.fixture
+def cosim_main(tmp_path, capsys):
+    """The `cosim` command's main() in this process, in tmp_path (or cwd); returns (exit code,
+    stdout, stderr) as cosim_cli does, without starting a Python and importing the chain again
+    (3 s of a short job). For what the command answers; how its process starts, stops and
+    exits is cosim_cli's."""
+    import signal
+
+    from cosim import cli
+
+    def run(*args: str, cwd: Path | None = None):
+        here, term = os.getcwd(), signal.getsignal(signal.SIGTERM)
+        path = os.environ.get("COSIM_PATH")  # --path adds to it
+        capsys.readouterr()
+        os.chdir(cwd or tmp_path)
+        try:
+            code = cli.main(list(args))
+        except SystemExit as e:  # argparse's answer to a usage mistake
+            code = e.code
+        finally:
+            os.chdir(here)
+            signal.signal(signal.SIGTERM, term)
+            if path is None:
+                os.environ.pop("COSIM_PATH", None)
+            else:
+                os.environ["COSIM_PATH"] = path
+        out, err = capsys.readouterr()
+        return code, out, err
+
+    return run
+
+
 def shared_once(tmp_path_factory, name: str, make):
     """make(folder) computed once per test session, whatever the number of xdist workers:
     the first worker to ask computes it under a lock, in the session's temporary folder that

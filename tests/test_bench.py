@@ -8,11 +8,11 @@ import os
 from tests.conftest import ROOT
 
 
-def test_bench_writes_the_promised_keys(tmp_path, cosim_cli):
+def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     out = tmp_path / "bench.json"
     pair = ROOT / "tests" / "data" / "campaigns" / "bench-pair.yaml"
     args = ("--duration", "4", "--campaign-s", "2", "--campaign", str(pair), "--json", str(out))
-    code, text, err = cosim_cli("bench", *args)
+    code, text, err = cosim_main("bench", *args)
     assert code == 0, err
     b = json.loads(out.read_text())
     for key in (

@@ -471,19 +471,19 @@ def test_bad_specs_are_one_line_errors_naming_file_and_key(tmp_path, edit, needl
     assert "bad.yaml" in str(e.value) and "\n" not in str(e.value)
 
 
-def test_progress_into_a_log_is_a_line_per_finished_run(tmp_path, cosim_cli):
+def test_progress_into_a_log_is_a_line_per_finished_run(tmp_path, cosim_main):
     spec = short_spec(tmp_path, "checkout", 2.0)
-    code, out, err = cosim_cli("campaign", str(spec), "--out", "o", "--workers", "1")
+    code, out, err = cosim_main("campaign", str(spec), "--out", "o", "--workers", "1")
     assert code == 0, err
     assert "\r" not in err and "run/s" not in err  # no bar redrawn into the log
     assert "[1/1] f16-checkout-smooth__baseline: ok" in err.splitlines()
-    code, out, err = cosim_cli("campaign", str(spec), "--out", "o", "--workers", "1")
+    code, out, err = cosim_main("campaign", str(spec), "--out", "o", "--workers", "1")
     assert code == 0 and err.splitlines()[0] == "1/1 runs already done", err
 
 
-def test_campaign_cli_prints_where_the_report_is(tmp_path, cosim_cli):
+def test_campaign_cli_prints_where_the_report_is(tmp_path, cosim_main):
     spec = short_spec(tmp_path, "fighter-washout", 3.0, mcas=["baseline"])
-    code, out, err = cosim_cli("campaign", str(spec), "--out", "o", "--workers", "1", "--quiet")
+    code, out, err = cosim_main("campaign", str(spec), "--out", "o", "--workers", "1", "--quiet")
     assert code == 0, err
     assert "report" in out and str(Path("o") / "report.md") in out
     shutil.rmtree(tmp_path / "o")
@@ -678,18 +678,18 @@ def test_a_resume_that_asks_for_figures_flies_again_the_runs_flown_without(tmp_p
     assert run_campaign(bare, out, workers=1, show_progress=False).skipped == 1
 
 
-def test_another_campaign_into_the_same_out_is_refused_unless_forced(tmp_path, cosim_cli):
+def test_another_campaign_into_the_same_out_is_refused_unless_forced(tmp_path, cosim_main):
     """Refused from the command line (one line, exit 2, nothing written), flown there with
     --force; the first campaign is flown in this process."""
     spec = short_spec(tmp_path, "checkout", 1.0)
     assert not run_campaign(spec, tmp_path / "o", workers=1, show_progress=False).failed
     before = (tmp_path / "o" / "metrics.csv").read_bytes()
     other = short_spec(tmp_path, "fighter-washout", 1.0, mcas=["baseline"])
-    code, out, err = cosim_cli("campaign", str(other), "--out", "o", "--quiet", "--workers", "1")
+    code, out, err = cosim_main("campaign", str(other), "--out", "o", "--quiet", "--workers", "1")
     assert code == 2 and err.count("\n") == 1, err
     assert "holds campaign 'checkout', not 'fighter-washout'" in err and "--force" in err
     assert (tmp_path / "o" / "metrics.csv").read_bytes() == before
-    code, out, err = cosim_cli(
+    code, out, err = cosim_main(
         "campaign", str(other), "--out", "o", "--quiet", "--workers", "1", "--force"
     )
     assert code == 0, err

@@ -42,8 +42,8 @@ def test_help_lists_the_commands(cosim_cli):
         (["bench", "--platform", "ffs"], "--mca tuned: not a preset of platform ffs"),
     ],
 )
-def test_bad_input_gives_one_line_and_exit_2(cosim_cli, tmp_path, args, needle):
-    code, out, err = cosim_cli(*args)
+def test_bad_input_gives_one_line_and_exit_2(cosim_main, tmp_path, args, needle):
+    code, out, err = cosim_main(*args)
     assert code == 2
     assert needle in err
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err
@@ -77,8 +77,8 @@ def test_a_mistake_in_the_input_is_answered_before_the_filter_and_plot_libraries
         assert p.stdout.strip() == "2 []", (argv, p.stdout, p.stderr)
 
 
-def test_fly_writes_a_physical_log_and_summary(cosim_cli, tmp_path):
-    code, out, err = cosim_cli("fly", "--aircraft", "f16", "--duration", "30", "--out", "run")
+def test_fly_writes_a_physical_log_and_summary(cosim_main, tmp_path):
+    code, out, err = cosim_main("fly", "--aircraft", "f16", "--duration", "30", "--out", "run")
     assert code == 0, err
     log = read_csv(tmp_path / "run" / "log.csv")
     header = (tmp_path / "run" / "log.csv").read_text().splitlines()[0]
@@ -128,8 +128,8 @@ def test_python_m_cosim_version(cosim_cli):
         (["fly", "--seed", "-5", "--duration", "1", "--out", "f"], "seed"),
     ],
 )
-def test_an_option_out_of_its_range_is_one_line_naming_it(cosim_cli, tmp_path, argv, option):
-    code, out, err = cosim_cli(*argv)
+def test_an_option_out_of_its_range_is_one_line_naming_it(cosim_main, tmp_path, argv, option):
+    code, out, err = cosim_main(*argv)
     assert code == 2, err
     assert err.count("\n") == 1 and option in err and "internal error" not in err, err
     assert not any(tmp_path.iterdir())  # nothing flown, nothing written
@@ -154,10 +154,10 @@ def test_an_option_out_of_its_range_is_one_line_naming_it(cosim_cli, tmp_path, a
     ],
 )
 def test_an_output_folder_that_cannot_be_written_is_refused_before_anything_runs(
-    cosim_cli, tmp_path, command, place, needle
+    cosim_main, tmp_path, command, place, needle
 ):
     (tmp_path / "a_file").write_text("mine\n")
-    code, out, err = cosim_cli(*command, place)
+    code, out, err = cosim_main(*command, place)
     assert code == 2, err
     assert err.count("\n") == 1 and needle in err and f"--{command[-1][2:]} {place}" in err, err
     assert (tmp_path / "a_file").read_text() == "mine\n"
@@ -189,9 +189,9 @@ def full_disk(tmp_path):
     subprocess.run(["umount", str(disk)], check=True)
 
 
-def test_a_full_disk_is_one_line_naming_the_file_and_leaves_no_debris(cosim_cli, full_disk):
+def test_a_full_disk_is_one_line_naming_the_file_and_leaves_no_debris(cosim_main, full_disk):
     (full_disk / "earlier.txt").write_text("kept\n")
-    code, out, err = cosim_cli("fly", "--duration", "20", "--out", "run", cwd=full_disk)
+    code, out, err = cosim_main("fly", "--duration", "20", "--out", "run", cwd=full_disk)
     assert code == 2, err
     assert err == "cosim: error: run/log.csv: No space left on device\n"
     assert sorted(p.name for p in full_disk.rglob("*")) == ["earlier.txt", "run"]
@@ -222,20 +222,13 @@ def test_a_write_that_fails_keeps_the_old_file_and_leaves_no_temporary(tmp_path)
         ("nonsense", "DISPLAY=nonsense is not an X display name"),
     ],
 )
-def test_a_gui_session_without_a_display_says_so(tmp_path, display, needle):
-    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+def test_a_gui_session_without_a_display_says_so(cosim_main, monkeypatch, display, needle):
+    monkeypatch.delenv("DISPLAY", raising=False)
     if display is not None:
-        env["DISPLAY"] = display
-    p = subprocess.run(
-        [sys.executable, "-m", "cosim", "session", "--gui", "--duration", "1"],
-        capture_output=True,
-        text=True,
-        cwd=tmp_path,
-        env=env,
-        timeout=120,
-    )
-    assert p.returncode == 2, p.stderr
-    assert p.stderr.count("\n") == 1 and needle in p.stderr and "xvfb-run" in p.stderr
+        monkeypatch.setenv("DISPLAY", display)
+    code, _, err = cosim_main("session", "--gui", "--duration", "1")
+    assert code == 2, err
+    assert err.count("\n") == 1 and needle in err and "xvfb-run" in err
 
 
 def test_a_bench_json_into_a_folder_is_refused_before_the_bench_runs(cosim_cli, tmp_path):

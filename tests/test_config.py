@@ -137,13 +137,13 @@ BOMB = "a: &a [x, x, x, x, x, x, x, x, x]\n" + "".join(
     ],
     ids=["alias-bomb", "deep-nesting", "latin-1", "oversized", "unclosed"],
 )
-def test_hostile_yaml_is_one_short_line(tmp_path, cosim_cli, content, needle):
+def test_hostile_yaml_is_one_short_line(tmp_path, cosim_main, content, needle):
     import time
 
     p = tmp_path / "spec.yaml"
     p.write_bytes(content)
     t0 = time.perf_counter()
-    code, out, err = cosim_cli("campaign", str(p), "--out", "o", "--quiet")
+    code, out, err = cosim_main("campaign", str(p), "--out", "o", "--quiet")
     assert time.perf_counter() - t0 < 30.0
     assert code == 2, err
     assert err.count("\n") == 1 and len(err) < 600 and "spec.yaml" in err, err[:600]

@@ -109,8 +109,8 @@ def test_extra_latency_raises_the_delay_by_itself_within_one_frame(default, tmp_
     assert rise == pytest.approx(5 * DT, abs=1e-6)
 
 
-def test_enough_latency_fails_with_exit_1_naming_the_limit_and_axis(cosim_cli):
-    code, out, err = cosim_cli(
+def test_enough_latency_fails_with_exit_1_naming_the_limit_and_axis(cosim_main):
+    code, out, err = cosim_main(
         "delay-test",
         "--axis",
         "roll",

@@ -71,7 +71,7 @@ def test_every_corner_of_the_box_is_reachable_and_clear(preset, sivor):
         assert d.p_deg <= lin * min(m[f"+{a}"], m[f"-{a}"])
 
 
-def test_an_mpc_whose_box_is_outside_the_envelope_is_refused_naming_its_file(tmp_path, cosim_cli):
+def test_an_mpc_whose_box_is_outside_the_envelope_is_refused_naming_its_file(tmp_path, cosim_main):
     """The envelope is the one source of truth: a run refuses an MPC preset whose box the
     platform cannot hold (here the shipped box with 40° of pitch), in one line naming the
     preset's file, exit 2, before anything flies."""
@@ -79,7 +79,7 @@ def test_an_mpc_whose_box_is_outside_the_envelope_is_refused_naming_its_file(tmp
     assert "pitch: {p_deg: 15.0," in text
     big = tmp_path / "big.yaml"
     big.write_text(text.replace("pitch: {p_deg: 15.0,", "pitch: {p_deg: 40.0,"))
-    code, out, err = cosim_cli("fly", "--duration", "1", "--mca", str(big), "--out", "o")
+    code, out, err = cosim_main("fly", "--duration", "1", "--mca", str(big), "--out", "o")
     assert code == 2, err
     lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"cosim: error: {big}: its box ("), lines

@@ -139,20 +139,20 @@ def _log(times: list[float]) -> str:
     ],
 )
 def test_bad_logs_for_replay_exit_2_in_one_line_and_write_nothing(
-    tmp_path, cosim_cli, content, needle
+    tmp_path, cosim_main, content, needle
 ):
     log = tmp_path / "log.csv"
     log.write_text(content)
     out = tmp_path / "out"
     out.mkdir()
     (out / "log.csv").write_text("precious")
-    code, _, err = cosim_cli("replay", str(log), "--mca", "tuned", "--out", str(out))
+    code, _, err = cosim_main("replay", str(log), "--mca", "tuned", "--out", str(out))
     assert code == 2 and needle in err and "Traceback" not in err
     assert len(err.strip().splitlines()) == 1
     assert (out / "log.csv").read_text() == "precious"
 
 
-def test_bad_campaign_spec_writes_nothing_over_existing_results(tmp_path, cosim_cli):
+def test_bad_campaign_spec_writes_nothing_over_existing_results(tmp_path, cosim_main):
     spec = yaml.safe_load((ROOT / "data" / "campaigns" / "fighter-washout.yaml").read_text())
     spec["mcas"] = ["baseline", 3.5]
     p = tmp_path / "bad.yaml"
@@ -160,7 +160,7 @@ def test_bad_campaign_spec_writes_nothing_over_existing_results(tmp_path, cosim_
     out = tmp_path / "out"
     out.mkdir()
     (out / "metrics.csv").write_text("precious")
-    code, _, err = cosim_cli("campaign", str(p), "--out", str(out), "--quiet")
+    code, _, err = cosim_main("campaign", str(p), "--out", str(out), "--quiet")
     assert code == 2 and "bad.yaml: mcas[1]: expected a string" in err
     assert (out / "metrics.csv").read_text() == "precious"
 

@@ -114,10 +114,10 @@ def test_washout_cues_the_fighter_forward_force_in_phase(replayed):
     assert set(r[0] for r in rows) == {"whole", "turn180", "turn360", "loop", "immelmann"}
 
 
-def test_replay_rejects_a_log_without_the_cue_columns(tmp_path, cosim_cli):
+def test_replay_rejects_a_log_without_the_cue_columns(tmp_path, cosim_main):
     bad = tmp_path / "bad.csv"
     bad.write_text("t,alt_m\n0,1\n0.1,2\n0.2,3\n")
-    code, _, err = cosim_cli("replay", str(bad), "--mca", "tuned", "--out", "o")
+    code, _, err = cosim_main("replay", str(bad), "--mca", "tuned", "--out", "o")
     assert code == 2 and "missing columns ac_fx" in err and "bad.csv" in err
     assert len(err.strip().splitlines()) == 1 and not (tmp_path / "o").exists()
 

@@ -28,9 +28,9 @@ def low_platform(tmp_path):
     return data
 
 
-def test_a_halted_run_says_so(low_platform, cosim_cli):
+def test_a_halted_run_says_so(low_platform, cosim_main):
     args = ["--path", str(low_platform), "fly", "--duration", "2", "--mca", "baseline"]
-    code, out, err = cosim_cli(*args, "--platform", "low", "--out", "o")
+    code, out, err = cosim_main(*args, "--platform", "low", "--out", "o")
     assert code == 3, err  # finished, but invalid
     assert "status: halted: the platform halted on a collision" in out
     summary = json.loads((low_platform.parent / "o" / "summary.json").read_text())
@@ -41,7 +41,9 @@ def test_a_halted_run_says_so(low_platform, cosim_cli):
     assert "2.0 s of the flight lost" in summary["status_reason"]
 
 
-def test_a_colliding_campaign_run_is_invalid_not_ok(low_platform, tmp_path, monkeypatch, cosim_cli):
+def test_a_colliding_campaign_run_is_invalid_not_ok(
+    low_platform, tmp_path, monkeypatch, cosim_main
+):
     monkeypatch.setenv("COSIM_PATH", str(low_platform))
     spec = {
         "name": "low",
@@ -69,7 +71,7 @@ def test_a_colliding_campaign_run_is_invalid_not_ok(low_platform, tmp_path, monk
     again = run_campaign(path, tmp_path / "out", workers=1, show_progress=False)
     assert again.skipped == 1 and again.results[0]["status"] == "collided"
     # and the command's exit status says the campaign holds an invalid run (3; 1 is failed)
-    code, out, err = cosim_cli("campaign", str(path), "--out", str(tmp_path / "out"), "--quiet")
+    code, out, err = cosim_main("campaign", str(path), "--out", str(tmp_path / "out"), "--quiet")
     assert code == 3, err
     assert f"invalid: {r['run']}: collided" in out
 
@@ -85,7 +87,7 @@ def _plan_folder(tmp_path, name: str, maneuvers: list[dict]):
     return data
 
 
-def test_a_flight_into_the_ground_fails_where_it_hits(tmp_path, cosim_cli):
+def test_a_flight_into_the_ground_fails_where_it_hits(tmp_path, cosim_main):
     """The F-16 from 3048 m, told to descend 4000 m at 100 m/s: the run ends as failed when it
     reaches the terrain (about 2 + 3048/100 s in), not at the plan's cap, and says so; the
     frames flown are kept."""
@@ -98,7 +100,7 @@ def test_a_flight_into_the_ground_fails_where_it_hits(tmp_path, cosim_cli):
         ],
     )
     args = ["--path", str(data), "fly", "--aircraft", "f16", "--plan", "dive"]
-    code, out, err = cosim_cli(*args, "--profile", "smooth", "--out", "o")
+    code, out, err = cosim_main(*args, "--profile", "smooth", "--out", "o")
     assert code == 1, (out, err)
     summary = json.loads((tmp_path / "o" / "summary.json").read_text())
     assert summary["status"] == "failed"
@@ -110,7 +112,7 @@ def test_a_flight_into_the_ground_fails_where_it_hits(tmp_path, cosim_cli):
     assert last_alt < 50.0
 
 
-def test_a_pull_past_the_load_limit_fails_naming_the_limit(tmp_path, cosim_cli):
+def test_a_pull_past_the_load_limit_fails_naming_the_limit(tmp_path, cosim_main):
     """Full aft stick held (an open-loop elevator step) on a user's F-16 whose YAML allows
     4 g: its flight control system pulls about 6.9 g, past nz_max_g plus the 0.5 g margin for
     more than 0.5 s. The same stick on the shipped F-16 (7 g) stays inside."""
@@ -128,13 +130,13 @@ def test_a_pull_past_the_load_limit_fails_naming_the_limit(tmp_path, cosim_cli):
     text = text.replace("name: f16\n", "name: f16lim\n").replace("nz_max_g: 7.0", "nz_max_g: 4.0")
     (data / "aircraft" / "f16lim.yaml").write_text(text)
     base = ["--path", str(data), "fly", "--plan", "yank", "--profile", "smooth"]
-    code, out, err = cosim_cli(*base, "--aircraft", "f16lim", "--out", "o")
+    code, out, err = cosim_main(*base, "--aircraft", "f16lim", "--out", "o")
     assert code == 1, (out, err)
     summary = json.loads((tmp_path / "o" / "summary.json").read_text())
     reason = summary["status_reason"]
     assert "left its envelope (aircraft/f16lim.yaml)" in reason, reason
     assert "limits.nz_max_g 4" in reason and summary["duration_s"] < 7.0
-    code, out, err = cosim_cli(*base, "--aircraft", "f16", "--out", "o2")
+    code, out, err = cosim_main(*base, "--aircraft", "f16", "--out", "o2")
     assert code == 0, (out, err)
 
 

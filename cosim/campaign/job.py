@@ -113,6 +113,10 @@ def release_memory() -> None:
     previous = {s: signal.signal(s, lambda n, _: held.append(n)) for s in sigs} if main else {}
     try:
         gc.collect()
+        # what outlived a run is the process's long-lived state (the imported libraries, their
+        # 150 000 objects, and the caches): frozen, no later collection walks it again (a full
+        # collection of it took 0.1 s, a tenth of a short run)
+        gc.freeze()
         try:
             ctypes.CDLL("libc.so.6").malloc_trim(0)
         except (OSError, AttributeError):  # not glibc: nothing to trim
