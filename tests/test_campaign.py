@@ -89,13 +89,13 @@ def short_spec(
 
 
 def _fly_fighter_short(d: Path):
-    spec = short_spec(d, "fighter-washout", 25.0, figures=True)
+    spec = short_spec(d, "fighter-washout", 15.0, figures=True)
     return spec, run_campaign(spec, d / "out", workers=2, show_progress=False)
 
 
 @pytest.fixture(scope="session")
 def fighter_short(tmp_path_factory):
-    """The default campaign capped at 25 s, flown once for every test (and xdist worker) that
+    """The default campaign capped at 15 s, flown once for every test (and xdist worker) that
     reads it; a test that writes makes its own copy."""
     return shared_once(tmp_path_factory, "fighter-short", _fly_fighter_short)
 
@@ -125,7 +125,7 @@ def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short)
         "scc_y",
         "scc_z",
     }
-    assert {r[2] for r in rows} == {"whole", "turn180"}  # 25 s: level, then into the first turn
+    assert {r[2] for r in rows} == {"whole", "turn180"}  # 15 s: level, then into the first turn
     report = (out / "report.md").read_text()
     assert (
         "| Pilot vestibular output | Metric | whole baseline | whole tuned | "
@@ -203,7 +203,7 @@ def test_short_campaign_sets_the_published_table_beside_each_reading(fighter_sho
 
 def test_short_default_campaign_reproduces_its_stored_metrics(fighter_short):
     _, res = fighter_short
-    assert_golden(res.out / "metrics.csv", "fighter-washout-25s.metrics.csv")
+    assert_golden(res.out / "metrics.csv", "fighter-washout-15s.metrics.csv")
 
 
 def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short, tmp_path):
@@ -302,7 +302,7 @@ def test_one_worker_flies_a_subset_to_the_same_rows_and_resume_skips_it(fighter_
     _, res = fighter_short
     mcas, flights = ["tuned-tiltlimit", "mpc"], {"f16-fighter-aggressive"}
     data = yaml.safe_load((CAMPAIGNS / "fighter-washout.yaml").read_text())
-    data.update(duration_s=25.0, figures=False, mcas=mcas)
+    data.update(duration_s=15.0, figures=False, mcas=mcas)
     data["flights"] = [f for f in data["flights"] if f["profile"] == "aggressive"]
     spec = tmp_path / "subset.yaml"
     spec.write_text(yaml.safe_dump(data))
