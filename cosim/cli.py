@@ -298,7 +298,7 @@ def _bench(args: argparse.Namespace) -> int:
     from cosim.jobs.bench import BenchFlight, bench, format_bench
 
     flight = BenchFlight(
-        args.aircraft, args.plan, args.profile, args.mca, args.platform, args.campaign
+        args.aircraft, args.plan, args.profile, args.mca, args.platform, args.campaign, args.tune
     )
     b = bench(
         json_path=args.json, duration_s=args.duration, campaign_s=args.campaign_s, flight=flight
@@ -549,6 +549,12 @@ def build_parser() -> argparse.ArgumentParser:
         "--campaign",
         default="fighter-washout",
         help="the campaign whose throughput is timed (default fighter-washout, the default one)",
+    )
+    be.add_argument(
+        "--tune",
+        default="fighter-baseline",
+        help="the tune whose start and first population are timed, its flights capped by "
+        "--campaign-s (default fighter-baseline, the shipped one)",
     )
     be.set_defaults(func=_bench)
 

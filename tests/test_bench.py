@@ -11,7 +11,9 @@ from tests.conftest import ROOT
 def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     out = tmp_path / "bench.json"
     pair = ROOT / "tests" / "data" / "campaigns" / "bench-pair.yaml"
-    args = ("--duration", "4", "--campaign-s", "2", "--campaign", str(pair), "--json", str(out))
+    small = ROOT / "tests" / "data" / "tunes" / "bench-small.yaml"
+    args = ("--duration", "4", "--campaign-s", "2", "--campaign", str(pair), "--tune", str(small))
+    args += ("--json", str(out))
     code, text, err = cosim_main("bench", *args)
     assert code == 0, err
     b = json.loads(out.read_text())
@@ -23,6 +25,7 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
         "peak_rss_mb",
         "stages",
         "campaign_runs_per_min",
+        "tune_s",
     ):
         assert key in b, key
     assert b["frames"] == 480  # the 4 s asked for, at 120 Hz
@@ -44,3 +47,9 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     j = b["jit"]
     assert 0 < j["kernel_load_s"] < j["kernel_compile_s"] / 2 and j["numba_import_s"] > 0
     assert "compiled kernels, per process" in text
+    # the short tune: the start and scipy's smallest first population (5 for 2 parameters),
+    # each on the pair's one flight, capped like the campaign's runs, on every core
+    t = b["tune"]
+    assert (t["candidates"], t["runs"], t["run_s"], t["workers"]) == (6, 6, 2.0, cores)
+    assert b["tune_s"] == t["wall_s"] > 0
+    assert "short tune (" in text and "6 candidates, 6 2 s runs" in text

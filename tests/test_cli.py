@@ -40,6 +40,7 @@ def test_help_lists_the_commands(cosim_cli):
             "--mca tuned: not a preset of platform ffs (allowed: baseline, threshold",
         ),
         (["bench", "--platform", "ffs"], "--mca tuned: not a preset of platform ffs"),
+        (["bench", "--tune", "nonesuch"], "no such tune 'nonesuch'"),
     ],
 )
 def test_bad_input_gives_one_line_and_exit_2(cosim_main, tmp_path, args, needle):

@@ -7,8 +7,9 @@ with the MPC when the platform has an `mpc` preset (its QP solve times, median a
 the loop's speed); peak memory; what the compiled kernels cost a fresh process (numba's import,
 the kernels compiled, and read from numba's cache), apart from the steady state; and campaign
 throughput (runs per minute) on 1 worker and on
-all cores, on the default campaign or the one named (or its short version). Figures are ratios
-measured in the same run: machines are noisy.
+all cores, on the default campaign or the one named (or its short version); and a short tune
+(the shipped tune's start and first population, its flights capped like the campaign's) on all
+cores. Figures are ratios measured in the same run: machines are noisy.
 """
 
 from __future__ import annotations
@@ -25,11 +26,14 @@ import time
 from pathlib import Path
 
 import numpy as np
+import yaml
 
+from cosim import config, resources
 from cosim.aircraft import Aircraft, load_config
 from cosim.campaign.spec import load_spec
 from cosim.cueing import list_presets
 from cosim.jobs.campaign import run_campaign
+from cosim.jobs.tune import load_tune, tune
 from cosim.recorder import write_atomic
 from cosim.run import Run, RunSpec
 from cosim.signals import Controls
@@ -60,6 +64,7 @@ class BenchFlight:
     mca: str = "tuned"
     platform: str = "sivor"
     campaign: str = "fighter-washout"
+    tune: str = "fighter-baseline"
 
     def label(self) -> str:
         return (
@@ -131,6 +136,35 @@ def _throughput(workers: int, duration_s: float | None, campaign: str) -> float:
     return 60.0 * len(res.results) / wall
 
 
+def _short_tune(name: str, duration_s: float | None, workers: int) -> dict:
+    """The tune as shipped but stopped after its first population (optimizer.maxiter 0: the
+    start, then popsize × parameters candidates, every one on each of the campaign's flights),
+    its flights capped at duration_s if given; its wall time on `workers` workers. What a
+    generation costs, which the whole tune repeats maxiter more times."""
+    t = load_tune(name)
+    data = config.load_yaml(t.source)
+    if resources.is_path(data["campaign"]):  # relative to the shipped file, which stays put
+        data["campaign"] = str((t.source.parent / data["campaign"]).resolve())
+    data["optimizer"] = {**data.get("optimizer", {}), "maxiter": 0}
+    if duration_s is not None:
+        data["duration_s"] = min(duration_s, data.get("duration_s") or duration_s)
+    with tempfile.TemporaryDirectory() as d:
+        spec = Path(d) / f"{t.spec.name}.yaml"
+        spec.write_text(yaml.safe_dump(data, sort_keys=False))
+        t0 = time.perf_counter()
+        res = tune(spec, Path(d) / "out", workers=workers, show_progress=False)
+        wall = time.perf_counter() - t0
+    flights = len(t.campaign["flights"])
+    return {
+        "name": name,
+        "candidates": res["evaluations"],
+        "runs": res["evaluations"] * flights,
+        "run_s": data.get("duration_s"),
+        "workers": workers,
+        "wall_s": wall,
+    }
+
+
 _WARMUP = (
     "import time; t0 = time.perf_counter(); import numba; t1 = time.perf_counter(); "
     "import cosim.platforms.ik_kernel; print(t1 - t0, time.perf_counter() - t1)"
@@ -163,6 +197,7 @@ def bench(
     campaign_s: float | None = None,
     flight: BenchFlight = BenchFlight(),
 ) -> dict:
+    load_tune(flight.tune)  # a mistake in it is answered before anything is timed
     run, res, wall, timers = _instrumented_run(duration_s, flight)
     frames = res.frames
     dt = 1.0 / run.spec.base_hz
@@ -191,6 +226,7 @@ def bench(
     thr = {1: _throughput(1, campaign_s, flight.campaign)}
     if cores > 1:
         thr[cores] = _throughput(cores, campaign_s, flight.campaign)
+    short_tune = _short_tune(flight.tune, campaign_s, cores)
     out = {
         "flight": flight.label(),
         "frames": frames,
@@ -208,6 +244,8 @@ def bench(
         "campaign_speedup": thr.get(cores, thr[1]) / thr[1],
         "campaign": flight.campaign,
         "campaign_run_s": campaign_s,
+        "tune_s": short_tune["wall_s"],
+        "tune": short_tune,
         "machine": {"cores": cores, "platform": os.uname().machine},
     }
     if json_path is not None:
@@ -248,4 +286,10 @@ def format_bench(b: dict) -> str:
     lines += [f"campaign throughput ({b['campaign']}, {length}):"]
     lines += [f"  {k} worker(s): {v:6.1f} runs/min" for k, v in b["campaign_runs_per_min"].items()]
     lines.append(f"  speed-up on all cores: {b['campaign_speedup']:.2f}")
+    t = b["tune"]
+    length = "whole flights" if t["run_s"] is None else f"{t['run_s']:g} s runs"
+    lines.append(
+        f"short tune ({t['name']}, start and first population: {t['candidates']} candidates, "
+        f"{t['runs']} {length}, {t['workers']} worker(s)): {b['tune_s']:.1f} s"
+    )
     return "\n".join(lines)
