@@ -554,7 +554,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--tune",
         default="fighter-baseline",
         help="the tune whose start and first population are timed, its flights capped by "
-        "--campaign-s (default fighter-baseline, the shipped one)",
+        "--campaign-s (default fighter-baseline, the shipped one; none: no tune timed)",
     )
     be.set_defaults(func=_bench)
 

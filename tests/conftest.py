@@ -28,7 +28,7 @@ def cosim_cli(tmp_path):
 
 
 @pytest.fixture
-def cosim_main(tmp_path, capsys):
+def cosim_main(tmp_path, capfd):
     """The `cosim` command's main() in this process, in tmp_path (or cwd); returns (exit code,
     stdout, stderr) as cosim_cli does, without starting a Python and importing the chain again
     (3 s of a short job). For what the command answers; how its process starts, stops and
@@ -40,12 +40,12 @@ def cosim_main(tmp_path, capsys):
     def run(*args: str, cwd: Path | None = None):
         here, term = os.getcwd(), signal.getsignal(signal.SIGTERM)
         path = os.environ.get("COSIM_PATH")  # --path adds to it
-        capsys.readouterr()
+        capfd.readouterr()  # at the descriptors: what C code and pool workers write too
         os.chdir(cwd or tmp_path)
         try:
             code = cli.main(list(args))
-        except SystemExit as e:  # argparse's answer to a usage mistake
-            code = e.code
+        except SystemExit as e:  # argparse's answer to a usage mistake; as the interpreter maps it
+            code = 0 if e.code is None else e.code if isinstance(e.code, int) else 1
         finally:
             os.chdir(here)
             signal.signal(signal.SIGTERM, term)
@@ -53,7 +53,7 @@ def cosim_main(tmp_path, capsys):
                 os.environ.pop("COSIM_PATH", None)
             else:
                 os.environ["COSIM_PATH"] = path
-        out, err = capsys.readouterr()
+        out, err = capfd.readouterr()
         return code, out, err
 
     return run

@@ -5,6 +5,7 @@ import json
 import math
 import os
 
+from cosim.jobs.bench import format_bench
 from tests.conftest import ROOT
 
 
@@ -53,3 +54,7 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     assert (t["candidates"], t["runs"], t["run_s"], t["workers"]) == (6, 6, 2.0, cores)
     assert b["tune_s"] == t["wall_s"] > 0
     assert "short tune (" in text and "6 candidates, 6 2 s runs" in text
+    # with --tune none no tune is timed, and the text says so
+    assert "short tune: not timed (--tune none)" in format_bench(
+        {**b, "tune": None, "tune_s": None}
+    )

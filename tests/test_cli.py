@@ -182,7 +182,7 @@ def _tmpfs(path: Path, size: str) -> bool:
 
 @pytest.fixture
 def full_disk(tmp_path):
-    """A 256 KiB file system: a 20 s log (about 2 MB) fills it."""
+    """A 256 KiB file system: a 5 s log on the arm (about 850 kB) fills it."""
     disk = tmp_path / "disk"
     if not _tmpfs(disk, "256k"):
         pytest.skip("cannot mount a tmpfs here (needs root); the write's clean-up is unit-tested")
@@ -190,9 +190,18 @@ def full_disk(tmp_path):
     subprocess.run(["umount", str(disk)], check=True)
 
 
+def _pybullet_clients() -> list[int]:
+    from cosim.platforms.bullet import pb
+
+    return [c for c in range(64) if pb.isConnected(c)]
+
+
 def test_a_full_disk_is_one_line_naming_the_file_and_leaves_no_debris(cosim_main, full_disk):
     (full_disk / "earlier.txt").write_text("kept\n")
-    code, out, err = cosim_main("fly", "--duration", "20", "--out", "run", cwd=full_disk)
+    clients = _pybullet_clients()
+    argv = ("fly", "--duration", "5", "--mca", "baseline", "--out", "run")
+    code, out, err = cosim_main(*argv, cwd=full_disk)
+    assert _pybullet_clients() == clients  # the failed run let its PyBullet client go
     assert code == 2, err
     assert err == "cosim: error: run/log.csv: No space left on device\n"
     assert sorted(p.name for p in full_disk.rglob("*")) == ["earlier.txt", "run"]
@@ -223,13 +232,21 @@ def test_a_write_that_fails_keeps_the_old_file_and_leaves_no_temporary(tmp_path)
         ("nonsense", "DISPLAY=nonsense is not an X display name"),
     ],
 )
-def test_a_gui_session_without_a_display_says_so(cosim_main, monkeypatch, display, needle):
-    monkeypatch.delenv("DISPLAY", raising=False)
+def test_a_gui_session_without_a_display_says_so(tmp_path, display, needle):
+    """In a process of its own: PyBullet ends the whole process when no display answers."""
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
     if display is not None:
-        monkeypatch.setenv("DISPLAY", display)
-    code, _, err = cosim_main("session", "--gui", "--duration", "1")
-    assert code == 2, err
-    assert err.count("\n") == 1 and needle in err and "xvfb-run" in err
+        env["DISPLAY"] = display
+    p = subprocess.run(
+        [sys.executable, "-m", "cosim", "session", "--gui", "--duration", "1"],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        env=env,
+        timeout=120,
+    )
+    assert p.returncode == 2, p.stderr
+    assert p.stderr.count("\n") == 1 and needle in p.stderr and "xvfb-run" in p.stderr
 
 
 def test_a_bench_json_into_a_folder_is_refused_before_the_bench_runs(cosim_cli, tmp_path):

@@ -108,7 +108,7 @@ def test_a_park_pose_beyond_the_limits_is_refused_naming_the_key(tmp_path, park,
     assert str(folder / "platform.yaml") in str(e.value)
 
 
-def test_a_park_pose_that_touches_the_rail_is_refused_before_anything_flies(tmp_path, cosim_main):
+def test_a_park_pose_that_touches_the_rail_is_refused_before_anything_flies(tmp_path, cosim_cli):
     folder = _edited_sivor(
         tmp_path,
         "joints_deg: [0.0, -90.0, 110.0, 0.0, -20.0, 0.0]",
@@ -117,7 +117,7 @@ def test_a_park_pose_that_touches_the_rail_is_refused_before_anything_flies(tmp_
     with pytest.raises(ConfigError, match="park: at the park pose the platform touches rail"):
         Platform(load_platform(folder), DT).close()
     argv = ["fly", "--platform", str(folder), "--mca", "baseline", "--duration", "1"]
-    code, out, err = cosim_main(*argv, "--out", "o")
+    code, out, err = cosim_cli(*argv, "--out", "o")  # a new process: PyBullet's banner too
     assert code == 2 and err.count("\n") == 1 and "park:" in err, err  # (no PyBullet banner)
     assert not (tmp_path / "o" / "log.csv").exists()
 

@@ -38,7 +38,7 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
     out = Path(job.out_dir)
     result = {"run": job.name, "flight": job.flight, "mca": job.mca, "hash": job.hash}
     result["figures"] = job.figures  # a resume that asks for figures flies a run without them
-    partial = None
+    partial = run = None
     try:
         spec = config.build(RunSpec, job.run_spec, job.name)
         run = Run(spec)
@@ -88,6 +88,9 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
         result["traceback"] = traceback.format_exc(limit=5)
         if partial is not None:
             partial.to_csv()
+    finally:  # a run that failed before its outputs were written still lets PyBullet go
+        if run is not None and run.platform is not None:
+            run.platform.close()
     result["wall_s"] = round(time.perf_counter() - t0, 3)
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "result.json", json.dumps(result, indent=1) + "\n")
@@ -113,10 +116,12 @@ def release_memory() -> None:
     previous = {s: signal.signal(s, lambda n, _: held.append(n)) for s in sigs} if main else {}
     try:
         gc.collect()
-        # what outlived a run is the process's long-lived state (the imported libraries, their
-        # 150 000 objects, and the caches): frozen, no later collection walks it again (a full
-        # collection of it took 0.1 s, a tenth of a short run)
-        gc.freeze()
+        # once per process, after its first run (a pool worker froze at its start): what
+        # outlived it is then the imported libraries, 150 000 objects that every full collection
+        # walked again (0.1 s, a tenth of a short run). Only once: an object frozen while still
+        # in use would never be collected if it later became cyclic garbage
+        if gc.get_freeze_count() == 0:
+            gc.freeze()
         try:
             ctypes.CDLL("libc.so.6").malloc_trim(0)
         except (OSError, AttributeError):  # not glibc: nothing to trim

@@ -64,7 +64,7 @@ class BenchFlight:
     mca: str = "tuned"
     platform: str = "sivor"
     campaign: str = "fighter-washout"
-    tune: str = "fighter-baseline"
+    tune: str = "fighter-baseline"  # NO_TUNE: none timed
 
     def label(self) -> str:
         return (
@@ -136,18 +136,23 @@ def _throughput(workers: int, duration_s: float | None, campaign: str) -> float:
     return 60.0 * len(res.results) / wall
 
 
+NO_TUNE = "none"
+
+
 def _short_tune(name: str, duration_s: float | None, workers: int) -> dict:
     """The tune as shipped but stopped after its first population (optimizer.maxiter 0: the
-    start, then popsize × parameters candidates, every one on each of the campaign's flights),
-    its flights capped at duration_s if given; its wall time on `workers` workers. What a
-    generation costs, which the whole tune repeats maxiter more times."""
+    start, then scipy's max(5, popsize × parameters) candidates, each on every flight of the
+    campaign), its flights capped at duration_s if given; its wall time on `workers` workers.
+    What a generation costs, which the whole tune repeats maxiter more times."""
     t = load_tune(name)
     data = config.load_yaml(t.source)
     if resources.is_path(data["campaign"]):  # relative to the shipped file, which stays put
         data["campaign"] = str((t.source.parent / data["campaign"]).resolve())
-    data["optimizer"] = {**data.get("optimizer", {}), "maxiter": 0}
+    data["optimizer"] = {**(data.get("optimizer") or {}), "maxiter": 0}
     if duration_s is not None:
         data["duration_s"] = min(duration_s, data.get("duration_s") or duration_s)
+    # the length flown: the tune's cap, else its campaign's, else whole flights (None)
+    run_s = data.get("duration_s") or t.campaign.get("duration_s")
     with tempfile.TemporaryDirectory() as d:
         spec = Path(d) / f"{t.spec.name}.yaml"
         spec.write_text(yaml.safe_dump(data, sort_keys=False))
@@ -159,7 +164,7 @@ def _short_tune(name: str, duration_s: float | None, workers: int) -> dict:
         "name": name,
         "candidates": res["evaluations"],
         "runs": res["evaluations"] * flights,
-        "run_s": data.get("duration_s"),
+        "run_s": run_s,
         "workers": workers,
         "wall_s": wall,
     }
@@ -197,7 +202,8 @@ def bench(
     campaign_s: float | None = None,
     flight: BenchFlight = BenchFlight(),
 ) -> dict:
-    load_tune(flight.tune)  # a mistake in it is answered before anything is timed
+    if flight.tune != NO_TUNE:
+        load_tune(flight.tune)  # a mistake in it is answered before anything is timed
     run, res, wall, timers = _instrumented_run(duration_s, flight)
     frames = res.frames
     dt = 1.0 / run.spec.base_hz
@@ -222,11 +228,13 @@ def bench(
             "full_us_per_frame": 1e6 * mwall / mres.frames,
             "realtime_factor_full": dt * mres.frames / mwall,
         }
+        del mrun, mres  # not carried into the campaigns' runs (nor frozen by their collection)
+        gc.collect()
     cores = os.cpu_count() or 1
     thr = {1: _throughput(1, campaign_s, flight.campaign)}
     if cores > 1:
         thr[cores] = _throughput(cores, campaign_s, flight.campaign)
-    short_tune = _short_tune(flight.tune, campaign_s, cores)
+    short_tune = None if flight.tune == NO_TUNE else _short_tune(flight.tune, campaign_s, cores)
     out = {
         "flight": flight.label(),
         "frames": frames,
@@ -244,7 +252,7 @@ def bench(
         "campaign_speedup": thr.get(cores, thr[1]) / thr[1],
         "campaign": flight.campaign,
         "campaign_run_s": campaign_s,
-        "tune_s": short_tune["wall_s"],
+        "tune_s": None if short_tune is None else short_tune["wall_s"],
         "tune": short_tune,
         "machine": {"cores": cores, "platform": os.uname().machine},
     }
@@ -287,9 +295,12 @@ def format_bench(b: dict) -> str:
     lines += [f"  {k} worker(s): {v:6.1f} runs/min" for k, v in b["campaign_runs_per_min"].items()]
     lines.append(f"  speed-up on all cores: {b['campaign_speedup']:.2f}")
     t = b["tune"]
-    length = "whole flights" if t["run_s"] is None else f"{t['run_s']:g} s runs"
-    lines.append(
-        f"short tune ({t['name']}, start and first population: {t['candidates']} candidates, "
-        f"{t['runs']} {length}, {t['workers']} worker(s)): {b['tune_s']:.1f} s"
-    )
+    if t is None:
+        lines.append("short tune: not timed (--tune none)")
+    else:
+        length = "whole flights" if t["run_s"] is None else f"{t['run_s']:g} s runs"
+        lines.append(
+            f"short tune ({t['name']}, start and first population: {t['candidates']} "
+            f"candidates, {t['runs']} {length}, {t['workers']} worker(s)): {b['tune_s']:.1f} s"
+        )
     return "\n".join(lines)

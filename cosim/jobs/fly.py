@@ -11,5 +11,8 @@ from cosim.run import Run, RunSpec
 def fly(spec: RunSpec, out_dir: str | Path) -> Path:
     """Fly `spec` as fast as possible and write log.csv, summary.json and figures to `out_dir`."""
     run = Run(spec)
-    result = run.execute()
-    return write_outputs(result, out_dir, run)
+    try:
+        return write_outputs(run.execute(), out_dir, run)
+    finally:  # a run that failed before its outputs were written still lets PyBullet go
+        if run.platform is not None:
+            run.platform.close()
