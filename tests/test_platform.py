@@ -122,6 +122,21 @@ def test_a_park_pose_that_touches_the_rail_is_refused_before_anything_flies(tmp_
     assert not (tmp_path / "o" / "log.csv").exists()
 
 
+def test_what_a_platform_remembers_per_process_follows_its_urdf_not_only_its_yaml(tmp_path):
+    """The margins and the MPC box check are remembered by geometry: a copy whose URDF differs
+    (the same platform.yaml) gets its own; a byte-identical copy shares the shipped one's."""
+    from cosim.platforms.block import geometry_key
+
+    same, edited = tmp_path / "same" / "sivor", tmp_path / "edited" / "sivor"
+    for d in (same, edited):
+        shutil.copytree(ROOT / "platforms" / "sivor", d)
+    urdf = edited / SPEC.urdf
+    urdf.write_text(urdf.read_text() + "<!-- a user's edit -->\n")
+    keys = [geometry_key(load_platform(d)) for d in ("sivor", same, edited)]
+    assert keys[0] == keys[1] != keys[2]
+    assert geometry_key(load_platform("ffs"))  # a kind built from its YAML alone: no URDF read
+
+
 def test_arm_dimensions_are_the_data_sheet():
     a = SPEC.arm
     assert (

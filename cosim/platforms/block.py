@@ -14,6 +14,7 @@ each joint, or None to query PyBullet every time), and `bullet` (set_joints, con
 
 from __future__ import annotations
 
+import hashlib
 import itertools
 import math
 from collections import deque
@@ -877,9 +878,17 @@ class PlatformBlock:
 _MARGINS: dict[str, dict[str, float]] = {}
 
 
+def geometry_key(spec) -> str:
+    """What a platform's geometry depends on: its spec and, for a kind built from a URDF, the
+    URDF's bytes (the YAML only names the file, which a user's copy may change)."""
+    urdf = getattr(spec, "urdf", None)
+    digest = hashlib.sha256((spec.folder / urdf).read_bytes()).hexdigest() if urdf else ""
+    return config_hash(spec, digest)
+
+
 def margins_cached(spec, platform: PlatformBlock) -> dict[str, float]:
-    """Margins of a platform spec, computed once per process (they depend on the spec only)."""
-    key = config_hash(spec)
+    """Margins of a platform, computed once per process (they depend on its geometry only)."""
+    key = geometry_key(spec)
     if key not in _MARGINS:
         _MARGINS[key] = platform.margins()
     return _MARGINS[key]
@@ -929,8 +938,8 @@ _FITS: dict[tuple, bool] = {}
 
 
 def box_fits_cached(platform: PlatformBlock, box: Box) -> bool:
-    """`box_fits` of a platform spec and box, computed once per process."""
-    key = (config_hash(platform.spec), box)
+    """`box_fits` of a platform and box, computed once per process."""
+    key = (geometry_key(platform.spec), box)
     if key not in _FITS:
         _FITS[key] = box_fits(platform, box)
     return _FITS[key]
