@@ -244,7 +244,7 @@ def _convert_dataclass(cls: Any, value: Any, source: str, key: str) -> Any:
         allowed = ", ".join(sorted(fields))
         path = f"{key}.{unknown[0]}" if key else str(unknown[0])
         raise ConfigError(f"{source}: {path}: unknown key, allowed keys: {allowed}")
-    hints = typing.get_type_hints(cls)
+    hints = _type_hints(cls)
     kwargs = {}
     for name, f in fields.items():
         sub = f"{key}.{name}" if key else name
@@ -276,6 +276,13 @@ def to_plain(obj: Any) -> Any:
     if isinstance(obj, (dict, types.MappingProxyType)):
         return {k: to_plain(v) for k, v in obj.items()}
     return obj
+
+
+@functools.cache
+def _type_hints(cls: type) -> dict[str, Any]:
+    """A dataclass's resolved field types: resolving them evaluates every annotation's text
+    again (0.25 ms a class; a run builds some 90 dataclasses from YAML)."""
+    return typing.get_type_hints(cls)
 
 
 def config_hash(*objs: Any) -> str:

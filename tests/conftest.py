@@ -107,7 +107,7 @@ LONGEST_FIRST = (
     "reference",
     "test_short_transport_threshold_campaign_reports_onsets",
     "fighter",
-    "test_a_campaign_with_the_mpc_writes_its_report_and_figures",
+    "test_the_shipped_mpc_campaign_flies_and_reports_every_mca",
     "default",
     "ffs_delay",
     "test_short_transport_ffs_campaign_on_the_hexapod",

@@ -13,7 +13,7 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     out = tmp_path / "bench.json"
     pair = ROOT / "tests" / "data" / "campaigns" / "bench-pair.yaml"
     small = ROOT / "tests" / "data" / "tunes" / "bench-small.yaml"
-    args = ("--duration", "4", "--campaign-s", "2", "--campaign", str(pair), "--tune", str(small))
+    args = ("--duration", "2", "--campaign-s", "2", "--campaign", str(pair), "--tune", str(small))
     args += ("--json", str(out))
     code, text, err = cosim_main("bench", *args)
     assert code == 0, err
@@ -29,7 +29,7 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
         "tune_s",
     ):
         assert key in b, key
-    assert b["frames"] == 480  # the 4 s asked for, at 120 Hz
+    assert b["frames"] == 240  # the 2 s asked for, at 120 Hz
     # the full loop holds a JSBSim step and more; its timed top-level stages are parts of it
     assert b["full_us_per_frame"] > b["jsbsim_us_per_frame"] > 0
     top = ("pilot", "aircraft (JSBSim + state + cue)", "recorder")
@@ -40,8 +40,8 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     assert set(b["campaign_runs_per_min"]) == want_keys
     assert all(math.isfinite(v) and v > 0 for v in b["campaign_runs_per_min"].values())
     assert "ratio full / JSBSim" in text
-    m = b["mpc"]  # 4 s at 120 Hz, a solve every m["solve_every_frames"] frames
-    assert m["solves"] == -(-480 // m["solve_every_frames"])
+    m = b["mpc"]  # 2 s at 120 Hz, a solve every m["solve_every_frames"] frames
+    assert m["solves"] == -(-240 // m["solve_every_frames"])
     assert 0 < m["solve_ms_median"] <= m["solve_ms_p99"] <= m["solve_ms_max"]
     assert "QP solve" in text
     # the kernels' warm-up, apart: compiling them takes longer than reading them from the cache

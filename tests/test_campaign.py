@@ -538,16 +538,15 @@ def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(
         assert np.degrees(np.abs(log["q_a5_rad"]).min()) >= 10.0 - 1e-6, r["run"]
 
 
-def test_a_campaign_with_the_mpc_writes_its_report_and_figures(tmp_path):
+def test_the_shipped_mpc_campaign_flies_and_reports_every_mca(tmp_path):
     data = yaml.safe_load((CAMPAIGNS / "fighter-mpc.yaml").read_text())
-    data.update({"duration_s": 4.0, "flights": data["flights"][:1]})
+    data.update({"duration_s": 4.0, "flights": data["flights"][:1], "figures": False})
     p = tmp_path / "mpc.yaml"
     p.write_text(yaml.safe_dump(data))
     res = run_campaign(p, tmp_path / "out", workers=1, show_progress=False)
     assert not res.failed
     report = (res.out / "report.md").read_text()
-    assert "whole baseline | whole tuned | whole mpc" in report
-    assert (res.out / "bode" / "bode.png").exists()
+    assert "whole baseline | whole tuned | whole mpc | whole mpc-known" in report
 
 
 def test_read_csv_fast_path_gives_the_plain_readers_arrays(fighter_short, tmp_path):

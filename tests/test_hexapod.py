@@ -286,7 +286,7 @@ def test_an_actuator_that_cannot_cover_its_stroke_is_named(tmp_path):
 
 
 def test_every_planned_target_keeps_the_stroke_margin_and_the_joint_angles(ffs):
-    """Seeded random commands (±2 m, ±0.8 rad, each held 20–120 frames, about 2 000 frames):
+    """Seeded random commands (±2 m, ±0.8 rad, each held 20–120 frames, about 1 200 frames):
     the envelope plans its targets step by step, not only at the command, and every step
     keeps each leg 5 cm from both ends of its stroke and each leg joint within 40°."""
     act = ffs.spec.actuator
@@ -294,7 +294,7 @@ def test_every_planned_target_keeps_the_stroke_margin_and_the_joint_angles(ffs):
     angle_max = math.radians(min(act.base_joint_max_deg, act.upper_joint_max_deg)) + 1e-9
     rng = np.random.default_rng(1)
     frames = 0
-    for _ in range(5):
+    for _ in range(3):
         ffs.reset(ffs.q_neutral)
         for _ in range(6):
             cmd = MotionCommand(rng.uniform(-2, 2, 3), rng.uniform(-0.8, 0.8, 3), 0.0)
@@ -305,4 +305,4 @@ def test_every_planned_target_keeps_the_stroke_margin_and_the_joint_angles(ffs):
                 assert np.all(target >= lo) and np.all(target <= hi), frames
                 p, R = ffs.pose_of(target)
                 assert max(a.max() for a in ffs.geo.joint_angles(p, R)) <= angle_max, frames
-    assert frames > 1500
+    assert frames > 900

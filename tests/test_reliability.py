@@ -265,8 +265,9 @@ def test_killed_workers_fail_their_runs_keep_partial_logs_and_rerun_resumes(tmp_
     spec = _short_spec(tmp_path)
     out = tmp_path / "out"
     proc = _start(spec, out)
+    # at once: the two workers started their first runs together, so both are flying one, and
+    # the run whose partial log is there has frames to keep (a 12 s run is over in about 0.6 s)
     assert _wait_for_partial_logs(out), "no run started"
-    time.sleep(0.5)
     # the busiest of the forkserver's children is a worker flying a run (the others: an idle
     # worker or the progress manager): SIGKILL it
     server = [p for p in _children(proc.pid) if b"forkserver" in _cmdline(p)]
