@@ -37,7 +37,7 @@ def _specs(tmp_path, duration=TUNE_S, params=None):
             {"key": "translational.wn_rps.0", "lower": 1.0, "upper": 6.0},
             {"key": "tilt.wn_rps.0", "lower": 1.0, "upper": 8.0},
         ],
-        "optimizer": {"popsize": 3, "maxiter": 1, "seed": 0},
+        "optimizer": {"popsize": 2, "maxiter": 1, "seed": 0},
     }
     p = tmp_path / "tune.yaml"
     p.write_text(yaml.safe_dump(t))
@@ -99,8 +99,9 @@ def small(tmp_path_factory):
 def test_every_candidate_is_scored_from_its_campaign(small):
     d, r = small
     rows = list(csv.DictReader((r["out"] / "tune.csv").open()))
-    # the start, then (maxiter + 1) populations of popsize × parameters
-    assert len(rows) == r["evaluations"] == 1 + 2 * 3 * 2
+    # the start, then (maxiter + 1) populations of popsize × parameters, which scipy makes at
+    # least 5 (2 × 2 here)
+    assert len(rows) == r["evaluations"] == 1 + 2 * 5
     start = _whole_rmse(_result(r["out"], 0, "small-g000-c000"))
     for row in rows:
         res = _result(r["out"], int(row["generation"]), row["candidate"])
