@@ -115,6 +115,5 @@ def write_outputs(
         plot_flight_path(result.recorder, out / "flight_path.png", title=_title(result))
     if run is not None and run.platform is not None:
         run.platform.snapshot_least_clearance(out / "least_clearance.png")
-        run.platform.close()
     write_atomic(out / "summary.json", json.dumps(summary(result), indent=2) + "\n")
     return out

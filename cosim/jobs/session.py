@@ -252,15 +252,17 @@ def session(
         rt["key_to_command_ms_p99"] = float(np.percentile(lat, 99))
         rt["key_to_command_frames_of_pipeline"] = pipe_frames
     info = {"ended": flags["reason"], "realtime": rt, "park": park, "keys": len(key_log)}
-    if record is not None:
-        d = write_outputs(result, record, run)
-        s = json.loads((d / "summary.json").read_text())
-        s.update({"session": info, "realtime": rt})
-        write_atomic(d / "summary.json", json.dumps(s, indent=2) + "\n")
-        lines = ["t_s,wall_s,key"] + [f"{t!r},{w - t_wall0!r},{k}" for t, w, k in key_log]
-        write_atomic(d / "keys.csv", "\n".join(lines) + "\n")
-    else:
-        summary(result)
+    try:
+        if record is not None:
+            d = write_outputs(result, record, run)
+            s = json.loads((d / "summary.json").read_text())
+            s.update({"session": info, "realtime": rt})
+            write_atomic(d / "summary.json", json.dumps(s, indent=2) + "\n")
+            lines = ["t_s,wall_s,key"] + [f"{t!r},{w - t_wall0!r},{k}" for t, w, k in key_log]
+            write_atomic(d / "keys.csv", "\n".join(lines) + "\n")
+        else:
+            summary(result)
+    finally:
         run.platform.close()
     print(
         f"session ended: {flags['reason']}; platform parked: {park['parked']}", file=out, flush=True
