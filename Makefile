@@ -17,6 +17,8 @@ $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	@# numba's cache, filled once here rather than by every test worker and campaign process at once
+	$(BIN)/python -c 'import cosim.platforms.ik_kernel, cosim.lti_kernel as k; k.kernel()'
 	touch $(STAMP)
 
 # the optional Ray executor (`--executor ray`), for the tests that use it

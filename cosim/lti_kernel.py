@@ -26,11 +26,13 @@ def simulate(
 ) -> np.ndarray:
     """y of the filter (A, B, C, D) for the input u, from the state x0 (C-contiguous float64
     arrays)."""
-    return _kernel()(A, B, C, D, u, x0)
+    return kernel()(A, B, C, D, u, x0)
 
 
 @functools.cache
-def _kernel() -> Callable:
+def kernel() -> Callable:
+    """`simulate_loop` compiled: by numba at a machine's first call, read from numba's cache at
+    every later one (`make setup` makes that first call)."""
     from numba import njit
 
     return njit(_SIGNATURE, cache=True)(simulate_loop)
