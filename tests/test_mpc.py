@@ -47,6 +47,13 @@ def test_presets_load_and_a_bad_future_is_named(params, tmp_path):
         load_preset("sivor", str(bad))
 
 
+def _box(preset: str):
+    from cosim.platforms.block import Box
+
+    p = load_preset("sivor", preset)
+    return Box(p.rail.p_m, (p.x.p_m, p.y.p_m, p.z.p_m), (p.roll.p_deg, p.pitch.p_deg, p.yaw.p_deg))
+
+
 @pytest.mark.parametrize("preset", ["mpc", "mpc-known"])
 def test_every_corner_of_the_box_is_reachable_and_clear(preset, sivor):
     """The box the MPC keeps the cockpit in lies inside the platform's motion envelope: each of
@@ -54,10 +61,10 @@ def test_every_corner_of_the_box_is_reachable_and_clear(preset, sivor):
     the way the envelope gets there (its configuration, the wrist off its singularity, A3's
     range) and the envelope's 0.20 m clear of everything; a box 10 % larger on every arm axis
     does not fit (it is not needlessly small)."""
-    from cosim.platforms.block import Box, box_fits
+    from cosim.platforms.block import box_fits
 
     p = load_preset("sivor", preset)
-    box = Box(p.rail.p_m, (p.x.p_m, p.y.p_m, p.z.p_m), (p.roll.p_deg, p.pitch.p_deg, p.yaw.p_deg))
+    box = _box(preset)
     assert sivor.envelope_m == pytest.approx(0.20)
     assert box_fits(sivor, box)
     assert not box_fits(sivor, box, 1.1)
@@ -69,6 +76,23 @@ def test_every_corner_of_the_box_is_reachable_and_clear(preset, sivor):
         assert d.p_m <= lin * min(m[f"+{a}"], m[f"-{a}"])
     for d, a in ((p.roll, "roll"), (p.pitch, "pitch"), (p.yaw, "yaw")):
         assert d.p_deg <= lin * min(m[f"+{a}"], m[f"-{a}"])
+
+
+@pytest.mark.parametrize("points", [3, pytest.param(5, marks=pytest.mark.slow)])
+def test_the_box_is_reachable_and_clear_inside_too_on_a_grid(points, sivor):
+    """Not only its corners: every pose of a grid of 3 (5 in the slow tier) values per axis,
+    3⁷ = 2 187 (5⁷ = 78 125) of them, each reached from neutral the way the envelope gets
+    there, is the envelope's 0.20 m clear. Measured least clearances: corners 0.227 m, 3⁷
+    0.223 m, 5⁷ 0.214 m (x at −0.2 m, z, pitch and yaw at their + bounds, y at +0.225 m and
+    roll at −11° inside: not a corner)."""
+    from cosim.platforms.block import box_least_clearance
+
+    box = _box("mpc")
+    assert _box("mpc-known") == box
+    corners = box_least_clearance(sivor, box, 2)
+    least = box_least_clearance(sivor, box, points)
+    assert least is not None and least >= sivor.envelope_m
+    assert least <= corners  # the corners are among its poses
 
 
 def test_an_mpc_whose_box_is_outside_the_envelope_is_refused_naming_its_file(tmp_path, cosim_main):

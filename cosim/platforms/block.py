@@ -904,7 +904,30 @@ class Box:
     rpy_deg: tuple[float, float, float]
 
 
-CORNER_STEPS = 100  # a box's corner is followed from neutral in this many equal steps
+CORNER_STEPS = 100  # a box's pose is followed from neutral in this many equal steps
+
+
+def _box_poses(platform: PlatformBlock, box: Box, share: float, points: int):
+    """The box's grid of `points` values per axis (its corners at 2), its platform axes scaled
+    by share, the rail over its own range (held at 0 without one): per pose, its joints
+    followed from neutral along the straight way in CORNER_STEPS steps, each step's joints from
+    the last's as the envelope finds them (`_ik_near`, `_admissible`), or None where a step
+    finds none."""
+    rpy = np.radians(box.rpy_deg) * share
+    xyz = np.array(box.xyz_m) * share
+    values = np.linspace(-1.0, 1.0, points)
+    rails = values * box.rail_m if platform.rail_travel_m > 0 else [0.0]
+    for rail, *s in itertools.product(rails, *[values] * 6):
+        pos = np.array([rail + s[0] * xyz[0], s[1] * xyz[1], s[2] * xyz[2]])
+        euler = np.array(s[3:]) * rpy
+        q = platform.q_neutral
+        for k in range(1, CORNER_STEPS + 1):
+            f = k / CORNER_STEPS
+            q = platform._ik_near(MotionCommand(f * pos, f * euler, f * rail), q)
+            if q is None or not platform._admissible(q):
+                q = None
+                break
+        yield q
 
 
 def box_fits(platform: PlatformBlock, box: Box, share: float = 1.0) -> bool:
@@ -913,23 +936,32 @@ def box_fits(platform: PlatformBlock, box: Box, share: float = 1.0) -> bool:
     from neutral along the straight way in CORNER_STEPS steps, each step's joints from the
     last's as the envelope finds them (`_ik_near`, `_admissible`: on the arm its
     configuration, the wrist margin, A3's range, at most 3° a joint)."""
-    rpy = np.radians(box.rpy_deg) * share
-    xyz = np.array(box.xyz_m) * share
     try:
-        for s in itertools.product((-1.0, 1.0), repeat=7):
-            rail = s[0] * box.rail_m if platform.rail_travel_m > 0 else 0.0
-            pos = np.array([rail + s[1] * xyz[0], s[2] * xyz[1], s[3] * xyz[2]])
-            euler = np.array(s[4:]) * rpy
-            q = platform.q_neutral
-            for k in range(1, CORNER_STEPS + 1):
-                f = k / CORNER_STEPS
-                q = platform._ik_near(MotionCommand(f * pos, f * euler, f * rail), q)
-                if q is None or not platform._admissible(q):
-                    return False
+        for q in _box_poses(platform, box, share, 2):
+            if q is None:
+                return False
             platform.bullet.set_joints(q)
             if platform.bullet.contact().clearance_m < platform.envelope_m:
                 return False
         return True
+    finally:
+        platform.bullet.set_joints(platform.q_neutral)
+
+
+def box_least_clearance(platform: PlatformBlock, box: Box, points: int = 3) -> float | None:
+    """The least clearance (m, at most 0 where anything touches) over the box's grid of
+    `points` values per axis (`points`⁷ poses with the rail, the corners among them), each
+    reached as `box_fits` reaches a corner; None if one is not reached. A sample, not a bound:
+    between its poses the envelope checks every target at run time."""
+    least = math.inf
+    try:
+        for q in _box_poses(platform, box, 1.0, points):
+            if q is None:
+                return None
+            platform.bullet.set_joints(q)
+            c = platform.bullet.contact()
+            least = min(least, min(c.clearance_m, 0.0) if c.colliding else c.clearance_m)
+        return least
     finally:
         platform.bullet.set_joints(platform.q_neutral)
 
