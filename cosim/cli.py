@@ -215,9 +215,9 @@ def _campaign(args: argparse.Namespace) -> int:
     from cosim.jobs.campaign import run_campaign
 
     res = run_campaign(args.spec, args.out, force=args.force, **_executor(args, "campaign"))
-    n_fail = len(res.failed)
+    n_fail, n = len(res.failed), len(res.results)
     print(
-        f"{len(res.results)} runs ({res.skipped} already done, {n_fail} failed, "
+        f"{n} run{'s' * (n != 1)} ({res.skipped} already done, {n_fail} failed, "
         f"{len(res.invalid)} invalid): "
         f"report {res.out / 'report.md'}, metrics {res.out / 'metrics.csv'}"
     )

@@ -87,6 +87,10 @@ def save_figure(fig, path: str | Path, dpi: int = 100, margins: dict | None = No
     return path
 
 
+def _count(n: int, noun: str) -> str:
+    return f"{n} {noun}{'s' * (n != 1)}"
+
+
 def _cols(log: Recorder | Mapping[str, np.ndarray]) -> Mapping[str, np.ndarray]:
     return log.columns() if isinstance(log, Recorder) else log
 
@@ -278,7 +282,8 @@ def campaign_report(
     invalid = [r for r in results if r.get("status") in COMPLETED[1:]]
     failed = [r for r in results if r.get("status") not in COMPLETED]
     lines += [
-        f"{len(results)} runs ({len(flights)} flights × {len(mcas)} MCAs) on platform "
+        f"{_count(len(results), 'run')} ({_count(len(flights), 'flight')} × "
+        f"{_count(len(mcas), 'MCA')}) on platform "
         f"`{spec.platform}`, {len(ok)} ok, {len(invalid)} invalid (collided, halted or "
         f"incomplete: their metrics are marked *invalid*), {len(failed)} failed. "
         "Metrics follow the SIVOR study: the error vest_ac − vest_sim is zero within the "
