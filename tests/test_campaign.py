@@ -486,6 +486,8 @@ def test_campaign_cli_prints_where_the_report_is(tmp_path, cosim_main):
     code, out, err = cosim_main("campaign", str(spec), "--out", "o", "--workers", "1", "--quiet")
     assert code == 0, err
     assert "report" in out and str(Path("o") / "report.md") in out
+    assert out.startswith("2 runs (0 already done, 0 failed, 0 invalid): ")
+    assert "2 runs (2 flights × 1 MCA) on platform" in (tmp_path / "o" / "report.md").read_text()
     shutil.rmtree(tmp_path / "o")
 
 
