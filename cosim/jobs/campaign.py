@@ -112,8 +112,6 @@ def run_campaign(
     """Fly a campaign (a spec built in memory, or one by name or path), resuming what an
     earlier call into the same `out_dir` finished. An `out_dir` that holds another campaign
     is refused unless `force`."""
-    if executor == "process" and (workers or os.cpu_count() or 1) > 1:
-        _start_forkserver()  # it imports the chain while this process checks the spec
     if isinstance(spec, CampaignSpec):
         spec = check_spec(spec, f"campaign '{spec.name}'")
         spec_text = yaml.safe_dump(config.to_plain(spec), sort_keys=False)
@@ -318,33 +316,17 @@ WORKER_PRELOAD = [
 ]
 
 
-def _forkserver_context():
-    import multiprocessing as mp
-
-    ctx = mp.get_context("forkserver")
-    ctx.set_forkserver_preload(WORKER_PRELOAD)
-    return ctx
-
-
-def _start_forkserver() -> None:
-    """The pool's forkserver started, if it is not running: it spends about 2 s importing
-    `WORKER_PRELOAD`, and its first child waits for that, not for whatever this process does
-    meanwhile."""
-    from multiprocessing import forkserver
-
-    _forkserver_context()
-    forkserver.ensure_running()
-
-
 def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, started) -> None:
     """Runs on a process pool forked from a forkserver (a clean process that has imported the
     chain once, `WORKER_PRELOAD`; in one Python process, every campaign's workers come from
     the same one). A worker that dies (killed, out of memory) fails the runs that were on the
     pool with the error; Ctrl-C cancels what has not started, stops the workers and
     propagates, keeping every run already finished."""
+    import multiprocessing as mp
     from concurrent.futures.process import BrokenProcessPool
 
-    ctx = _forkserver_context()
+    ctx = mp.get_context("forkserver")
+    ctx.set_forkserver_preload(WORKER_PRELOAD)
     manager = SyncManager(ctx=ctx)
     env = dict(os.environ)
     manager.start(die_with_parent, (os.getpid(), env))  # the progress queue's server ends with us
