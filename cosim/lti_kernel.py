@@ -32,7 +32,7 @@ def simulate(
 @functools.cache
 def kernel() -> Callable:
     """`simulate_loop` compiled: by numba at a machine's first call, read from numba's cache at
-    every later one (`make setup` makes that first call)."""
+    each later process's first (`make setup` makes the machine's first)."""
     from numba import njit
 
     return njit(_SIGNATURE, cache=True)(simulate_loop)

@@ -85,12 +85,12 @@ def test_the_box_is_reachable_and_clear_inside_too_on_a_grid(points, sivor):
     there, is the envelope's 0.20 m clear. Measured least clearances: corners 0.227 m, 3⁷
     0.223 m, 5⁷ 0.214 m (x at −0.2 m, z, pitch and yaw at their + bounds, y at +0.225 m and
     roll at −11° inside: not a corner)."""
-    from cosim.platforms.block import box_least_clearance
+    from cosim.platforms.block import box_least_clearance_m
 
     box = _box("mpc")
     assert _box("mpc-known") == box
-    corners = box_least_clearance(sivor, box, 2)
-    least = box_least_clearance(sivor, box, points)
+    corners = box_least_clearance_m(sivor, box, 2)
+    least = box_least_clearance_m(sivor, box, points)
     assert least is not None and least >= sivor.envelope_m
     assert least <= corners  # the corners are among its poses
 

@@ -948,7 +948,7 @@ def box_fits(platform: PlatformBlock, box: Box, share: float = 1.0) -> bool:
         platform.bullet.set_joints(platform.q_neutral)
 
 
-def box_least_clearance(platform: PlatformBlock, box: Box, points: int = 3) -> float | None:
+def box_least_clearance_m(platform: PlatformBlock, box: Box, points: int = 3) -> float | None:
     """The least clearance (m, at most 0 where anything touches) over the box's grid of
     `points` values per axis (`points`⁷ poses with the rail, the corners among them), each
     reached as `box_fits` reaches a corner; None if one is not reached. A sample, not a bound:
