@@ -868,3 +868,40 @@ def test_after_a_halt_the_joints_take_every_target_on_the_way_home(platform):
     for _ in range(300):
         f = p.step(cmd())
         assert f.q == pytest.approx(p.q_last_target, abs=1e-9)
+
+
+def test_the_compiled_step_planner_plans_the_interpreters_step_to_the_bit(platform):
+    """`Platform._follow` (its kernel, PyBullet queried between calls) against the block's
+    `_follow` in the interpreter, from random targets, speeds, aims and last clearances near
+    and far from the obstacles: the same joints, speeds and reached flag to the last bit, the
+    same queries counted, the same braking frames; each of the planner's ends is among them."""
+    from cosim.platforms.block import PlatformBlock
+
+    p = platform
+    rng = np.random.default_rng(11)
+    lower, upper = p.limiter.lower, p.limiter.upper
+    ends = {"reached": 0, "short": 0, "braked": 0, "queried": 0}
+    for _ in range(400):
+        target = np.clip(p.q_neutral + rng.uniform(-0.4, 0.4, 7), lower, upper)
+        # moving at u, within (or beyond) a frame's speed change of it, toward an aim a
+        # frame away at u or farther
+        u = rng.uniform(-0.5, 0.5, 7) * p.limiter.vmax
+        adt = p.limiter.amax * DT
+        speed = (u + rng.uniform(-1.0, 1.0, 7) * adt * rng.choice([0.5, 3.0])).tolist()
+        aim = (target + u * DT * rng.choice([1.0, 5.0, 100.0])).tolist()
+        aim_prev = (np.array(aim) - u * DT).tolist()
+        clear = float(rng.uniform(0.1, 1.0))
+        got = []
+        for follow in (Platform._follow, PlatformBlock._follow):
+            p.q_last_target, p._tv, p._aim_prev = target.copy(), list(speed), list(aim_prev)
+            p._actual = (target.tolist(), clear)
+            p.target_queries = p.braking_frames = 0
+            got.append((follow(p, list(aim)), p.target_queries, p.braking_frames))
+        assert got[0] == got[1]
+        (_, _, reached), queries, braked = got[0]
+        ends["reached"] += reached
+        ends["braked"] += braked
+        ends["short"] += not reached and not braked
+        ends["queried"] += queries > 0
+    assert min(ends.values()) >= 5, ends
+    p.reset(p.q_neutral)

@@ -19,6 +19,7 @@ from cosim.platforms import JointAxis
 from cosim.platforms.block import PROJECTION_STEPS, PlatformBlock, PlatformFrame, margins_cached
 from cosim.platforms.bullet import BulletPlatform
 from cosim.platforms.config import PlatformSpec
+from cosim.platforms.follow_kernel import BRAKED, REACHED, UNKNOWN, follow
 from cosim.platforms.ik_kernel import farthest
 from cosim.platforms.kinematics import Chain, Pose, sim_command_to_urdf, urdf_to_sim_pose
 from cosim.platforms.limiter import JointLimiter
@@ -102,6 +103,13 @@ class Platform(PlatformBlock):
         self.limiter = JointLimiter(lower, upper, ch.vmax, ch.amax, dt_s)
         self.box = margins_cached(spec, self)
         self._init_neutral(q_neutral)
+        # `_follow`'s fixed inputs and outputs, as its kernel takes them
+        self._follow_fixed = (
+            np.array(self._plan_limits, dtype=float),
+            np.array([*self.a3_range, self.wrist_min], dtype=float),
+            np.array(self.levers, dtype=float),
+        )
+        self._follow_out = (np.empty(7), np.empty(7), np.empty(7), np.zeros(2, dtype=np.int64))
 
     def eye_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return urdf_to_sim_pose(self.neutral_eye, self.chain.eye(q))
@@ -259,6 +267,51 @@ class Platform(PlatformBlock):
             max_step_rad=max_step_rad,
             limits=self.ik_limits,
         )
+
+    def _follow(self, aim: list[float]) -> tuple[list[float], list[float], bool]:
+        """`PlatformBlock._follow` compiled (`follow_kernel.follow`): the same step to the bit.
+        PyBullet is queried here, for each candidate the lever bound cannot show clear, and the
+        kernel called again with the answer."""
+        L, adm, levers = self._follow_fixed
+        out_q, out_v, out_stop, need = self._follow_out
+        known = np.full(PROJECTION_STEPS + 2, UNKNOWN, dtype=np.int64)
+        q_act, clear = self._actual
+        args = (
+            np.ascontiguousarray(self.q_last_target, dtype=float),
+            np.array(self._tv, dtype=float),
+            np.array(aim, dtype=float),
+            np.array(self._aim_prev, dtype=float),
+            L,
+            self.dt_s,
+            adm,
+            levers,
+            np.array(q_act, dtype=float),
+            float(clear),
+            self.envelope_m,
+            PROJECTION_STEPS,
+            known,
+            out_q,
+            out_v,
+            out_stop,
+            need,
+        )
+        while (k := follow(*args)) >= 0:
+            known[k] = self._candidate_clear(out_q, out_stop, need)
+        if k == BRAKED:
+            self.braking_frames += 1
+        return out_q.tolist(), out_v.tolist(), k == REACHED
+
+    def _candidate_clear(self, step: np.ndarray, stop: np.ndarray, need: np.ndarray) -> int:
+        """1 if a planned step and its braking stop, each queried where `need` says, are
+        `envelope_clearance_m` clear; else 0 (the stop is not queried once the step fails)."""
+        for pose, ask in ((step, need[0]), (stop, need[1])):
+            if ask:
+                self.target_queries += 1
+                self.bullet.set_joints(pose.copy())
+                c = self.bullet.contact()
+                if c.colliding or c.clearance_m < self.envelope_m:
+                    return 0
+        return 1
 
     def _farthest(
         self,
