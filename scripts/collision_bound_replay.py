@@ -16,9 +16,8 @@ import argparse
 import sys
 
 import numpy as np
+from platform_arg import load_or_say
 
-from cosim.config import ConfigError
-from cosim.platforms import load_platform
 from cosim.platforms.platform import Platform, joint_axes
 from cosim.recorder import read_csv
 
@@ -30,16 +29,8 @@ def main() -> int:
     ap.add_argument("log", help="an arm run's log.csv")
     ap.add_argument("--platform", default="sivor", help="the platform it flew on")
     args = ap.parse_args()
-    try:
-        spec = load_platform(args.platform)
-    except ConfigError as e:
-        print(f"collision_bound_replay: error: {e}", file=sys.stderr)
-        return 2
-    if spec.kind != "arm_rail":
-        print(
-            f"collision_bound_replay: error: {args.platform}: kind {spec.kind}, allowed arm_rail",
-            file=sys.stderr,
-        )
+    spec = load_or_say(args.platform, "collision_bound_replay", "arm_rail")
+    if spec is None:
         return 2
     platform = Platform(spec, 1.0 / 120.0, on_collision="continue")
     levers, margin_m = np.array(platform.levers), platform.protection_m

@@ -17,8 +17,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from cosim.config import ConfigError  # noqa: E402
-from cosim.platforms import load_platform  # noqa: E402
+from platform_arg import load_or_say  # noqa: E402
+
 from cosim.platforms.neutral import AXES, REQUIRED_BOX, Box, Candidate, evaluate, search  # noqa: E402
 
 
@@ -42,16 +42,8 @@ def main() -> int:
     ap.add_argument("--box-deg", type=float, nargs=3, default=req.rpy_deg, help="roll pitch yaw")
     ap.add_argument("--top", type=int, default=5, help="how many of the best to print")
     args = ap.parse_args()
-    try:
-        spec = load_platform(args.platform)
-    except ConfigError as e:
-        print(f"neutral_search: error: {e}", file=sys.stderr)
-        return 2
-    if spec.kind != "arm_rail":
-        print(
-            f"neutral_search: error: {args.platform}: kind {spec.kind}, allowed arm_rail",
-            file=sys.stderr,
-        )
+    spec = load_or_say(args.platform, "neutral_search", "arm_rail")
+    if spec is None:
         return 2
     box = Box(args.rail_m, tuple(args.box_m), tuple(args.box_deg))
     print(f"wrist margin {spec.safety.wrist_margin_deg}°, box {box}")

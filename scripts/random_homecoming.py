@@ -21,8 +21,9 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from cosim.config import ConfigError  # noqa: E402
-from cosim.platforms import build_platform, load_platform  # noqa: E402
+from platform_arg import load_or_say  # noqa: E402
+
+from cosim.platforms import build_platform  # noqa: E402
 from cosim.signals import MotionCommand  # noqa: E402
 
 DT = 1.0 / 120.0
@@ -36,10 +37,8 @@ def main() -> int:
     ap.add_argument("--no-joints-way", action="store_true")
     ap.add_argument("--ideal-joints", action="store_true")
     args = ap.parse_args()
-    try:
-        spec = load_platform(args.platform)
-    except ConfigError as e:
-        print(f"random_homecoming: error: {e}", file=sys.stderr)
+    spec = load_or_say(args.platform, "random_homecoming")
+    if spec is None:
         return 2
     if args.ideal_joints:
         spec = dataclasses.replace(
