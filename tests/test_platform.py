@@ -878,6 +878,7 @@ def test_the_compiled_step_planner_plans_the_interpreters_step_to_the_bit(platfo
     from cosim.platforms.block import PlatformBlock
 
     p = platform
+    counted = (p.target_queries, p.braking_frames)
     rng = np.random.default_rng(11)
     lower, upper = p.limiter.lower, p.limiter.upper
     ends = {"reached": 0, "short": 0, "braked": 0, "queried": 0}
@@ -904,4 +905,5 @@ def test_the_compiled_step_planner_plans_the_interpreters_step_to_the_bit(platfo
         ends["short"] += not reached and not braked
         ends["queried"] += queries > 0
     assert min(ends.values()) >= 5, ends
+    p.target_queries, p.braking_frames = counted
     p.reset(p.q_neutral)
