@@ -499,7 +499,8 @@ def _group(pgid: int) -> list[int]:
 
 
 def _start_alone(spec, out, workers=2):
-    """The campaign as its own process group, so everything it starts can be found."""
+    """The campaign as its own process group, so everything it starts can be found (and
+    signalled, as a terminal does), SIGINT at its default as `_start` has it."""
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     cmd = [sys.executable, "-m", "cosim", "campaign", str(spec), "--out", str(out)]
     return subprocess.Popen(
@@ -509,6 +510,7 @@ def _start_alone(spec, out, workers=2):
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         start_new_session=True,
+        preexec_fn=_default_sigint,
     )
 
 
@@ -532,6 +534,35 @@ def test_sigterm_stops_a_campaign_like_ctrl_c_and_leaves_no_process(tmp_path, re
     assert proc.returncode == 143 and b"terminated" in err and b"Traceback" not in err, err
     assert _gone(proc.pid) == []
     _assert_kept_and_resumed(spec, out, reference)
+
+
+def _forkserver_started(pid: int, timeout: float = 60.0) -> bool:
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if any(b"forkserver" in _cmdline(p) for p in _children(pid)):
+            return True
+        time.sleep(0.02)
+    return False
+
+
+@pytest.mark.parametrize("moment", ["forkserver importing", "a worker idle"])
+def test_ctrl_c_at_a_terminal_stops_every_process_with_one_line(tmp_path, moment):
+    """A terminal's Ctrl-C is SIGINT to its whole foreground process group: the campaign, its
+    forkserver (about 2 s importing the chain at first), its workers (here two runs on three:
+    one waits for a run that never comes) and the progress manager. The campaign answers it
+    (exit 130, "cosim: interrupted"); no other process prints a traceback, none is left."""
+    spec = _short_spec(tmp_path, extra={"mcas": ["baseline"]})
+    out = tmp_path / "out"
+    proc = _start_alone(spec, out, workers=3)
+    if moment == "forkserver importing":
+        assert _forkserver_started(proc.pid), "no forkserver"
+        time.sleep(0.5)  # past Python's start-up, into the imports
+    else:
+        assert _wait_for_partial_logs(out), "no run started"
+    os.killpg(proc.pid, signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130 and err.decode().strip() == "cosim: interrupted", err.decode()
+    assert _gone(proc.pid) == []
 
 
 def test_workers_die_with_a_killed_campaign_and_write_nothing_after(tmp_path):

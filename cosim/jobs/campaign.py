@@ -14,12 +14,14 @@ the number of workers.
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import importlib.metadata
 import io
 import os
 import signal
 import sys
+import threading
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from multiprocessing.managers import SyncManager
@@ -248,8 +250,6 @@ def die_with_parent(campaign_pid: int, environ: dict[str, str] | None = None) ->
     waits for the end (Linux: on a pidfd of the campaign; elsewhere it polls). The kernel's
     parent-death signal cannot do it: a worker's parent is the forkserver, which lives as long
     as any of its children does."""
-    import threading
-
     if environ is not None:
         os.environ.clear()
         os.environ.update(environ)
@@ -316,6 +316,31 @@ WORKER_PRELOAD = [
 ]
 
 
+@contextlib.contextmanager
+def _pool_start_shielded():
+    """The pool's forkserver and progress manager started as one step that a Ctrl-C does not
+    cut in two. A terminal's Ctrl-C reaches every process of its group: the forkserver is
+    started with SIGINT ignored (it survives exec and the server's forks, so the workers
+    ignore it too: the campaign's process answers it and stops them itself), and a Ctrl-C
+    while the manager waits for the server's imports (about 2 s) is answered once it is up,
+    not midway (the manager would then start after the campaign had gone). Yields the list a
+    Ctrl-C meanwhile is recorded in."""
+    from multiprocessing import forkserver
+
+    if threading.current_thread() is not threading.main_thread():  # no handler to set
+        forkserver.ensure_running()
+        yield []
+        return
+    pressed: list[bool] = []
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        forkserver.ensure_running()
+        signal.signal(signal.SIGINT, lambda *_: pressed.append(True))
+        yield pressed
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, started) -> None:
     """Runs on a process pool forked from a forkserver (a clean process that has imported the
     chain once, `WORKER_PRELOAD`; in one Python process, every campaign's workers come from
@@ -329,8 +354,11 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, starte
     ctx.set_forkserver_preload(WORKER_PRELOAD)
     manager = SyncManager(ctx=ctx)
     env = dict(os.environ)
-    manager.start(die_with_parent, (os.getpid(), env))  # the progress queue's server ends with us
+    with _pool_start_shielded() as pressed:
+        manager.start(die_with_parent, (os.getpid(), env))  # the progress server ends with us
     with manager:
+        if pressed:
+            raise KeyboardInterrupt
         queue = manager.Queue()
         pool = ProcessPoolExecutor(
             max_workers=workers,
