@@ -898,7 +898,7 @@ def test_the_compiled_step_planner_plans_the_interpreters_step_to_the_bit(platfo
             p._actual = (target.tolist(), clear)
             p.target_queries = p.braking_frames = 0
             got.append((follow(p, list(aim)), p.target_queries, p.braking_frames))
-        assert got[0] == got[1]
+        assert repr(got[0]) == repr(got[1])  # to the bit, -0.0 told from 0.0
         (_, _, reached), queries, braked = got[0]
         ends["reached"] += reached
         ends["braked"] += braked

@@ -545,20 +545,30 @@ def _forkserver_started(pid: int, timeout: float = 60.0) -> bool:
     return False
 
 
+def _results(out: Path, n: int, timeout: float = 120.0) -> bool:
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if len(list(out.glob("runs/*/result.json"))) >= n:
+            return True
+        time.sleep(0.05)
+    return False
+
+
 @pytest.mark.parametrize("moment", ["forkserver importing", "a worker idle"])
 def test_ctrl_c_at_a_terminal_stops_every_process_with_one_line(tmp_path, moment):
     """A terminal's Ctrl-C is SIGINT to its whole foreground process group: the campaign, its
-    forkserver (about 2 s importing the chain at first), its workers (here two runs on three:
-    one waits for a run that never comes) and the progress manager. The campaign answers it
-    (exit 130, "cosim: interrupted"); no other process prints a traceback, none is left."""
-    spec = _short_spec(tmp_path, extra={"mcas": ["baseline"]})
+    forkserver (about 2 s importing the chain at first), its workers and the progress manager.
+    Four runs on three workers: once two have ended, one worker flies the fourth and one
+    waits for a run that never comes. The campaign answers it (exit 130, "cosim:
+    interrupted"); no other process prints a traceback, none is left."""
+    spec = _short_spec(tmp_path)
     out = tmp_path / "out"
     proc = _start_alone(spec, out, workers=3)
     if moment == "forkserver importing":
         assert _forkserver_started(proc.pid), "no forkserver"
         time.sleep(0.5)  # past Python's start-up, into the imports
     else:
-        assert _wait_for_partial_logs(out), "no run started"
+        assert _results(out, 2), "two runs did not end"
     os.killpg(proc.pid, signal.SIGINT)
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 130 and err.decode().strip() == "cosim: interrupted", err.decode()

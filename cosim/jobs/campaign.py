@@ -324,15 +324,19 @@ def _pool_start_shielded():
     ignore it too: the campaign's process answers it and stops them itself), and a Ctrl-C
     while the manager waits for the server's imports (about 2 s) is answered once it is up,
     not midway (the manager would then start after the campaign had gone). Yields the list a
-    Ctrl-C meanwhile is recorded in."""
+    Ctrl-C meanwhile is recorded in. A Ctrl-C in the milliseconds of the server's own start
+    is dropped. Off the main thread, or under a SIGINT handler set outside Python (neither can
+    be put back), nothing is shielded; nor is a forkserver this process started before."""
     from multiprocessing import forkserver
 
-    if threading.current_thread() is not threading.main_thread():  # no handler to set
+    on_main = threading.current_thread() is threading.main_thread()
+    previous = signal.getsignal(signal.SIGINT) if on_main else None
+    if previous is None:
         forkserver.ensure_running()
         yield []
         return
     pressed: list[bool] = []
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         forkserver.ensure_running()
         signal.signal(signal.SIGINT, lambda *_: pressed.append(True))

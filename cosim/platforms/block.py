@@ -593,7 +593,9 @@ class PlatformBlock:
         if self.levers is None:  # no bound known: always query
             return False
         q_act, clear = self._actual
-        move = sum(r * abs(a - b) for r, a, b in zip(self.levers, q, q_act))
+        move = 0.0  # added in order, as the compiled planner does (sum() compensates from 3.12)
+        for r, a, b in zip(self.levers, q, q_act):
+            move += r * abs(a - b)
         return clear - move >= margin
 
     def _must_stop(self, q: np.ndarray, clearance_m: float) -> bool:

@@ -20,6 +20,7 @@ import numpy as np
 from numba import njit
 
 REACHED, SHORT, BRAKED = -1, -2, -3  # the kernel's answers once no query is missing
+NOT_FINITE = -4  # an input is NaN or infinite: the interpreter's planner answers (it raises)
 _FAIL, _PASS, _ASK = 0, 1, 2
 UNKNOWN = -1  # a candidate whose query has not been made (`known`; 0 failed, 1 passed)
 
@@ -124,6 +125,14 @@ def follow(
     of a candidate whose query is missing from `known`, its step in out_q, its braking stop in
     out_stop, which of them to query in `need`."""
     n = len(T)
+    for i in range(n):
+        if not (
+            math.isfinite(T[i])
+            and math.isfinite(v[i])
+            and math.isfinite(aim[i])
+            and math.isfinite(aim_prev[i])
+        ):
+            return NOT_FINITE
     v_aim, v_reach, v_brake = np.empty(n), np.empty(n), np.zeros(n)
     for i in range(n):
         vm = L[i, 2]

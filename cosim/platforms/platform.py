@@ -19,7 +19,7 @@ from cosim.platforms import JointAxis
 from cosim.platforms.block import PROJECTION_STEPS, PlatformBlock, PlatformFrame, margins_cached
 from cosim.platforms.bullet import BulletPlatform
 from cosim.platforms.config import PlatformSpec
-from cosim.platforms.follow_kernel import BRAKED, REACHED, UNKNOWN, follow
+from cosim.platforms.follow_kernel import BRAKED, NOT_FINITE, REACHED, UNKNOWN, follow
 from cosim.platforms.ik_kernel import farthest
 from cosim.platforms.kinematics import Chain, Pose, sim_command_to_urdf, urdf_to_sim_pose
 from cosim.platforms.limiter import JointLimiter
@@ -271,7 +271,11 @@ class Platform(PlatformBlock):
     def _follow(self, aim: list[float]) -> tuple[list[float], list[float], bool]:
         """`PlatformBlock._follow` compiled (`follow_kernel.follow`): the same step to the bit.
         PyBullet is queried here, for each candidate the lever bound cannot show clear, and the
-        kernel called again with the answer."""
+        kernel called again with the answer. Its limits, A3's range, the wrist margin and the
+        levers are the platform's as built; without levers, or on a non-finite input, the
+        interpreter's planner answers."""
+        if self.levers is None:
+            return super()._follow(aim)
         L, adm, levers = self._follow_fixed
         out_q, out_v, out_stop, need = self._follow_out
         known = np.full(PROJECTION_STEPS + 2, UNKNOWN, dtype=np.int64)
@@ -297,6 +301,8 @@ class Platform(PlatformBlock):
         )
         while (k := follow(*args)) >= 0:
             known[k] = self._candidate_clear(out_q, out_stop, need)
+        if k == NOT_FINITE:
+            return super()._follow(aim)
         if k == BRAKED:
             self.braking_frames += 1
         return out_q.tolist(), out_v.tolist(), k == REACHED
