@@ -554,7 +554,9 @@ def _results(out: Path, n: int, timeout: float = 120.0) -> bool:
     return False
 
 
-@pytest.mark.parametrize("moment", ["forkserver importing", "a worker idle"])
+@pytest.mark.parametrize(
+    "moment", ["forkserver importing", pytest.param("a worker idle", marks=pytest.mark.slow)]
+)
 def test_ctrl_c_at_a_terminal_stops_every_process_with_one_line(tmp_path, moment):
     """A terminal's Ctrl-C is SIGINT to its whole foreground process group: the campaign, its
     forkserver (about 2 s importing the chain at first), its workers and the progress manager.
