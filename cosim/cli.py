@@ -231,10 +231,17 @@ def _tune(args: argparse.Namespace) -> int:
 
     r = tune(args.spec, args.out, **_executor(args, "tune"))
     b, s0 = r["best"], r["start"]
+    # a frame counts against a candidate if it collides or breaks a limit, and also if the
+    # platform's envelope had to change the command (saturation)
+    why = (
+        ""
+        if b["feasible"]
+        else f" (infeasible: {b['bad_frames']} frames colliding, saturated or over a limit; "
+        "no candidate had none)"
+    )
     print(
         f"{r['evaluations']} candidates; start objective {s0['objective']:.4f}"
-        f"{'' if s0['feasible'] else ' (infeasible)'}, best {b['objective']:.4f}"
-        f"{'' if b['feasible'] else ' (infeasible: no candidate was collision and limit free)'}"
+        f"{'' if s0['feasible'] else ' (infeasible)'}, best {b['objective']:.4f}{why}"
         f" ({b['candidate']}): {r['out'] / 'best.yaml'}, table {r['out'] / 'tune.csv'}"
     )
     return 0 if r["feasible"] else 1
