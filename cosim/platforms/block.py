@@ -531,12 +531,9 @@ class PlatformBlock:
                 return None
             if self.envelope_m > 0.0:
                 for pose in (qn, stop):
-                    if not self._clear_by_bound(pose, self.envelope_m):
-                        self.target_queries += 1
-                        self.bullet.set_joints(np.array(pose))
-                        c = self.bullet.contact()
-                        if c.colliding or c.clearance_m < self.envelope_m:
-                            return None
+                    clear = self._clear_by_bound(pose, self.envelope_m)
+                    if not (clear or self._queried_clear(pose)):
+                        return None
             return qn, vn
 
         got = step(1.0)
@@ -597,6 +594,14 @@ class PlatformBlock:
         for r, a, b in zip(self.levers, q, q_act):
             move += r * abs(a - b)
         return clear - move >= margin
+
+    def _queried_clear(self, q) -> bool:
+        """PyBullet's answer for a planned pose: `envelope_clearance_m` clear of everything (a
+        query counted in `target_queries`)."""
+        self.target_queries += 1
+        self.bullet.set_joints(np.array(q))
+        c = self.bullet.contact()
+        return not (c.colliding or c.clearance_m < self.envelope_m)
 
     def _must_stop(self, q: np.ndarray, clearance_m: float) -> bool:
         """Protection: True once braking from now (each joint decelerating at its limit from

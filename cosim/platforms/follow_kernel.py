@@ -19,15 +19,15 @@ import math
 import numpy as np
 from numba import njit
 
+from cosim.platforms import limiter
+
 REACHED, SHORT, BRAKED = -1, -2, -3  # the kernel's answers once no query is missing
 NOT_FINITE = -4  # an input is NaN or infinite: the interpreter's planner answers (it raises)
 _FAIL, _PASS, _ASK = 0, 1, 2
 UNKNOWN = -1  # a candidate whose query has not been made (`known`; 0 failed, 1 passed)
 
 
-@njit(cache=True, inline="always")
-def _stop_speed(d: float, adt: float, adt2: float) -> float:
-    return adt * (math.sqrt(0.25 + 2.0 * max(d, 0.0) / adt2) - 0.5)
+_stop_speed = njit(cache=True, inline="always")(limiter._stop_speed)  # the limiter's own
 
 
 @njit(cache=True, inline="always")

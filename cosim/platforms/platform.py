@@ -311,12 +311,8 @@ class Platform(PlatformBlock):
         """1 if a planned step and its braking stop, each queried where `need` says, are
         `envelope_clearance_m` clear; else 0 (the stop is not queried once the step fails)."""
         for pose, ask in ((step, need[0]), (stop, need[1])):
-            if ask:
-                self.target_queries += 1
-                self.bullet.set_joints(pose.copy())
-                c = self.bullet.contact()
-                if c.colliding or c.clearance_m < self.envelope_m:
-                    return 0
+            if ask and not self._queried_clear(pose):
+                return 0
         return 1
 
     def _farthest(
