@@ -6,6 +6,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -19,7 +20,8 @@ from cosim import config
 from cosim.aircraft import load_config
 from cosim.config import ConfigError
 from cosim.cueing import load_preset
-from cosim.jobs.campaign import load_spec, run_campaign
+from cosim.jobs import campaign
+from cosim.jobs.campaign import load_spec, plan_jobs, run_campaign
 from cosim.pilots.plan import load_plan
 from cosim.platforms.config import PlatformSpec
 from cosim.signals import MotionCommand
@@ -534,6 +536,39 @@ def test_sigterm_stops_a_campaign_like_ctrl_c_and_leaves_no_process(tmp_path, re
     assert proc.returncode == 143 and b"terminated" in err and b"Traceback" not in err, err
     assert _gone(proc.pid) == []
     _assert_kept_and_resumed(spec, out, reference)
+
+
+def _pool_threads() -> list[threading.Thread]:
+    return [t for t in threading.enumerate() if type(t).__name__ == "_ExecutorManagerThread"]
+
+
+class _ProbedManager(campaign.SyncManager):
+    """The progress manager, looking at the pool's threads as its block is left (a class at
+    module level: the forkserver unpickles it)."""
+
+    seen: list[list[threading.Thread]] = []
+
+    def __exit__(self, *exc):
+        self.seen.append(_pool_threads())
+        return super().__exit__(*exc)
+
+
+def test_a_stopped_pool_leaves_no_thread_of_its_own_running(tmp_path, monkeypatch):
+    """At a Ctrl-C, the pool's manager thread has ended as the pool's block is left (looked at
+    as the progress manager is closed): one left running closes its wake-up pipe while the
+    interpreter's exit writes to it, and Python 3.11 prints an OSError after "cosim:
+    terminated"."""
+    seen = _ProbedManager.seen = []
+    monkeypatch.setattr(campaign, "SyncManager", _ProbedManager)
+    spec = load_spec(_short_spec(tmp_path))
+    todo = plan_jobs(spec, tmp_path / "out")
+
+    def stop() -> None:
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        campaign._run_pool(todo, 2, False, None, lambda name, result: None, stop)
+    assert seen == [[]]
 
 
 def _forkserver_started(pid: int, timeout: float = 60.0) -> bool:

@@ -399,9 +399,15 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, starte
             # the workers, taken before shutdown (which forgets them), are stopped now: a run
             # in flight is lost, its finished neighbours are kept
             procs = list((getattr(pool, "_processes", None) or {}).values())
+            pool_thread = getattr(pool, "_executor_manager_thread", None)
             pool.shutdown(wait=False, cancel_futures=True)
             for proc in procs:
                 proc.terminate()
+            # the pool's own thread is awaited as shutdown(wait=True) would: left running, it
+            # closes its wake-up pipe while the interpreter's exit writes to it (an OSError
+            # printed at exit in Python 3.11)
+            if pool_thread is not None:
+                pool_thread.join(timeout=30)
             raise
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
