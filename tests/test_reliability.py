@@ -288,11 +288,17 @@ def test_killed_workers_fail_their_runs_keep_partial_logs_and_rerun_resumes(tmp_
     assert (out / "metrics.csv").read_bytes() == reference
 
 
+def _assert_kept(out: Path) -> list[dict]:
+    """A stopped campaign kept some runs, each finished and ok, and not all of them."""
+    done = [json.loads(p.read_text()) for p in out.glob("runs/*/result.json")]
+    assert 1 <= len(done) < RUNS and all(r["status"] == "ok" for r in done)
+    return done
+
+
 def _assert_kept_and_resumed(spec, out: Path, reference: bytes) -> None:
     """A stopped campaign kept only finished, ok runs; resuming (on two workers) flies the rest
     to the uninterrupted metrics (flown on one)."""
-    done = [json.loads(p.read_text()) for p in out.glob("runs/*/result.json")]
-    assert 1 <= len(done) < RUNS and all(r["status"] == "ok" for r in done)
+    done = _assert_kept(out)
     res = run_campaign(spec, out, workers=2, show_progress=False)
     assert not res.failed and res.skipped == len(done)
     assert (out / "metrics.csv").read_bytes() == reference
@@ -523,7 +529,9 @@ def _gone(pgid: int, timeout: float = 20.0) -> list[int]:
     return _group(pgid)
 
 
-def test_sigterm_stops_a_campaign_like_ctrl_c_and_leaves_no_process(tmp_path, reference):
+def test_sigterm_stops_a_campaign_like_ctrl_c_and_leaves_no_process(tmp_path):
+    """What it keeps is what a Ctrl-C keeps (the same KeyboardInterrupt path stops both): the
+    resume to the uninterrupted metrics is the Ctrl-C test's."""
     spec = _short_spec(tmp_path)
     out = tmp_path / "out"
     proc = _start_alone(spec, out)
@@ -535,7 +543,7 @@ def test_sigterm_stops_a_campaign_like_ctrl_c_and_leaves_no_process(tmp_path, re
     _, err = proc.communicate(timeout=120)
     assert proc.returncode == 143 and b"terminated" in err and b"Traceback" not in err, err
     assert _gone(proc.pid) == []
-    _assert_kept_and_resumed(spec, out, reference)
+    _assert_kept(out)
 
 
 def _pool_threads() -> list[threading.Thread]:
