@@ -306,3 +306,24 @@ def test_every_planned_target_keeps_the_stroke_margin_and_the_joint_angles(ffs):
                 p, R = ffs.pose_of(target)
                 assert max(a.max() for a in ffs.geo.joint_angles(p, R)) <= angle_max, frames
     assert frames > 900
+
+
+def test_the_compiled_kinematics_compute_the_formulas():
+    """Legs |p + R·u_i − b_i| and leg-joint angles as numpy computes them from the formulas, on
+    random poses; the forward kinematics refuses legs no pose has (too short to meet, NaN)."""
+    geo = Stewart(load_platform("ffs"))
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        p = geo.neutral_p + rng.uniform(-0.4, 0.4, 3)
+        R = rot_z(rng.uniform(-0.4, 0.4)) @ rot_y(rng.uniform(-0.3, 0.3)) @ rot_x(0.3)
+        d = p + geo.upper @ R.T - geo.base
+        assert np.allclose(geo.legs(p, R), np.linalg.norm(d, axis=1), rtol=0, atol=1e-12)
+        n = d / np.linalg.norm(d, axis=1)[:, None]
+        cos_base = np.einsum("ij,ij->i", n, geo.dir_neutral)
+        cos_upper = np.einsum("ij,ij->i", n @ R, geo.dir_neutral)
+        base, upper = geo.joint_angles(p, R)
+        assert np.allclose(np.cos(base), cos_base, rtol=0, atol=1e-12)
+        assert np.allclose(np.cos(upper), cos_upper, rtol=0, atol=1e-12)
+    for legs in (np.full(6, 0.1 * geo.l_min), np.full(6, np.nan)):
+        with pytest.raises(ValueError, match="did not converge"):
+            geo.pose(legs, geo.neutral_p, geo.neutral_R)

@@ -11,6 +11,9 @@ usual zig-zag. For a platform pose (p, R), upper-platform origin and axes in the
                          J·(δp, δθ) = −r with J's row i = (n_i, (R·u_i) × n_i), n_i the unit
                          leg, then p += δp, R = exp(δθ)·R; until max |r_i| ≤ FK_TOL_M.
   speeds:                l̇ = J·(v, ω), the same J (v the origin's, ω the angular velocity).
+
+The inverse, the forward kinematics and the leg-joint angles are compiled
+(cosim.platforms.stewart_kernel); the Jacobian here is the one the forward kinematics uses.
 """
 
 from __future__ import annotations
@@ -19,6 +22,7 @@ import math
 
 import numpy as np
 
+from cosim.platforms import stewart_kernel as kernel
 from cosim.platforms.config import HexapodSpec, JointCircle
 
 FK_TOL_M = 1e-12  # forward kinematics: every leg reproduced to this
@@ -33,15 +37,6 @@ def _circle(c: JointCircle, phase_offset_deg: float) -> list[np.ndarray]:
             a = mid + s * math.radians(c.half_angle_deg)
             out.append(np.array([c.radius_m * math.cos(a), c.radius_m * math.sin(a), c.height_m]))
     return out
-
-
-def _rodrigues(w: np.ndarray) -> np.ndarray:
-    th = float(np.linalg.norm(w))
-    if th < 1e-300:
-        return np.eye(3)
-    k = w / th
-    K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + math.sin(th) * K + (1.0 - math.cos(th)) * (K @ K)
 
 
 class Stewart:
@@ -70,8 +65,7 @@ class Stewart:
 
     def legs(self, p: np.ndarray, R: np.ndarray) -> np.ndarray:
         """Inverse kinematics: the six leg lengths of the pose."""
-        d = p + self.upper @ R.T - self.base
-        return np.sqrt(np.einsum("ij,ij->i", d, d))
+        return kernel.legs(_f64(p), _f64(R), self.upper, self.base)
 
     def jacobian(self, p: np.ndarray, R: np.ndarray) -> np.ndarray:
         """l̇ = J·(v, ω): row i is (n_i, (R·u_i) × n_i)."""
@@ -90,25 +84,20 @@ class Stewart:
     ) -> tuple[np.ndarray, np.ndarray, int]:
         """Forward kinematics by Newton's method from (p0, R0): the pose, and the iterations
         it took. Raises ValueError if it does not converge (legs no pose can have)."""
-        p, R = np.array(p0, float), np.array(R0, float)
-        legs = np.asarray(legs, float)
-        for k in range(FK_MAX_ITER + 1):
-            r = self.legs(p, R) - legs
-            if float(np.abs(r).max()) <= FK_TOL_M:
-                return p, R, k
-            if k == FK_MAX_ITER:
-                break
-            step = np.linalg.solve(self.jacobian(p, R), -r)
-            p = p + step[:3]
-            R = _rodrigues(step[3:]) @ R
-        raise ValueError(f"forward kinematics did not converge for legs {np.round(legs, 4)}")
+        p, R = np.empty(3), np.empty((3, 3))
+        k = kernel.pose(
+            _f64(legs), _f64(p0), _f64(R0), self.upper, self.base, FK_TOL_M, FK_MAX_ITER, p, R
+        )
+        if k < 0:
+            raise ValueError(f"forward kinematics did not converge for legs {np.round(legs, 4)}")
+        return p, R, k
 
     def joint_angles(self, p: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Each leg's angle (rad) from its neutral direction at its base joint (world) and at
         its upper joint (upper-platform axes)."""
-        leg = p + self.upper @ R.T - self.base
-        n = leg / np.linalg.norm(leg, axis=1)[:, None]
-        base = np.arccos(np.clip(np.einsum("ij,ij->i", n, self.dir_neutral), -1.0, 1.0))
-        n_up = n @ R  # in upper-platform axes
-        up = np.arccos(np.clip(np.einsum("ij,ij->i", n_up, self.dir_neutral), -1.0, 1.0))
-        return base, up
+        return kernel.joint_angles(_f64(p), _f64(R), self.upper, self.base, self.dir_neutral)
+
+
+def _f64(x) -> np.ndarray:
+    """x as the kernels take it: C-contiguous float64."""
+    return np.ascontiguousarray(x, dtype=float)
