@@ -316,7 +316,7 @@ def campaign_report(
         "",
     ]
     head = ["run", "status", "collisions (events / frames)", "least clearance [m]", "nearest"]
-    head += ["workspace saturation [frames]", "envelope projected [frames]"]
+    head += ["workspace saturation [frames (share)]", "envelope projected [frames]"]
     head += ["off track [frames] (servo lag aside / in)", "MCA saturation [frames]", "snapshot"]
     lines += [_row(head), _row(["---"] * len(head))]
     for r in results:
@@ -327,13 +327,14 @@ def campaign_report(
         cells.append(f"{p.get('collisions', '—')} / {p.get('collision_frames', '—')}")
         cells += [_fmt3(p.get("min_clearance_m")), str(p.get("min_clearance_to", "—"))]
         cells += [
-            str(p.get("workspace_saturation_frames", "—")),
+            _frames_share(p.get("workspace_saturation_frames"), _frames(r)),
             str(p.get("envelope_projected_frames", "—")),
             f"{p.get('tracking_frames', '—')} / {p.get('untimed_tracking_frames', '—')}",
             str(p.get("mca_saturation_frames", "—")),
         ]
         lines.append(_row(cells + [snap_link]))
     lines.append("")
+    lines += saturation_section(results)
     if invalid:
         lines += [
             "## Invalid runs",
@@ -403,6 +404,46 @@ def campaign_report(
 
     write_atomic(path, "\n".join(lines) + "\n")
     return path
+
+
+# a run whose workspace limiter changed the command on at least this share of its frames is
+# named in the report: its motion is the envelope's more than its MCA's
+SATURATED_SHARE = 0.5
+
+
+def _frames(r: dict) -> int | None:
+    return (r.get("summary") or {}).get("frames")
+
+
+def _frames_share(n: int | None, total: int | None) -> str:
+    if n is None:
+        return "—"
+    return f"{n} ({100.0 * n / total:.0f} %)" if total else str(n)
+
+
+def saturation_section(results: list[dict]) -> list[str]:
+    """The report's warning about runs the workspace limiter holds on most of their frames
+    (none: no section): MCA-against-MCA differences on them measure how each one's command
+    overruns the envelope, not how its filters cue."""
+    held = []
+    for r in results:
+        n, total = (r.get("platform") or {}).get("workspace_saturation_frames"), _frames(r)
+        if n is not None and total and n >= SATURATED_SHARE * total:
+            held.append((r["run"], n, total))
+    if not held:
+        return []
+    lines = [
+        "## Runs held by the envelope",
+        "",
+        f"The workspace limiter changed the command on {100 * SATURATED_SHARE:.0f} % or more of "
+        "these runs' frames. Their motion is mostly the envelope's, not their MCA's: compare "
+        "them with other MCAs with care. An MCA that asks for less travel on the same flight "
+        "(its gains or washout frequencies), or one planned within the envelope (the MPC), is "
+        "cued by its filters rather than by the limiter.",
+        "",
+    ]
+    lines += [f"- `{run}`: {_frames_share(n, total)} of {total} frames" for run, n, total in held]
+    return lines + [""]
 
 
 def plot_workspace(c: dict, joints, path: str | Path, run: str) -> Path:

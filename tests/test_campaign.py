@@ -150,6 +150,31 @@ def test_short_fighter_campaign_writes_metrics_report_and_figures(fighter_short)
             assert (out / "runs" / r["run"] / fig).read_bytes()[:4] == b"\x89PNG", fig
 
 
+def test_the_report_names_the_runs_the_envelope_holds(fighter_short, monkeypatch):
+    """The collision review gives each run's saturated frames with their share of the flight;
+    a run held on SATURATED_SHARE of its frames or more is named in its own section. In the
+    15 s flights no run reaches half; at 30 %, the four aggressive washouts (591-594 of 1 800
+    frames) are named, and neither the MPC (17) nor any smooth run (434 at most)."""
+    from cosim import report
+
+    _, res = fighter_short
+    text = (res.out / "report.md").read_text()
+    for r in res.results:
+        n, total = r["platform"]["workspace_saturation_frames"], r["summary"]["frames"]
+        assert f"| {n} ({round(100 * n / total)} %) |" in text, r["run"]
+    assert (
+        "## Runs held by the envelope" not in text and report.saturation_section(res.results) == []
+    )
+    monkeypatch.setattr(report, "SATURATED_SHARE", 0.3)
+    named = {
+        ln.split("`")[1] for ln in report.saturation_section(res.results) if ln.startswith("- ")
+    }
+    aggressive = "f16-fighter-aggressive__"
+    assert named == {
+        aggressive + m for m in ("baseline", "tuned", "baseline-tiltlimit", "tuned-tiltlimit")
+    }
+
+
 def test_short_campaign_sets_the_published_table_beside_each_reading(fighter_short):
     """side_by_side.csv: every whole-flight cell of the paper's Figure 13 for MCA1 and MCA2,
     beside the same cell of metrics.csv for each reading flown (printed, 3 °/s), with the floor
@@ -526,6 +551,11 @@ def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(
     # itself sweeps 360°; A4 and A6 turning against each other near A5 = 0 reached 247°)
     status = {r["run"]: r["status"] for r in res.results}
     assert set(status.values()) == {"ok"}, status
+    # the tuned washout asks for more travel than the envelope has: the report says so
+    held = (res.out / "report.md").read_text().split("## Runs held by the envelope")[1]
+    held = held.split("\n## ")[0]
+    for flight in ("f16-fighter-smooth", "f16-fighter-aggressive"):
+        assert f"`{flight}__tuned`" in held and f"`{flight}__mpc`" not in held, held
     for r in res.results:
         detail = r["platform"]
         assert detail["collision_frames"] == 0 and detail["limit_violations"] == 0, r["run"]
