@@ -308,7 +308,11 @@ def _bench(args: argparse.Namespace) -> int:
         args.aircraft, args.plan, args.profile, args.mca, args.platform, args.campaign, args.tune
     )
     b = bench(
-        json_path=args.json, duration_s=args.duration, campaign_s=args.campaign_s, flight=flight
+        json_path=args.json,
+        duration_s=args.duration,
+        campaign_s=args.campaign_s,
+        flight=flight,
+        jit=not args.no_jit,
     )
     print(format_bench(b))
     if args.json:
@@ -562,6 +566,12 @@ def build_parser() -> argparse.ArgumentParser:
         default="fighter-baseline",
         help="the tune whose start and first population are timed, its flights capped by "
         "--campaign-s (default fighter-baseline, the shipped one; none: no tune timed)",
+    )
+    be.add_argument(
+        "--no-jit",
+        action="store_true",
+        help="do not time the kernels' compilation (two fresh processes, one of them compiling "
+        "every kernel into an empty cache: 10-20 s)",
     )
     be.set_defaults(func=_bench)
 

@@ -5,7 +5,9 @@ import json
 import math
 import os
 
-from cosim.jobs.bench import format_bench
+import pytest
+
+from cosim.jobs.bench import _jit_warmup, format_bench
 from tests.conftest import ROOT
 
 
@@ -14,7 +16,7 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     pair = ROOT / "tests" / "data" / "campaigns" / "bench-pair.yaml"
     small = ROOT / "tests" / "data" / "tunes" / "bench-small.yaml"
     args = ("--duration", "2", "--campaign-s", "2", "--campaign", str(pair), "--tune", str(small))
-    args += ("--json", str(out))
+    args += ("--json", str(out), "--no-jit")  # the compilation's own test is slow
     code, text, err = cosim_main("bench", *args)
     assert code == 0, err
     b = json.loads(out.read_text())
@@ -44,10 +46,12 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     assert m["solves"] == -(-240 // m["solve_every_frames"])
     assert 0 < m["solve_ms_median"] <= m["solve_ms_p99"] <= m["solve_ms_max"]
     assert "QP solve" in text
-    # the kernels' warm-up, apart: compiling them takes longer than reading them from the cache
-    j = b["jit"]
-    assert 0 < j["kernel_load_s"] < j["kernel_compile_s"] / 2 and j["numba_import_s"] > 0
-    assert "compiled kernels, per process" in text
+    assert b["jit"] is None and "compiled kernels: not timed (--no-jit)" in text
+    timed = {"numba_import_s": 0.4, "kernel_compile_s": 9.0, "kernel_load_s": 0.5}  # as shown
+    assert (
+        "compiled kernels, per process: numba import 0.40 s, kernels compiled 9.00 s (empty "
+        "cache) or read from the cache 0.50 s" in format_bench({**b, "jit": timed})
+    )
     # the short tune: the start and scipy's smallest first population (5 for 2 parameters),
     # each on the pair's one flight, capped like the campaign's runs, on every core
     t = b["tune"]
@@ -58,3 +62,11 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     assert "short tune: not timed (--tune none)" in format_bench(
         {**b, "tune": None, "tune_s": None}
     )
+
+
+@pytest.mark.slow
+def test_bench_times_the_kernels_compiled_apart_from_read_from_the_cache():
+    """The kernels' warm-up, apart from the steady state, each in a fresh process: compiling
+    them into an empty cache takes longer than reading them back from it."""
+    j = _jit_warmup()
+    assert 0 < j["kernel_load_s"] < j["kernel_compile_s"] / 2 and j["numba_import_s"] > 0

@@ -203,6 +203,7 @@ def bench(
     duration_s: float | None = None,
     campaign_s: float | None = None,
     flight: BenchFlight = BenchFlight(),
+    jit: bool = True,
 ) -> dict:
     if flight.tune != NO_TUNE:
         load_tune(flight.tune)  # a mistake in it is answered before anything is timed
@@ -249,7 +250,7 @@ def bench(
         "peak_rss_mb_with_mpc_run": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
         "stages": stages,
         "mpc": mpc,
-        "jit": _jit_warmup(),
+        "jit": _jit_warmup() if jit else None,
         "campaign_runs_per_min": {str(k): v for k, v in thr.items()},
         "campaign_speedup": thr.get(cores, thr[1]) / thr[1],
         "campaign": flight.campaign,
@@ -287,11 +288,14 @@ def format_bench(b: dict) -> str:
             f"{m['realtime_factor_full']:7.1f} x real time",
         ]
     j = b["jit"]
-    lines.append(
-        f"compiled kernels, per process: numba import {j['numba_import_s']:.2f} s, "
-        f"kernels compiled {j['kernel_compile_s']:.2f} s (empty cache) or read from the cache "
-        f"{j['kernel_load_s']:.2f} s"
-    )
+    if j is None:
+        lines.append("compiled kernels: not timed (--no-jit)")
+    else:
+        lines.append(
+            f"compiled kernels, per process: numba import {j['numba_import_s']:.2f} s, "
+            f"kernels compiled {j['kernel_compile_s']:.2f} s (empty cache) or read from the "
+            f"cache {j['kernel_load_s']:.2f} s"
+        )
     length = "whole flights" if b["campaign_run_s"] is None else f"{b['campaign_run_s']:g} s runs"
     lines += [f"campaign throughput ({b['campaign']}, {length}):"]
     lines += [f"  {k} worker(s): {v:6.1f} runs/min" for k, v in b["campaign_runs_per_min"].items()]
