@@ -18,11 +18,10 @@ from collections.abc import Callable
 import numpy as np
 
 from cosim.config import ConfigError
-from cosim.platforms import JointAxis
+from cosim.platforms import JointAxis, stewart_kernel
 from cosim.platforms.block import PlatformBlock, PlatformFrame, margins_cached
 from cosim.platforms.bullet import Contact, HexapodBullet
 from cosim.platforms.config import HexapodSpec
-from cosim.platforms.felt import rotation_log
 from cosim.platforms.kinematics import Pose, sim_command_to_urdf, urdf_to_sim_pose
 from cosim.platforms.stewart import Stewart
 from cosim.signals import MotionCommand
@@ -191,8 +190,7 @@ class Hexapod(PlatformBlock):
             p_b, R_b = self.pose_of(np.asarray(q, float))
         except ValueError:
             return False
-        turn = float(np.linalg.norm(rotation_log(R_a.T @ R_b)))
-        move = float(np.linalg.norm(p_b - p_a)) + self.reach_m * turn
+        move = stewart_kernel.pose_move(p_a, R_a, p_b, R_b, self.reach_m)
         return clear - self.bound_factor * move >= margin
 
     def _check_model(self) -> None:

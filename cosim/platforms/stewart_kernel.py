@@ -185,3 +185,21 @@ def joint_angles(
         c = u0 * d0 + u1 * d1 + u2 * d2
         at_upper[i] = math.acos(min(1.0, max(-1.0, c)))
     return at_base, at_upper
+
+
+@njit(f"float64({_A}, {_M}, {_A}, {_M}, float64)", cache=True)
+def pose_move(p_a: np.ndarray, R_a: np.ndarray, p_b: np.ndarray, R_b: np.ndarray, reach_m: float):
+    """|p_b − p_a| + reach_m·θ, θ the angle of the rotation R_aᵀ·R_b (from its sine and cosine,
+    accurate at every angle): the most a point within reach_m of the origin moves between the
+    two poses."""
+    d = 0.0
+    for j in range(3):
+        d += (p_b[j] - p_a[j]) ** 2
+    M = np.empty((3, 3))
+    for i in range(3):
+        for j in range(3):
+            M[i, j] = R_a[0, i] * R_b[0, j] + R_a[1, i] * R_b[1, j] + R_a[2, i] * R_b[2, j]
+    v0, v1, v2 = M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]
+    sin_th = 0.5 * math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
+    cos_th = 0.5 * (M[0, 0] + M[1, 1] + M[2, 2] - 1.0)
+    return math.sqrt(d) + reach_m * math.atan2(sin_th, cos_th)
