@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from cosim.platforms import build_platform, load_platform
-from cosim.platforms.bullet import HexapodBullet
+from cosim.platforms.bullet import Contact, HexapodBullet
 from cosim.platforms.felt import rotation_log
 from cosim.platforms.kinematics import rot_x, rot_y, rot_z
 from cosim.platforms.stewart import Stewart
@@ -327,3 +327,37 @@ def test_the_compiled_kinematics_compute_the_formulas():
     for legs in (np.full(6, 0.1 * geo.l_min), np.full(6, np.nan)):
         with pytest.raises(ValueError, match="did not converge"):
             geo.pose(legs, geo.neutral_p, geo.neutral_R)
+
+
+def test_legs_far_apart_are_skipped_without_changing_any_answer(ffs):
+    """contact() skips two legs whose axes are far apart; on random poses, inside the envelope
+    and far outside it (legs crossing, the cab on them), it answers exactly what querying every
+    pair answers, and the segment distance it skips by is the sampled one."""
+    import pybullet as pb
+
+    from cosim.platforms.stewart_kernel import segment_distance
+
+    model: HexapodBullet = ffs.bullet.model
+    geo = ffs.geo
+    rng = np.random.default_rng(7)
+    skipped = collided = 0
+    for k in range(150):
+        wide = 0.3 if k < 75 else 1.5  # the second half mostly outside the envelope
+        p = geo.neutral_p + rng.uniform(-wide, wide, 3)
+        R = rot_z(rng.uniform(-wide, wide)) @ rot_y(rng.uniform(-wide, wide) / 2) @ rot_x(0.2)
+        model.place(p, R, geo.legs(p, R))
+        best, nearest = model.query_m, ""
+        for a, b, name in model.pairs:
+            for pt in pb.getClosestPoints(a, b, model.query_m, physicsClientId=model.cid):
+                if pt[8] < best:
+                    best, nearest = pt[8], name
+        assert model.contact() == Contact(best < 0.0, float(best), nearest)
+        collided += int(best < 0.0)
+        skipped += int(model._far_leg_pairs(geo.base, model._tops, model._far_m).sum())
+        tops = p + geo.upper @ R.T
+        i, j = rng.choice(6, 2, replace=False)
+        sampled = _segment_distance(geo.base[i], tops[i], geo.base[j], tops[j])
+        exact = segment_distance(geo.base[i], tops[i], geo.base[j], tops[j])
+        assert exact <= sampled + 1e-12 and sampled - exact < 0.01
+    assert skipped > 150 * 5  # most poses skip the far pairs (9 of 15 at neutral)
+    assert collided >= 5  # and some of the wide poses collide (8 with this seed)

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.config import ConfigError
+from cosim.platforms import stewart_kernel
 from cosim.platforms.config import PlatformSpec
 from cosim.recorder import atomic_path
 
@@ -232,6 +233,8 @@ def _quat_of(R: np.ndarray) -> list[float]:
 
 
 LEG_END_M = 0.05  # the cylinder's end and the rod's piston, short of the opposite joint
+FAR_MARGIN_M = 0.1  # beyond Bullet's collision margins (0.04 m on a cylinder)
+FIRST_LEG_PAIR = 7  # `HexapodBullet.pairs`: the cab against the floor and each leg, then leg pairs
 
 
 class HexapodBullet:
@@ -359,6 +362,13 @@ class HexapodBullet:
             for i in range(6)
             for j in range(i + 1, 6)
         ]
+        # every shape of a leg lies within its widest radius of its axis (base joint to upper
+        # joint): two legs whose axes are farther apart than the query distance and both radii
+        # (and a margin for Bullet's own collision margins) have no point within query_m
+        widest = max(act.cylinder_radius_m, act.rod_radius_m)
+        self._far_m = self.query_m + 2.0 * widest + FAR_MARGIN_M
+        self._far_leg_pairs = stewart_kernel.far_leg_pairs
+        self._tops: np.ndarray | None = None  # the upper joints of the pose last placed
 
     @staticmethod
     def shape_lengths(spec) -> tuple[float, float]:
@@ -379,7 +389,8 @@ class HexapodBullet:
         pb.resetBasePositionAndOrientation(
             self.cockpit, [float(x) for x in p], _quat_of(R), physicsClientId=c
         )
-        tops = (p + self.geo.upper @ R.T - self.geo.base).tolist()
+        self._tops = p + self.geo.upper @ R.T
+        tops = (self._tops - self.geo.base).tolist()
         for body, base, d, length in zip(self.legs, self._base, tops, legs.tolist()):
             n = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
             quat = _quat_z_to([d[0] / n, d[1] / n, d[2] / n])
@@ -401,10 +412,17 @@ class HexapodBullet:
         return np.array(pos) + self.geo.upper @ R.T
 
     def contact(self) -> Contact:
-        """Collision and clearance of the pose last placed."""
+        """Collision and clearance of the pose last placed. Two legs whose axes are far apart
+        are not asked about (`far_leg_pairs`): none of their points is within `query_m`, so
+        PyBullet would report none."""
         c = self.cid
         best, nearest = self.query_m, ""
-        for a, b, name in self.pairs:
+        far = [False] * len(self.pairs)
+        if self._tops is not None:
+            far = self._far_leg_pairs(self.geo.base, self._tops, self._far_m).tolist()
+        for k, (a, b, name) in enumerate(self.pairs):
+            if k >= FIRST_LEG_PAIR and far[k - FIRST_LEG_PAIR]:
+                continue
             for pt in pb.getClosestPoints(a, b, self.query_m, physicsClientId=c):
                 if pt[8] < best:
                     best, nearest = pt[8], name

@@ -203,3 +203,49 @@ def pose_move(p_a: np.ndarray, R_a: np.ndarray, p_b: np.ndarray, R_b: np.ndarray
     sin_th = 0.5 * math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
     cos_th = 0.5 * (M[0, 0] + M[1, 1] + M[2, 2] - 1.0)
     return math.sqrt(d) + reach_m * math.atan2(sin_th, cos_th)
+
+
+@njit(cache=True, inline="always")
+def _clamp01(x: float) -> float:
+    return min(1.0, max(0.0, x))
+
+
+@njit(cache=True)
+def segment_distance(p1: np.ndarray, q1: np.ndarray, p2: np.ndarray, q2: np.ndarray) -> float:
+    """The least distance between the segments p1–q1 and p2–q2 (the closest points' parameters
+    clamped to both segments in turn: Ericson, Real-Time Collision Detection, 5.1.9)."""
+    d1, d2, r = q1 - p1, q2 - p2, p1 - p2
+    a, e, f = d1 @ d1, d2 @ d2, d2 @ r
+    eps = 1e-18
+    if a <= eps and e <= eps:
+        s = t = 0.0
+    elif a <= eps:
+        s, t = 0.0, _clamp01(f / e)
+    else:
+        c = d1 @ r
+        if e <= eps:
+            s, t = _clamp01(-c / a), 0.0
+        else:
+            b = d1 @ d2
+            denom = a * e - b * b
+            s = _clamp01((b * f - c * e) / denom) if denom > 0.0 else 0.0
+            t = (b * s + f) / e
+            if t < 0.0:
+                s, t = _clamp01(-c / a), 0.0
+            elif t > 1.0:
+                s, t = _clamp01((b - c) / a), 1.0
+    g = (p1 + s * d1) - (p2 + t * d2)
+    return math.sqrt(g @ g)
+
+
+@njit(f"boolean[::1]({_M}, {_M}, float64)", cache=True)
+def far_leg_pairs(base: np.ndarray, tops: np.ndarray, beyond_m: float) -> np.ndarray:
+    """For each pair of legs (i < j, in that order), whether their axes, base joint to upper
+    joint, are at least beyond_m apart."""
+    far = np.empty(15, dtype=np.bool_)
+    k = 0
+    for i in range(6):
+        for j in range(i + 1, 6):
+            far[k] = segment_distance(base[i], tops[i], base[j], tops[j]) >= beyond_m
+            k += 1
+    return far
