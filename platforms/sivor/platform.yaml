@@ -1,6 +1,14 @@
 # SIVOR-like motion platform: a KUKA KR 1000 titan-class arm on a linear rail, a cockpit on its
-# flange. Dimensions, axis ranges and speeds from the manufacturer's data sheet
-# (KUKA's KR 1000 titan specification); accelerations are not on the sheet and are our choice, stated here.
+# flange. Sources, part by part:
+# - arm (axis offsets and lengths, reach 3.202 m) and joints (ranges, speeds): the manufacturer's
+#   data sheet (KUKA's KR 1000 titan specification)
+# - joint accelerations: not on the data sheet; cosim's choice, stated here
+# - rail: travel from the SIVOR study (2 m baseline, 3.5 m tuned); speed and acceleration those
+#   of a KUKA KL 100-2 class linear unit; its height cosim's
+# - cockpit (box, eye, seat): cosim's. Neither the SIVOR study nor a public drawing gives its
+#   cockpit's dimensions: a single-seat shell, 1.6 m long, 1.1 m wide, 1.3 m high
+# - link shapes (scripts/make_urdf.py): cosim's boxes and cylinders around the data sheet's axes;
+#   no public drawing of the links' envelopes was found
 # URDF frame: x forward, y left, z up (the simulator frame is x forward, y right, z down).
 name: sivor
 kind: arm_rail                # a six-axis arm on a linear rail (cosim/platforms/platform.py)
