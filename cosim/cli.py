@@ -570,8 +570,8 @@ def build_parser() -> argparse.ArgumentParser:
     be.add_argument(
         "--no-jit",
         action="store_true",
-        help="do not time the kernels' compilation (two fresh processes, one of them compiling "
-        "every kernel into an empty cache: 10-20 s)",
+        help="do not time the platforms' kernels' compilation (two fresh processes, one of them "
+        "compiling them into an empty cache: 10-20 s)",
     )
     be.set_defaults(func=_bench)
 

@@ -361,3 +361,41 @@ def test_legs_far_apart_are_skipped_without_changing_any_answer(ffs):
         assert exact <= sampled + 1e-12 and sampled - exact < 0.01
     assert skipped > 150 * 5  # most poses skip the far pairs (9 of 15 at neutral)
     assert collided >= 5  # and some of the wide poses collide (8 with this seed)
+
+
+def test_the_pose_bound_and_the_segment_distance_against_their_definitions():
+    """pose_move is |Δp| + reach·θ with θ the angle of R_aᵀR_b (rotation_log's, on random pairs,
+    small and large, near a half turn too); segment_distance on segments whose distance is known:
+    parallel, crossing, skew, and one a point."""
+    from cosim.platforms.stewart_kernel import pose_move, segment_distance
+
+    rng = np.random.default_rng(3)
+    for k in range(200):
+        p_a, p_b = rng.normal(size=3), rng.normal(size=3)
+        R_a = rot_z(rng.uniform(-3, 3)) @ rot_y(rng.uniform(-1.5, 1.5)) @ rot_x(rng.uniform(-3, 3))
+        turn = [1e-7, 0.3, 3.1][k % 3]
+        axis = rng.normal(size=3)
+        w = turn * axis / np.linalg.norm(axis)
+        R_b = _expm(w) @ R_a
+        want = float(np.linalg.norm(p_b - p_a)) + 2.5 * turn
+        assert pose_move(p_a, R_a, p_b, R_b, 2.5) == pytest.approx(want, rel=1e-9, abs=1e-12)
+        assert float(np.linalg.norm(rotation_log(R_a.T @ R_b))) == pytest.approx(turn, rel=1e-6)
+    x, y, z = np.eye(3)
+    o = np.zeros(3)
+    cases = [
+        (o, x, y, y + x, 1.0),  # parallel, side by side
+        (o, x, 2 * x, 3 * x, 1.0),  # on one line, a gap of 1
+        (-x, x, -y, y, 0.0),  # crossing
+        (-x, x, z - y, z + y, 1.0),  # skew, 1 apart
+        (o, x, 0.5 * x + 2 * y, 0.5 * x + 2 * y, 2.0),  # the second a point
+        (o, o, z, z, 1.0),  # both points
+    ]
+    for p1, q1, p2, q2, d in cases:
+        assert segment_distance(p1, q1, p2, q2) == pytest.approx(d, abs=1e-12)
+        assert segment_distance(p2, q2, p1, q1) == pytest.approx(d, abs=1e-12)
+
+
+def _expm(w: np.ndarray) -> np.ndarray:
+    from scipy.spatial.transform import Rotation
+
+    return Rotation.from_rotvec(w).as_matrix()

@@ -571,11 +571,15 @@ def test_a_stopped_pool_leaves_no_thread_of_its_own_running(tmp_path, monkeypatc
     spec = load_spec(_short_spec(tmp_path))
     todo = plan_jobs(spec, tmp_path / "out")
 
+    running: list[list[threading.Thread]] = []
+
     def stop() -> None:
+        running.append(_pool_threads())  # the probe finds the pool's thread while it runs
         raise KeyboardInterrupt
 
     with pytest.raises(KeyboardInterrupt):
         campaign._run_pool(todo, 2, False, None, lambda name, result: None, stop)
+    assert len(running) == 1 and len(running[0]) == 1
     assert seen == [[]]
 
 

@@ -384,7 +384,8 @@ class HexapodBullet:
 
     def place(self, p: np.ndarray, R: np.ndarray, legs: np.ndarray) -> None:
         """The upper platform at (p, R), each leg from its base joint toward its upper joint
-        at its length."""
+        at its length: the pose's own, |p + R·u_i − b_i| (the forward kinematics' pose of the
+        legs), which `contact` relies on to skip legs far apart."""
         c = self.cid
         pb.resetBasePositionAndOrientation(
             self.cockpit, [float(x) for x in p], _quat_of(R), physicsClientId=c

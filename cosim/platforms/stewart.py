@@ -13,7 +13,8 @@ usual zig-zag. For a platform pose (p, R), upper-platform origin and axes in the
   speeds:                l̇ = J·(v, ω), the same J (v the origin's, ω the angular velocity).
 
 The inverse, the forward kinematics and the leg-joint angles are compiled
-(cosim.platforms.stewart_kernel); the Jacobian here is the one the forward kinematics uses.
+(cosim.platforms.stewart_kernel, which builds the same J for its Newton steps); the Jacobian
+here gives the leg speeds.
 """
 
 from __future__ import annotations
@@ -72,7 +73,7 @@ class Stewart:
         ru = self.upper @ R.T
         leg = p + ru - self.base
         n = leg / np.sqrt(np.einsum("ij,ij->i", leg, leg))[:, None]
-        # the cross product written out (numpy's cross costs more than the rest of a step)
+        # the cross product written out: numpy's cross costs more than the rest of the function
         c = np.empty_like(n)
         c[:, 0] = ru[:, 1] * n[:, 2] - ru[:, 2] * n[:, 1]
         c[:, 1] = ru[:, 2] * n[:, 0] - ru[:, 0] * n[:, 2]

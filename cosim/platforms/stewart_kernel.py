@@ -1,8 +1,9 @@
 """The hexapod's kinematics compiled (numba): the envelope's step planner asks for the pose of a
-leg set (Newton's method) and its leg-joint angles a dozen times a frame, each a few dozen small
-numpy calls in the interpreter, which made them most of a hexapod frame. The formulas are those
-of `cosim.platforms.stewart` (its docstring); the sums are in index order, so results differ
-from numpy's (BLAS) products in the last bits only.
+leg set (Newton's method) and its leg-joint angles a dozen times a frame, and each is a few dozen
+small numpy calls in the interpreter. The formulas are those of `cosim.platforms.stewart` (its
+docstring); the kinematics' sums are in index order, so they differ from numpy's (BLAS)
+products in the last bits only. Also the planner's clearance bound between two poses and, for
+the collision query, which legs are too far apart to ask PyBullet about.
 
 `upper` (6, 3) is the upper joints in upper-platform axes, `base` (6, 3) the base joints in the
 world, `dir_neutral` (6, 3) each leg's unit direction at neutral; p (3) and R (3, 3) the upper
@@ -64,8 +65,9 @@ def _turn(w0: float, w1: float, w2: float, R: np.ndarray) -> None:
 @njit(cache=True)
 def _solve(A: np.ndarray, b: np.ndarray, x: np.ndarray) -> bool:
     """x with A·x = b by Gaussian elimination with partial pivoting (LAPACK's gesv does the
-    same; numba's own solve takes seconds more to compile); False if A is singular or not
-    finite. A and b are overwritten."""
+    same; numba's own solve takes seconds more to compile); False if a pivot is zero or NaN (a
+    non-finite entry elsewhere gives a non-finite x, which the caller's next residual refuses).
+    A and b are overwritten."""
     n = len(b)
     for c in range(n):
         piv, big = c, abs(A[c, c])
