@@ -12,9 +12,8 @@ usual zig-zag. For a platform pose (p, R), upper-platform origin and axes in the
                          leg, then p += δp, R = exp(δθ)·R; until max |r_i| ≤ FK_TOL_M.
   speeds:                l̇ = J·(v, ω), the same J (v the origin's, ω the angular velocity).
 
-The inverse, the forward kinematics and the leg-joint angles are compiled
-(cosim.platforms.stewart_kernel, which builds the same J for its Newton steps); the Jacobian
-here gives the leg speeds.
+The inverse kinematics, the Jacobian, the forward kinematics and the leg-joint angles are
+compiled (cosim.platforms.stewart_kernel).
 """
 
 from __future__ import annotations
@@ -70,15 +69,7 @@ class Stewart:
 
     def jacobian(self, p: np.ndarray, R: np.ndarray) -> np.ndarray:
         """l̇ = J·(v, ω): row i is (n_i, (R·u_i) × n_i)."""
-        ru = self.upper @ R.T
-        leg = p + ru - self.base
-        n = leg / np.sqrt(np.einsum("ij,ij->i", leg, leg))[:, None]
-        # the cross product written out: numpy's cross costs more than the rest of the function
-        c = np.empty_like(n)
-        c[:, 0] = ru[:, 1] * n[:, 2] - ru[:, 2] * n[:, 1]
-        c[:, 1] = ru[:, 2] * n[:, 0] - ru[:, 0] * n[:, 2]
-        c[:, 2] = ru[:, 0] * n[:, 1] - ru[:, 1] * n[:, 0]
-        return np.hstack([n, c])
+        return kernel.jacobian(_f64(p), _f64(R), self.upper, self.base)
 
     def pose(
         self, legs: np.ndarray, p0: np.ndarray, R0: np.ndarray

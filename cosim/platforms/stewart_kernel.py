@@ -35,6 +35,17 @@ def _norm3(v: np.ndarray, i: int) -> float:
 
 
 @njit(cache=True, inline="always")
+def _jacobian(ru: np.ndarray, leg: np.ndarray, lengths: np.ndarray, J: np.ndarray) -> None:
+    """J's row i = (n_i, (R·u_i) × n_i), n_i the unit leg, written into J."""
+    for i in range(6):
+        n0, n1, n2 = leg[i, 0] / lengths[i], leg[i, 1] / lengths[i], leg[i, 2] / lengths[i]
+        J[i, 0], J[i, 1], J[i, 2] = n0, n1, n2
+        J[i, 3] = ru[i, 1] * n2 - ru[i, 2] * n1
+        J[i, 4] = ru[i, 2] * n0 - ru[i, 0] * n2
+        J[i, 5] = ru[i, 0] * n1 - ru[i, 1] * n0
+
+
+@njit(cache=True, inline="always")
 def _turn(w0: float, w1: float, w2: float, R: np.ndarray) -> None:
     """R ← exp(w)·R, exp of the rotation vector w by Rodrigues' formula."""
     th = math.sqrt(w0 * w0 + w1 * w1 + w2 * w2)
@@ -110,6 +121,18 @@ def legs(p: np.ndarray, R: np.ndarray, upper: np.ndarray, base: np.ndarray) -> n
     return out
 
 
+@njit(f"float64[:, ::1]({_A}, {_M}, {_M}, {_M})", cache=True)
+def jacobian(p: np.ndarray, R: np.ndarray, upper: np.ndarray, base: np.ndarray) -> np.ndarray:
+    """l̇ = J·(v, ω) at the pose: the Jacobian the forward kinematics' Newton steps solve."""
+    ru, leg = _leg_vectors(p, R, upper, base)
+    lengths = np.empty(6)
+    for i in range(6):
+        lengths[i] = _norm3(leg, i)
+    J = np.empty((6, 6))
+    _jacobian(ru, leg, lengths, J)
+    return J
+
+
 @njit(f"int64({_A}, {_A}, {_M}, {_M}, {_M}, float64, int64, {_A}, {_M})", cache=True)
 def pose(
     target: np.ndarray,
@@ -131,12 +154,13 @@ def pose(
         for j in range(3):
             R[i, j] = R0[i, j]
     J = np.empty((6, 6))
-    r, step = np.empty(6), np.empty(6)
+    r, step, lengths = np.empty(6), np.empty(6), np.empty(6)
     for k in range(max_iter + 1):
         ru, leg = _leg_vectors(p, R, upper, base)
         worst = 0.0
         for i in range(6):
-            r[i] = _norm3(leg, i) - target[i]
+            lengths[i] = _norm3(leg, i)
+            r[i] = lengths[i] - target[i]
             a = abs(r[i])
             if a != a:  # NaN (legs or a start no pose has): Newton cannot recover from it
                 return -1
@@ -149,13 +173,7 @@ def pose(
             return k
         if k == max_iter:
             break
-        for i in range(6):
-            n = _norm3(leg, i)
-            n0, n1, n2 = leg[i, 0] / n, leg[i, 1] / n, leg[i, 2] / n
-            J[i, 0], J[i, 1], J[i, 2] = n0, n1, n2
-            J[i, 3] = ru[i, 1] * n2 - ru[i, 2] * n1
-            J[i, 4] = ru[i, 2] * n0 - ru[i, 0] * n2
-            J[i, 5] = ru[i, 0] * n1 - ru[i, 1] * n0
+        _jacobian(ru, leg, lengths, J)
         for i in range(6):
             r[i] = -r[i]
         if not _solve(J, r, step):  # singular (or not finite): no pose near here
