@@ -64,8 +64,8 @@ def ideal_platform(cols: Mapping[str, np.ndarray], params) -> tuple[dict[str, np
     for i, c in enumerate(cues):
         cmd = m.step(c)
         f, w = felt.step(cmd.pos_I_m, cockpit_R(cmd.euler_rad))
-        sim[i] = np.r_[f, w]
-        cmds[i] = np.r_[cmd.pos_I_m, cmd.euler_rad, cmd.rail_m]
+        sim[i, :3], sim[i, 3:] = f, w
+        cmds[i, :3], cmds[i, 3:6], cmds[i, 6] = cmd.pos_I_m, cmd.euler_rad, cmd.rail_m
     out = {k: cols[k] for k in AIRCRAFT_COLUMNS if k in cols}
     for j, name in enumerate(SIM):
         out[name] = sim[:, j]

@@ -568,6 +568,16 @@ def test_full_fighter_campaign_holds_the_whole_figure_13_table_and_the_mpc_wins(
         sweep = max(np.abs(q[k + w] - q[k]).max() for k in range(0, len(q) - w, 60))
         assert np.degrees(sweep) < 180.0, (r["run"], np.degrees(sweep))
         assert np.degrees(np.abs(log["q_a5_rad"]).min()) >= 10.0 - 1e-6, r["run"]
+        # the pilot's yaw rate felt in phase with the aircraft's on every run; on the
+        # aggressive flight the real platform costs the washouts at most 2.2 (baseline) and
+        # 3.0 °/s (tuned) of canal-z RMSE over the same MCA on the ideal platform
+        real = {(m["segment"], m["channel"]): m for m in r["metrics"]}
+        ideal = {(m["segment"], m["channel"]): m for m in r["ideal_metrics"]}
+        assert real[("whole", "scc_z")]["rxy"] > 0.0, r["run"]
+        bound = {"baseline": 2.2, "tuned": 3.0}.get(r["mca"])
+        if r["flight"] == "f16-fighter-aggressive" and bound is not None:
+            excess = real[("whole", "scc_z")]["rmse"] - ideal[("whole", "scc_z")]["rmse"]
+            assert excess <= bound, (r["run"], excess)
 
 
 def test_the_shipped_mpc_campaign_flies_and_reports_every_mca(tmp_path):

@@ -2,6 +2,7 @@
 
 import dataclasses
 import importlib.util
+import json
 import math
 import re
 import shutil
@@ -907,3 +908,113 @@ def test_the_compiled_step_planner_plans_the_interpreters_step_to_the_bit(platfo
     assert min(ends.values()) >= 5, ends
     p.target_queries, p.braking_frames = counted
     p.reset(p.q_neutral)
+
+
+def _every_frame(spec):
+    return dataclasses.replace(
+        spec, safety=dataclasses.replace(spec.safety, clearance_every_frame=True)
+    )
+
+
+def _bounded_beside_exact(bounded, exact, seq) -> tuple[np.ndarray, np.ndarray]:
+    """Both platforms through the same commands from neutral; every frame the same but the
+    clearance, which is returned (bounded, exact)."""
+    got = []
+    for p in (bounded, exact):
+        p.reset(p.q_neutral)
+        frames = [p.step(cmd(pos, eul, rail)) for pos, eul, rail, n in seq for _ in range(n)]
+        got.append(frames)
+    for a, b in zip(*got):
+        assert a.q.tolist() == b.q.tolist() and a.collision == b.collision
+        assert a.halted == b.halted and a.saturated == b.saturated
+    return tuple(np.array([f.clearance_m for f in fr]) for fr in got)
+
+
+# into the floor, the rail bed and back, the cockpit tilted: frames far from and at contact
+_INTO_THINGS = [
+    ((0.0, 0.0, 1.4), (0.0, 0.0, 0.0), 0.0, 360),
+    ((0.0, 0.0, 0.0), (0.2, -0.3, 0.4), 1.0, 240),
+    ((0.0, 2.0, 2.0), (0.0, 0.0, 0.0), -1.0, 360),
+    ((0.0, 0.0, 0.0), (0.0, 0.0, 0.0), 0.0, 240),
+]
+
+
+def test_clearance_is_queried_only_where_its_bound_could_matter():
+    """Unclipped commands into the floor and the rail bed, with and without the clearance
+    bound: the same joints, collisions and halts on every frame, the same least clearance
+    and margin count; between queries the logged clearance is a lower bound of PyBullet's
+    and never below the run's least; fewer than 80 % of the frames query."""
+    bounded = Platform(SPEC, DT, on_collision="continue", limit_workspace=False)
+    exact = Platform(_every_frame(SPEC), DT, on_collision="continue", limit_workspace=False)
+    try:
+        lower, true = _bounded_beside_exact(bounded, exact, _INTO_THINGS)
+        assert true.min() < 0.0  # it did collide
+        assert np.all(lower <= true)
+        assert lower.min() == true.min()
+        assert bounded.min_clearance[0] == exact.min_clearance[0] == true.min()
+        assert bounded.margin_frames == exact.margin_frames > 0
+        assert exact.clearance_queries == len(true)
+        assert bounded.clearance_queries == np.count_nonzero(lower == true)
+        assert bounded.clearance_queries < 0.8 * len(true)
+    finally:
+        bounded.close()
+        exact.close()
+
+
+@pytest.fixture(scope="module")
+def protected_pair():
+    """The shipped SIVOR halting by its protection, bounded and queried every frame."""
+    pair = (Platform(SPEC_SERVO, DT, on_collision="halt"),) + (
+        Platform(_every_frame(SPEC_SERVO), DT, on_collision="halt"),
+    )
+    yield pair
+    for p in pair:
+        p.close()
+
+
+@settings(
+    max_examples=10, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture]
+)
+@given(_HELD_COMMANDS)
+def test_random_commands_halt_and_collide_alike_with_the_clearance_bounded(protected_pair, seq):
+    """Random commands inside and far outside the envelope, NaN included, through the
+    envelope and the protection: the bound changes nothing but the logged clearance between
+    queries, which stays at or below PyBullet's."""
+    lower, true = _bounded_beside_exact(*protected_pair, seq)
+    assert np.all(lower <= true)
+    assert protected_pair[0].protection_halts == protected_pair[1].protection_halts
+
+
+@pytest.mark.parametrize("duration_s", [15.0, pytest.param(None, marks=pytest.mark.slow)])
+def test_a_flight_logs_the_same_with_the_clearance_measured_every_frame(tmp_path, duration_s):
+    """The default campaign's aggressive flight with the tuned washout (15 s; whole in the slow
+    tier), the clearance bounded and measured every frame: every column of the log the same
+    but `clearance_m`, which is at or below the measured one and has the same least; the same
+    summary but for the query counts."""
+    from cosim.jobs.fly import fly
+    from cosim.recorder import read_csv
+    from cosim.run import RunSpec
+
+    every = _edited_sivor(tmp_path, "clearance_every_frame: false", "clearance_every_frame: true")
+    logs, details = [], []
+    for platform in ("sivor", str(every)):
+        spec = RunSpec(
+            "f16",
+            plan="fighter",
+            profile="aggressive",
+            mca="tuned",
+            platform=platform,
+            duration_s=duration_s,
+        )
+        out = fly(spec, tmp_path / f"run{len(logs)}")
+        logs.append(read_csv(out / "log.csv"))
+        details.append(json.loads((out / "summary.json").read_text())["platform_detail"])
+    (bounded, exact), n = logs, len(logs[0]["t"])
+    assert [k for k in exact if not np.array_equal(bounded[k], exact[k])] == ["clearance_m"]
+    assert np.all(bounded["clearance_m"] <= exact["clearance_m"])
+    assert bounded["clearance_m"].min() == exact["clearance_m"].min()
+    counts = ("clearance_queries", "bound_queries")
+    assert {k: v for k, v in details[0].items() if k not in counts} == {
+        k: v for k, v in details[1].items() if k not in counts
+    }
+    assert details[1]["clearance_queries"] == n > details[0]["clearance_queries"]

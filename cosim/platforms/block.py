@@ -25,12 +25,15 @@ import numpy as np
 
 from cosim.config import config_hash
 from cosim.lti import AxisFilters, lp2
+from cosim.platforms.bullet import Contact
 from cosim.platforms.felt import FeltMotion, cockpit_R
 from cosim.platforms.limiter import JointLimiter, _stop_speed
 from cosim.signals import MotionCommand
 
 FIRST_TARGET_RAMP = 200  # steps of the first command's ramp from neutral (0.5 % each)
 FIRST_TARGET_STEPS = 2000  # at most this many steps to the first command: 16 s at 120 Hz
+# the clearance is queried wherever its bound could come this close to the run's least so far
+LEAST_CLEARANCE_SLACK_M = 1e-3
 PROJECTION_STEPS = 8  # bisection steps onto the envelope's boundary: 1/256 of a frame's step
 TRACK_M, TRACK_RAD = 0.02, math.radians(2.0)  # a pose off its command by more is counted
 # the envelope's projection held this long without moving, its command elsewhere, the target
@@ -167,6 +170,8 @@ class PlatformBlock:
         saf = spec.safety
         self.protection_m = saf.protection_margin_m
         self.envelope_m = saf.envelope_clearance_m
+        self.clearance_every_frame = saf.clearance_every_frame
+        self.clearance_queries = 0  # frames whose clearance PyBullet measured
         self.halted = False
         self.saturations = 0
         self.collisions = 0  # frames in collision
@@ -207,7 +212,7 @@ class PlatformBlock:
         """At neutral, with the invariants' bounds (rounding tolerance included) on the
         limiter's limits as they are now."""
         self.q_neutral = q_neutral
-        self._actual = (q_neutral.tolist(), 0.0)  # last frame's joints and clearance
+        self._actual = (q_neutral.tolist(), 0.0)  # the last clearance query: joints, clearance
         self.q_last_target = q_neutral.copy()
         self._plan_limits = self.limiter.joints
         self._tv = [0.0] * len(q_neutral)
@@ -272,6 +277,7 @@ class PlatformBlock:
             "protection_margin_m": self.protection_m,
             "protection_halts": self.protection_halts,
             "bound_queries": self.target_queries,
+            "clearance_queries": self.clearance_queries,
             "halted": self.halted,
             "seconds_lost_s": self.lost_frames * self.dt_s,
             "on_collision": self.on_collision,
@@ -584,16 +590,37 @@ class PlatformBlock:
             return None
         return q
 
-    def _clear_by_bound(self, q: list[float], margin: float) -> bool:
-        """True if q is certainly at least `margin` from every obstacle: the last frame's
-        clearance less the most any point can have moved between its joints and q."""
-        if self.levers is None:  # no bound known: always query
-            return False
+    def _clearance_bound(self, q: list[float]) -> float:
+        """The least clearance q can have: the last query's clearance less the most any point
+        can have moved between its joints and q (-inf where no bound is known)."""
+        if self.levers is None:
+            return -math.inf
         q_act, clear = self._actual
         move = 0.0  # added in order, as the compiled planner does (sum() compensates from 3.12)
         for r, a, b in zip(self.levers, q, q_act):
             move += r * abs(a - b)
-        return clear - move >= margin
+        return clear - move
+
+    def _clear_by_bound(self, q: list[float], margin: float) -> bool:
+        """True if q is certainly at least `margin` from every obstacle."""
+        return self._clearance_bound(q) >= margin
+
+    def _contact(self, q: np.ndarray) -> Contact:
+        """Collision and clearance of the joints just set. Whether anything touches is read
+        every frame; the clearance is queried only where the bound from the last query
+        (`_clearance_bound`) could be below the protection margin or within
+        LEAST_CLEARANCE_SLACK_M of the run's least clearance so far, so the protection, the
+        margin count and the least clearance are what a query every frame would give. Between
+        queries clearance_m is that bound, a lower bound of the clearance."""
+        if not self.clearance_every_frame:
+            floor = max(self.protection_m, self.min_clearance[0] + LEAST_CLEARANCE_SLACK_M)
+            bound = self._clearance_bound(q.tolist())
+            if bound >= floor and not self.bullet.touching():
+                return Contact(False, bound, "")
+        self.clearance_queries += 1
+        c = self.bullet.contact()
+        self._actual = (q.tolist(), c.clearance_m)
+        return c
 
     def _queried_clear(self, q) -> bool:
         """PyBullet's answer for a planned pose: `envelope_clearance_m` clear of everything (a
@@ -615,7 +642,6 @@ class PlatformBlock:
             x + v * abs(v) / (2.0 * a) + abs(v) * dt * (1 if v >= 0 else -1)
             for x, v, a in zip(lim.q.tolist(), lim.v.tolist(), amax)
         ]
-        self._actual = (q.tolist(), clearance_m)
         if self._clear_by_bound(stop, self.protection_m):
             return False
         self.target_queries += 1
@@ -763,7 +789,7 @@ class PlatformBlock:
         q = self._servo(q)
         self.saturations += int(saturated)
         self.bullet.set_joints(q)
-        contact = self.bullet.contact()
+        contact = self._contact(q)
         if contact.colliding and not self._was_colliding:
             self.collision_events += 1
         self._was_colliding = contact.colliding
@@ -783,7 +809,6 @@ class PlatformBlock:
                 self.halted = True
                 self.protection_halts += 1
         self.lost_frames += int(contact.colliding or self.halted)
-        self._actual = (q.tolist(), contact.clearance_m)
         if contact.clearance_m < self.min_clearance[0]:
             self.min_clearance = (contact.clearance_m, q.copy(), contact.colliding, contact.nearest)
         self._check_invariants(q)

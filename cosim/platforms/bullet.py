@@ -165,9 +165,22 @@ class BulletPlatform:
 
     def contact(self) -> Contact:
         """Collision and clearance of the pose last set (collision detection run first)."""
+        colliding = self.touching()
+        best, nearest = self.closest()
+        return Contact(colliding or best < 0.0, float(best), nearest)
+
+    def touching(self) -> bool:
+        """Whether anything touches anything (a link, the cockpit, the floor) in the pose last
+        set: collision detection run, its contact points read."""
         c = self.cid
         pb.performCollisionDetection(physicsClientId=c)
-        colliding = bool(pb.getContactPoints(self.robot, physicsClientId=c))
+        return bool(pb.getContactPoints(self.robot, physicsClientId=c))
+
+    def closest(self) -> tuple[float, str]:
+        """The cockpit's clearance to the links that count and to the floor (at most
+        `clearance_query_m`), and what it is closest to, in the pose last set once
+        `touching` has run."""
+        c = self.cid
         best, nearest = self.query_m, ""
         # one query against the whole robot, then keep the links that count
         for p in pb.getClosestPoints(
@@ -181,7 +194,7 @@ class BulletPlatform:
         ):
             if p[8] < best:
                 best, nearest = p[8], "floor"
-        return Contact(colliding or best < 0.0, float(best), nearest)
+        return best, nearest
 
     def link_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         st = pb.getLinkState(

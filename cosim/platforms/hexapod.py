@@ -59,6 +59,11 @@ class LegSpace:
         self.model.place(p, R, self._q)
         return True
 
+    def touching(self) -> bool:
+        """Always False: the hexapod's bodies touch where a pair's closest points are at or
+        below 0, which `contact` measures."""
+        return False
+
     def contact(self) -> Contact:
         if not self._place():  # legs no pose can have: treated as a collision
             return Contact(True, -1.0, "no pose")
@@ -94,6 +99,7 @@ class Hexapod(PlatformBlock):
         self._init_block(spec, dt_s, limits, on_collision, limit_workspace)
         self._poses: dict[tuple[float, ...], tuple[np.ndarray, np.ndarray]] = {}
         self._fk = (g.neutral_p.copy(), g.neutral_R.copy())  # the last pose found
+        self._anchor = None  # the last clearance query's legs and pose
         self.eye_in_platform = np.array(spec.cockpit.eye_m, float)
         self.neutral_eye = g.neutral_p + self.eye_in_platform
         self._neutral = self.neutral_eye.tolist()
@@ -178,20 +184,24 @@ class Hexapod(PlatformBlock):
         base, upper = self.geo.joint_angles(p, R)
         return base.max() <= self.joint_max[0] and upper.max() <= self.joint_max[1]
 
-    def _clear_by_bound(self, q, margin: float) -> bool:
-        """True if the legs q are certainly `margin` from every obstacle: the last frame's
-        clearance less the most a distance between two bodies can have changed between the
-        two poses. A point of the cab or upper platform moves at most D = |Δp| + reach·|Δθ|,
-        the upper joints among them; a leg's point at most k·D (`bound_factor` = 2k: both
-        bodies of a pair can move)."""
+    def _clearance_bound(self, q) -> float:
+        """The least clearance the legs q can have: the last query's clearance less the most
+        a distance between two bodies can have changed between the two poses (-inf for legs
+        no pose has). A point of the cab or upper platform moves at most D = |Δp| +
+        reach·|Δθ|, the upper joints among them; a leg's point at most k·D (`bound_factor` =
+        2k: both bodies of a pair can move)."""
         q_act, clear = self._actual
         try:
-            p_a, R_a = self.pose_of(np.asarray(q_act, float))
+            # the last query's pose kept beside it: solved again once out of the pose cache,
+            # it would move the forward kinematics' starting point for the poses after it
+            if self._anchor is None or self._anchor[0] != q_act:
+                self._anchor = (q_act, *self.pose_of(np.asarray(q_act, float)))
+            _, p_a, R_a = self._anchor
             p_b, R_b = self.pose_of(np.asarray(q, float))
         except ValueError:
-            return False
+            return -math.inf
         move = stewart_kernel.pose_move(p_a, R_a, p_b, R_b, self.reach_m)
-        return clear - self.bound_factor * move >= margin
+        return clear - self.bound_factor * move
 
     def _check_model(self) -> None:
         """The park pose and neutral touch nothing: a geometry whose cockpit meets its legs

@@ -47,6 +47,7 @@ safety:
   protection_margin_m: 0.10   # halt once braking from now would end closer (0: at contact)
   envelope_clearance_m: 0.20  # every target pose clears every obstacle (legs, cab, floor) by this
   wrist_margin_deg: 0.0       # (an arm's setting; a hexapod has no wrist)
+  clearance_every_frame: false # measure the clearance only where its bound could matter
 pipeline:                     # transport-delay stages, pilot's control -> felt motion
   input_sampling_ms: 8.333    # the host reads the controls once a frame (120 Hz)
   host_frame_ms: 8.333        # and outputs the frame's result one frame later

@@ -55,6 +55,7 @@ safety:
   envelope_clearance_m: 0.20  # every target pose clears every obstacle by this much
   wrist_margin_deg: 10.0      # and keeps A5 this far from its singularity: A4 then turns at most
                               # 1/sin 10° = 5.8 times as fast as the cockpit for the wrist to follow
+  clearance_every_frame: false # measure the clearance only where its bound could matter
 pipeline:                     # transport-delay stages, pilot's control -> felt motion
   input_sampling_ms: 8.333    # the host reads the controls once a frame (120 Hz)
   host_frame_ms: 8.333        # and outputs the frame's result one frame later
