@@ -59,6 +59,19 @@ def cosim_main(tmp_path, capfd):
     return run
 
 
+def same_but_clearance(a, b) -> bool:
+    """Two PlatformFrames equal to the bit in every field but the clearance."""
+    return (
+        a.f_B_mps2.tolist() == b.f_B_mps2.tolist()
+        and a.omega_B_rps.tolist() == b.omega_B_rps.tolist()
+        and a.q.tolist() == b.q.tolist()
+        and (a.collision, a.saturated, a.halted) == (b.collision, b.saturated, b.halted)
+        and [*a.lim.pos_I_m, *a.lim.euler_rad, a.lim.rail_m]
+        == [*b.lim.pos_I_m, *b.lim.euler_rad, b.lim.rail_m]
+        and a.pose == b.pose
+    )
+
+
 def shared_once(tmp_path_factory, name: str, make):
     """make(folder) computed once per test session, whatever the number of xdist workers:
     the first worker to ask computes it under a lock, in the session's temporary folder that

@@ -15,9 +15,9 @@ from cosim.platforms.felt import rotation_log
 from cosim.platforms.kinematics import rot_x, rot_y, rot_z
 from cosim.platforms.stewart import Stewart
 from cosim.signals import MotionCommand
+from tests.conftest import same_but_clearance
 
 DT = 1 / 120
-PYBULLET_NOISE_M = 1e-6
 
 
 @pytest.fixture(scope="module")
@@ -402,12 +402,13 @@ def _expm(w: np.ndarray) -> np.ndarray:
     return Rotation.from_rotvec(w).as_matrix()
 
 
-def test_the_clearance_is_queried_only_where_its_bound_could_matter():
-    """Random commands inside the envelope, a 25° roll and a slow surge and pitch, unclipped,
-    with and without the clearance bound: the same legs every frame and the same least
-    clearance; between queries the logged clearance is a lower bound of PyBullet's (within
-    its noise near contact); fewer than 80 % of the frames query. (The arm's test drives into
-    contact.)"""
+@pytest.mark.parametrize("on_collision", ["continue", "halt"])
+def test_the_clearance_is_queried_only_where_its_bound_could_matter(on_collision):
+    """Random commands inside and outside the envelope, a 25° roll and a slow surge and
+    pitch, through the envelope (and the protection), with and without the clearance bound:
+    every frame the same to the bit but the clearance, the same least clearance and margin
+    count; between queries the logged clearance is a lower bound of PyBullet's; fewer than
+    80 % of the frames query. (The arm's test drives into contact.)"""
     spec = load_platform("ffs")
     every = dataclasses.replace(
         spec, safety=dataclasses.replace(spec.safety, clearance_every_frame=True)
@@ -415,10 +416,10 @@ def test_the_clearance_is_queried_only_where_its_bound_could_matter():
     roll = MotionCommand(np.zeros(3), np.radians([25.0, 0.0, 0.0]), 0.0)
     got = []
     for s in (spec, every):
-        p = build_platform(s, DT, on_collision="continue", limit_workspace=False)
+        p = build_platform(s, DT, on_collision=on_collision)
         p.start_at(MotionCommand(np.zeros(3), np.zeros(3), 0.0))
         rng = np.random.default_rng(3)
-        seq = [_random_command(rng, p.box, 0.9) for _ in range(5)] + [roll]
+        seq = [_random_command(rng, p.box, 1.3) for _ in range(5)] + [roll]
         frames = [p.step(c) for c in seq for _ in range(120)]  # each held for 1 s
         for k in range(1200):  # then a slow surge and pitch, as a flight asks for
             w = 2 * math.pi * k * DT
@@ -428,15 +429,12 @@ def test_the_clearance_is_queried_only_where_its_bound_could_matter():
                 0.0,
             )
             frames.append(p.step(c))
-        got.append((frames, p.min_clearance[0], p.clearance_queries))
+        got.append((frames, p.min_clearance[0], p.margin_frames, p.clearance_queries))
         p.close()
-    (bounded, least_b, queries), (exact, least_e, _) = got
+    (bounded, least_b, margin_b, queries), (exact, least_e, margin_e, _) = got
+    assert all(same_but_clearance(a, b) for a, b in zip(bounded, exact))
     lower = np.array([f.clearance_m for f in bounded])
     true = np.array([f.clearance_m for f in exact])
-    for a, b in zip(bounded, exact):
-        assert a.q.tolist() == b.q.tolist() and a.collision == b.collision
-    # PyBullet's distances move by up to 1e-6 m with what it was asked before
-    assert np.all(lower <= true + PYBULLET_NOISE_M)
-    assert least_b == pytest.approx(least_e, abs=PYBULLET_NOISE_M)
-    assert lower.min() == least_b
+    assert np.all(lower <= true)
+    assert least_b == least_e == lower.min() and margin_b == margin_e
     assert queries < 0.8 * len(true)

@@ -20,7 +20,7 @@ from cosim.platforms.kinematics import Chain
 from cosim.platforms.limiter import JointLimiter
 from cosim.platforms.platform import Platform
 from cosim.signals import MotionCommand
-from tests.conftest import ROOT
+from tests.conftest import ROOT, same_but_clearance
 
 DT = 1 / 120
 SPEC_SERVO = load_platform("sivor")
@@ -925,8 +925,7 @@ def _bounded_beside_exact(bounded, exact, seq) -> tuple[np.ndarray, np.ndarray]:
         frames = [p.step(cmd(pos, eul, rail)) for pos, eul, rail, n in seq for _ in range(n)]
         got.append(frames)
     for a, b in zip(*got):
-        assert a.q.tolist() == b.q.tolist() and a.collision == b.collision
-        assert a.halted == b.halted and a.saturated == b.saturated
+        assert same_but_clearance(a, b)
     return tuple(np.array([f.clearance_m for f in fr]) for fr in got)
 
 
@@ -980,9 +979,12 @@ def test_random_commands_halt_and_collide_alike_with_the_clearance_bounded(prote
     """Random commands inside and far outside the envelope, NaN included, through the
     envelope and the protection: the bound changes nothing but the logged clearance between
     queries, which stays at or below PyBullet's."""
-    lower, true = _bounded_beside_exact(*protected_pair, seq)
+    bounded, exact = protected_pair
+    lower, true = _bounded_beside_exact(bounded, exact, seq)
     assert np.all(lower <= true)
-    assert protected_pair[0].protection_halts == protected_pair[1].protection_halts
+    assert bounded.protection_halts == exact.protection_halts
+    assert bounded.margin_frames == exact.margin_frames
+    assert bounded.min_clearance[0] == exact.min_clearance[0]
 
 
 @pytest.mark.parametrize("duration_s", [15.0, pytest.param(None, marks=pytest.mark.slow)])

@@ -619,8 +619,12 @@ class PlatformBlock:
                 return Contact(False, bound, "")
         self.clearance_queries += 1
         c = self.bullet.contact()
-        self._actual = (q.tolist(), c.clearance_m)
+        self._measured(q, c.clearance_m)
         return c
+
+    def _measured(self, q: np.ndarray, clearance_m: float) -> None:
+        """q's clearance is known: the anchor of every bound until the next measurement."""
+        self._actual = (np.asarray(q, float).tolist(), clearance_m)
 
     def _queried_clear(self, q) -> bool:
         """PyBullet's answer for a planned pose: `envelope_clearance_m` clear of everything (a
@@ -756,7 +760,7 @@ class PlatformBlock:
         self._clear_held()
         self.halted = False
         self.bullet.set_joints(q)
-        self._actual = (np.asarray(q, float).tolist(), self.bullet.contact().clearance_m)
+        self._measured(q, self.bullet.contact().clearance_m)
         self._lim = None
 
     def step(self, cmd: MotionCommand) -> PlatformFrame:

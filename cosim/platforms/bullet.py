@@ -367,6 +367,7 @@ class HexapodBullet:
             )
         self._base = self.geo.base.tolist()
         self.placed_legs: tuple[float, ...] | None = None  # the legs of the pose last placed
+        self.placed_pose: tuple[np.ndarray, np.ndarray] | None = None  # and its (p, R)
         # what is queried: (body A, body B, its name when nearest)
         self.pairs = [(self.cockpit, self.floor, "floor")]
         self.pairs += [(self.cockpit, leg, f"leg {i + 1}") for i, leg in enumerate(self.legs)]
@@ -411,6 +412,7 @@ class HexapodBullet:
             pb.resetBasePositionAndOrientation(body, base, quat, physicsClientId=c)
             pb.resetJointState(body, 0, length, physicsClientId=c)
         self.placed_legs = tuple(legs.tolist())
+        self.placed_pose = (p, R)
 
     def upper_joint_of_leg(self, i: int) -> np.ndarray:
         """Where leg i's rod ends in PyBullet: its link frame (the upper joint it is set to)."""

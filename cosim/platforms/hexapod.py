@@ -38,10 +38,11 @@ class LegSpace:
     set_joints(legs) places it at the pose those legs give (the pose the IK solved them from,
     else the forward kinematics from the last pose)."""
 
-    def __init__(self, platform: Hexapod, bullet: HexapodBullet) -> None:
+    def __init__(self, platform: Hexapod, bullet: HexapodBullet, shown: bool = False) -> None:
         self.platform, self.model = platform, bullet
         self.cid = bullet.cid
         self._q: np.ndarray | None = None  # the legs last set
+        self.shown = shown  # in a GUI window: placed every frame, queried or not
 
     def set_joints(self, q: np.ndarray) -> None:
         # placed when a query needs it: the block sets a pose back after a query of another
@@ -60,8 +61,11 @@ class LegSpace:
         return True
 
     def touching(self) -> bool:
-        """Always False: the hexapod's bodies touch where a pair's closest points are at or
-        below 0, which `contact` measures."""
+        """Always False: the hexapod's bodies touch where a pair's closest points are below
+        0, which `contact` measures. (In a window the model is placed here, so the window
+        shows every frame's pose.)"""
+        if self.shown:
+            self._place()
         return False
 
     def contact(self) -> Contact:
@@ -128,7 +132,7 @@ class Hexapod(PlatformBlock):
         self.bound_factor = 2.0 * max(1.0, k_rod, k_cyl)
         self.q_park = spec.park.leg_length_m * ones
         self.q_neutral = g.l_neutral.copy()
-        self.bullet = LegSpace(self, HexapodBullet(spec, g, gui=gui))
+        self.bullet = LegSpace(self, HexapodBullet(spec, g, gui=gui), shown=gui)
         self._check_model()
         self.box = margins_cached(spec, self)
         self._init_neutral(self.q_neutral)
@@ -191,17 +195,25 @@ class Hexapod(PlatformBlock):
         reach·|Δθ|, the upper joints among them; a leg's point at most k·D (`bound_factor` =
         2k: both bodies of a pair can move)."""
         q_act, clear = self._actual
+        if self._anchor is None or self._anchor[0] != q_act:
+            return -math.inf  # a placeholder (neutral before its first measurement)
+        _, p_a, R_a = self._anchor
         try:
-            # the last query's pose kept beside it: solved again once out of the pose cache,
-            # it would move the forward kinematics' starting point for the poses after it
-            if self._anchor is None or self._anchor[0] != q_act:
-                self._anchor = (q_act, *self.pose_of(np.asarray(q_act, float)))
-            _, p_a, R_a = self._anchor
             p_b, R_b = self.pose_of(np.asarray(q, float))
         except ValueError:
             return -math.inf
         move = stewart_kernel.pose_move(p_a, R_a, p_b, R_b, self.reach_m)
         return clear - self.bound_factor * move
+
+    def _measured(self, q: np.ndarray, clearance_m: float) -> None:
+        """Also keep the measured pose, as placed for the measurement: solved again later,
+        once out of the pose cache, it would move the forward kinematics' starting point and
+        with it the last bits of every pose after it."""
+        super()._measured(q, clearance_m)
+        legs = self._actual[0]
+        model = self.bullet.model
+        placed = model.placed_legs == tuple(legs)  # not for legs no pose has
+        self._anchor = (legs, *model.placed_pose) if placed else None
 
     def _check_model(self) -> None:
         """The park pose and neutral touch nothing: a geometry whose cockpit meets its legs
@@ -241,7 +253,7 @@ class Hexapod(PlatformBlock):
 
         q = self.limiter.q.copy()
         self.bullet.close()
-        self.bullet = LegSpace(self, HexapodBullet(self.spec, self.geo, gui=True))
+        self.bullet = LegSpace(self, HexapodBullet(self.spec, self.geo, gui=True), shown=True)
         self.bullet.set_joints(q)
         self.bullet.contact()  # placed now, not at the next query
         pb.resetDebugVisualizerCamera(13.0, 40, -15, [0, 0, 2.5], physicsClientId=self.bullet.cid)
