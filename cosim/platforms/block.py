@@ -32,8 +32,9 @@ from cosim.signals import MotionCommand
 
 FIRST_TARGET_RAMP = 200  # steps of the first command's ramp from neutral (0.5 % each)
 FIRST_TARGET_STEPS = 2000  # at most this many steps to the first command: 16 s at 120 Hz
-# the clearance is queried wherever its bound could come this close to the run's least so far
-LEAST_CLEARANCE_SLACK_M = 1e-3
+# the clearance is measured wherever its bound could come this close to the protection margin
+# or to the run's least clearance so far (PyBullet's distances near contact are good to ~1e-6 m)
+CLEARANCE_SLACK_M = 1e-3
 PROJECTION_STEPS = 8  # bisection steps onto the envelope's boundary: 1/256 of a frame's step
 TRACK_M, TRACK_RAD = 0.02, math.radians(2.0)  # a pose off its command by more is counted
 # the envelope's projection held this long without moving, its command elsewhere, the target
@@ -608,12 +609,12 @@ class PlatformBlock:
     def _contact(self, q: np.ndarray) -> Contact:
         """Collision and clearance of the joints just set. Whether anything touches is read
         every frame; the clearance is queried only where the bound from the last query
-        (`_clearance_bound`) could be below the protection margin or within
-        LEAST_CLEARANCE_SLACK_M of the run's least clearance so far, so the protection, the
+        (`_clearance_bound`) could come within CLEARANCE_SLACK_M of the protection margin or
+        of the run's least clearance so far, so the protection, the
         margin count and the least clearance are what a query every frame would give. Between
         queries clearance_m is that bound, a lower bound of the clearance."""
         if not self.clearance_every_frame:
-            floor = max(self.protection_m, self.min_clearance[0] + LEAST_CLEARANCE_SLACK_M)
+            floor = max(self.protection_m, self.min_clearance[0]) + CLEARANCE_SLACK_M
             bound = self._clearance_bound(q.tolist())
             if bound >= floor and not self.bullet.touching():
                 return Contact(False, bound, "")
