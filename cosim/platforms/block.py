@@ -610,9 +610,9 @@ class PlatformBlock:
         """Collision and clearance of the joints just set. Whether anything touches is read
         every frame; the clearance is queried only where the bound from the last query
         (`_clearance_bound`) could come within CLEARANCE_SLACK_M of the protection margin or
-        of the run's least clearance so far, so the protection, the
-        margin count and the least clearance are what a query every frame would give. Between
-        queries clearance_m is that bound, a lower bound of the clearance."""
+        of the run's least clearance so far, so the protection, the margin count and the
+        least clearance are what a query every frame would give. Between queries
+        clearance_m is that bound, a lower bound of the clearance."""
         if not self.clearance_every_frame:
             floor = max(self.protection_m, self.min_clearance[0]) + CLEARANCE_SLACK_M
             bound = self._clearance_bound(q.tolist())
