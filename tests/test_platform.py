@@ -555,8 +555,11 @@ def test_protection_stops_the_cockpit_before_contact(toward):
     protection halts once braking would end inside its margin, and the cockpit comes to rest
     without touching (the same commands collide without it: the halt test above)."""
     p = Platform(SPEC, DT, on_collision="halt", limit_workspace=False)
+    exact = Platform(_every_frame(SPEC), DT, on_collision="halt", limit_workspace=False)
     try:
         out = _hold(p, toward, 8.0)
+        # the clearance measured every frame: the same halt on the same frame, the same motion
+        assert all(same_but_clearance(a, b) for a, b in zip(out, _hold(exact, toward, 8.0)))
         assert p.protection_halts == 1 and out[-1].halted
         assert not any(f.collision for f in out)
         assert min(f.clearance_m for f in out) >= 0.0
@@ -568,6 +571,7 @@ def test_protection_stops_the_cockpit_before_contact(toward):
         assert (v / CHAIN.vmax).max() > 0.3
     finally:
         p.close()
+        exact.close()
     free = Platform(_without_protection(SPEC), DT, on_collision="continue", limit_workspace=False)
     try:
         assert any(f.collision for f in _hold(free, toward, 8.0))
@@ -1020,3 +1024,22 @@ def test_a_flight_logs_the_same_with_the_clearance_measured_every_frame(tmp_path
         k: v for k, v in details[1].items() if k not in counts
     }
     assert details[1]["clearance_queries"] == n > details[0]["clearance_queries"]
+
+
+def test_a_contact_the_cockpits_clearance_does_not_see_is_found_between_measurements():
+    """Joints at which two of the arm's bodies touch while the cockpit is 0.3 m clear of
+    everything, and a bound from a measurement at those very joints that would skip the next
+    one: the frame's contact read finds the contact all the same, and measures."""
+    p = Platform(SPEC, DT, on_collision="continue", limit_workspace=False)
+    try:
+        q = np.array([-0.078, 2.559, -1.798, 2.366, 3.676, -0.077, 3.831])
+        p.bullet.set_joints(q)
+        assert p.bullet.touching() and p.bullet.closest()[0] > 0.3
+        p._measured(q, 0.5)
+        p.min_clearance = (0.3, q, False, "")
+        assert p._clearance_bound(q.tolist()) > max(p.protection_m, 0.3) + 0.01
+        before = p.clearance_queries
+        c = p._contact(q)
+        assert c.colliding and p.clearance_queries == before + 1
+    finally:
+        p.close()
