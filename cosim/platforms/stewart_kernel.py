@@ -35,6 +35,13 @@ def _norm3(v: np.ndarray, i: int) -> float:
 
 
 @njit(cache=True, inline="always")
+def _lengths(leg: np.ndarray, out: np.ndarray) -> None:
+    """Each leg's length |leg_i|, written into out."""
+    for i in range(6):
+        out[i] = _norm3(leg, i)
+
+
+@njit(cache=True, inline="always")
 def _jacobian(ru: np.ndarray, leg: np.ndarray, lengths: np.ndarray, J: np.ndarray) -> None:
     """J's row i = (n_i, (R·u_i) × n_i), n_i the unit leg, written into J."""
     for i in range(6):
@@ -116,8 +123,7 @@ def legs(p: np.ndarray, R: np.ndarray, upper: np.ndarray, base: np.ndarray) -> n
     """The six leg lengths |p + R·u_i − b_i| of the pose."""
     _, leg = _leg_vectors(p, R, upper, base)
     out = np.empty(6)
-    for i in range(6):
-        out[i] = _norm3(leg, i)
+    _lengths(leg, out)
     return out
 
 
@@ -126,8 +132,7 @@ def jacobian(p: np.ndarray, R: np.ndarray, upper: np.ndarray, base: np.ndarray) 
     """l̇ = J·(v, ω) at the pose: the Jacobian the forward kinematics' Newton steps solve."""
     ru, leg = _leg_vectors(p, R, upper, base)
     lengths = np.empty(6)
-    for i in range(6):
-        lengths[i] = _norm3(leg, i)
+    _lengths(leg, lengths)
     J = np.empty((6, 6))
     _jacobian(ru, leg, lengths, J)
     return J
@@ -157,9 +162,9 @@ def pose(
     r, step, lengths = np.empty(6), np.empty(6), np.empty(6)
     for k in range(max_iter + 1):
         ru, leg = _leg_vectors(p, R, upper, base)
+        _lengths(leg, lengths)
         worst = 0.0
         for i in range(6):
-            lengths[i] = _norm3(leg, i)
             r[i] = lengths[i] - target[i]
             a = abs(r[i])
             if a != a:  # NaN (legs or a start no pose has): Newton cannot recover from it
