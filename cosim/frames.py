@@ -7,6 +7,8 @@ JSBSim's structural frame x aft, y right, z up (inches).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 FT_TO_M = 0.3048
@@ -24,15 +26,18 @@ def structural_to_body_m(xyz_in: np.ndarray) -> np.ndarray:
     return np.array([-x, y, -z]) * IN_TO_M
 
 
+def R_nb_rows(roll_rad: float, pitch_rad: float, yaw_rad: float) -> list[list[float]]:
+    """`R_nb` as rows of floats, for arithmetic on 3-vectors in the interpreter."""
+    cf, sf = math.cos(roll_rad), math.sin(roll_rad)
+    ct, st = math.cos(pitch_rad), math.sin(pitch_rad)
+    cp, sp = math.cos(yaw_rad), math.sin(yaw_rad)
+    return [
+        [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
+        [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
+        [-st, sf * ct, cf * ct],
+    ]
+
+
 def R_nb(roll_rad: float, pitch_rad: float, yaw_rad: float) -> np.ndarray:
     """Rotation matrix from body to NED (v_N = R_nb @ v_B), 3-2-1 Euler angles."""
-    cf, sf = np.cos(roll_rad), np.sin(roll_rad)
-    ct, st = np.cos(pitch_rad), np.sin(pitch_rad)
-    cp, sp = np.cos(yaw_rad), np.sin(yaw_rad)
-    return np.array(
-        [
-            [ct * cp, sf * st * cp - cf * sp, cf * st * cp + sf * sp],
-            [ct * sp, sf * st * sp + cf * cp, cf * st * sp - sf * cp],
-            [-st, sf * ct, cf * ct],
-        ]
-    )
+    return np.array(R_nb_rows(roll_rad, pitch_rad, yaw_rad))

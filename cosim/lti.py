@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from cosim import lti_kernel
 from cosim.lti_kernel import simulate
 
 if TYPE_CHECKING:
@@ -89,6 +90,11 @@ class DiscreteSS:
         self.C, self.D = np.ascontiguousarray(np.asarray(Cd)[0], float), float(np.asarray(Dd)[0, 0])
         self.n = self.A.shape[0]
         self.x = np.zeros(self.n)
+        # the one-input form of the stepping kernel's arguments, and its buffers
+        self._B2, self._C2 = self.B.reshape(self.n, 1), self.C.reshape(1, self.n)
+        self._D1, self._u, self._y = np.array([self.D]), np.zeros(1), np.zeros(1)
+        self._work = np.zeros(self.n)
+        self._step = lti_kernel.step_kernel()
 
     def reset(self, u0: float = 0.0) -> None:
         if self.n == 0:
@@ -96,12 +102,12 @@ class DiscreteSS:
         self.x = np.linalg.solve(np.eye(self.n) - self.A, self.B * u0)
 
     def step(self, u: float) -> float:
-        """Output for this frame's input, then advance the state."""
-        x = self.x
-        y = float(self.C @ x) + self.D * u if self.n else self.D * u
-        if self.n:
-            self.x = self.A @ x + self.B * u
-        return y
+        """Output for this frame's input, then advance the state (in place)."""
+        if not self.n:
+            return self.D * u
+        self._u[0] = u
+        self._step(self.A, self._B2, self._C2, self._D1, self.x, self._u, self._y, self._work)
+        return float(self._y[0])
 
     def run(self, u: np.ndarray, u0: float | None = None) -> np.ndarray:
         """Filter a whole signal offline (same matrices; starts from `reset(u0)` if given)."""
@@ -141,6 +147,8 @@ class AxisFilters:
             self.C[j, i : i + f.n] = f.C
             i += f.n
         self.x = np.zeros(n)
+        self._work = np.zeros(n)
+        self._step = lti_kernel.step_kernel()
 
     def reset(self, u0: Sequence[float] | None = None) -> None:
         u = np.zeros(len(self.f)) if u0 is None else np.asarray(u0, float)
@@ -153,9 +161,10 @@ class AxisFilters:
         return self.C @ self.x + self.D * np.asarray(u, float)
 
     def step(self, u: Sequence[float]) -> np.ndarray:
-        u = np.asarray(u, float)
-        y = self.C @ self.x + self.D * u
-        self.x = self.A @ self.x + self.B @ u
+        """Outputs for this frame's inputs, then advance the state (in place)."""
+        u = np.require(u, float, ("C", "W"))
+        y = np.empty(len(self.f))
+        self._step(self.A, self.B, self.C, self.D, self.x, u, y, self._work)
         return y
 
     def run(self, u: np.ndarray, u0: Sequence[float] | None = None) -> np.ndarray:

@@ -11,7 +11,7 @@ from cosim.cueing import build_mca, list_presets, load_preset
 from cosim.cueing.threshold import CueLogic
 from cosim.cueing.washout import ClassicalWashout, WashoutParams
 from cosim.frames import G0_MPS2
-from cosim.lti import DiscreteSS, continuous_response, hp1, hp2, lp2
+from cosim.lti import AxisFilters, DiscreteSS, continuous_response, hp1, hp2, lp2
 from cosim.perception import YOUNG_MEIRY_DOFS, Vestibular, otolith_tf, scc_tf
 from cosim.signals import Cue
 
@@ -424,7 +424,8 @@ def test_onset_delays_measure_a_known_simulator_lag_per_degree_of_freedom():
 def test_offline_filtering_is_scipy_dlsim_and_the_frame_by_frame_filter():
     """DiscreteSS.run (compiled) replaces scipy's dlsim for speed: the same outputs to 1e-12 of
     the signal (the sums' roundings differ), on the vestibular filters and on washout filters
-    of orders 1 to 3, and those of stepping the filter frame by frame."""
+    of orders 1 to 3; stepping the filter frame by frame, alone or stacked with others, gives
+    them to the bit."""
     from scipy import signal as sps
 
     from cosim.lti import hp1, hp2, integrated, lp2
@@ -447,6 +448,11 @@ def test_offline_filtering_is_scipy_dlsim_and_the_frame_by_frame_filter():
         assert np.abs(got - ref[:, 0]).max() <= 1e-12 * scale, tf
         f.reset(u[0])
         stepped = np.array([f.step(x) for x in u])
-        assert np.abs(got - stepped).max() <= 1e-12 * scale, tf
+        assert np.array_equal(got, stepped), tf
+        # stacked between two other filters, fed other inputs
+        stack = AxisFilters([hp1(2.0), tf, lp2(0.7, 5.0)], 1 / 120)
+        stack.reset([1.0, u[0], -2.0])
+        rows = np.array([stack.step([np.sin(k), x, 3.0]) for k, x in enumerate(u)])
+        assert np.array_equal(got, rows[:, 1]), tf
         # compiled without reassociation: the interpreter's loop, to the bit
         assert np.array_equal(got, simulate_loop(f.A, f.B, f.C, f.D, u, x0)), tf

@@ -49,7 +49,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 
 from cosim.config import num
-from cosim.frames import G0_MPS2, R_nb
+from cosim.frames import G0_MPS2, R_nb_rows
 from cosim.lti import AxisFilters, DiscreteSS, hp1, hp2, integrated, lp2
 from cosim.signals import Cue, MotionCommand
 
@@ -153,46 +153,47 @@ class ClassicalWashout:
         self.tilt_lp = AxisFilters(tfs["tilt"], dt_s)
         self.rail_lp = DiscreteSS(tfs["rail"][0], dt_s)
         sc = p.scaling
-        self.f_gain, self.f_lim = np.array(sc.f_gain), np.array(sc.f_limit_mps2)
-        self.w_gain, self.w_lim = np.array(sc.omega_gain), np.radians(sc.omega_limit_dps)
+        # per-axis constants as floats: a frame's arithmetic on 3-vectors is a few dozen float
+        # operations, faster in the interpreter than as numpy calls
+        self.f_gain, self.f_lim = tuple(map(float, sc.f_gain)), tuple(map(float, sc.f_limit_mps2))
+        self.w_gain = tuple(map(float, sc.omega_gain))
+        self.w_lim = tuple(math.radians(v) for v in sc.omega_limit_dps)
         self.sin_max = math.sin(math.radians(p.tilt.max_tilt_deg))
         self.tilt_step = math.radians(p.tilt.rate_limit_dps) * dt_s
-        self.tilt = np.zeros(2)  # (pitch tilt θ, roll tilt φ), explicit state for the rate limit
+        self.tilt = (0.0, 0.0)  # (pitch tilt θ, roll tilt φ), explicit state for the rate limit
         self.inertial = p.translational.frame == "inertial"
         self.saturated = 0  # frames where an input limit or the tilt bound clipped
 
-    def _inputs(self, cue: Cue) -> tuple[np.ndarray, np.ndarray]:
-        # np.clip's definition, without its wrapper's microseconds a call
-        mn, mx, fl, wl = np.minimum, np.maximum, self.f_lim, self.w_lim
-        f = mn(mx(self.f_gain * cue.f_P_B_mps2, -fl), fl)
-        w = mn(mx(self.w_gain * cue.omega_B_rps, -wl), wl)
+    def _inputs(self, cue: Cue) -> tuple[list[float], list[float]]:
+        f = _scaled(cue.f_P_B_mps2.tolist(), self.f_gain, self.f_lim)
+        w = _scaled(cue.omega_B_rps.tolist(), self.w_gain, self.w_lim)
         return f, w
 
-    def _acceleration(self, cue: Cue, euler: np.ndarray) -> np.ndarray:
+    def _acceleration(self, cue: Cue, euler: list[float]) -> list[float]:
         """The translational channel's input, scaled and limited (see the module's step 2)."""
+        f = cue.f_P_B_mps2.tolist()
         if self.inertial:
-            R = R_nb(float(euler[0]), float(euler[1]), float(euler[2]))
-            a = R @ cue.f_P_B_mps2 + np.array([0.0, 0.0, G0_MPS2])
+            a = [r[0] * f[0] + r[1] * f[1] + r[2] * f[2] for r in R_nb_rows(*euler)]
+            a[2] += G0_MPS2
         else:
-            a = cue.f_P_B_mps2 + cue.g_B_mps2
-        return np.minimum(np.maximum(self.f_gain * a, -self.f_lim), self.f_lim)
+            a = [v + g for v, g in zip(f, cue.g_B_mps2.tolist())]
+        return _scaled(a, self.f_gain, self.f_lim)
 
-    def _tilt_target(self, lp_xy: np.ndarray) -> np.ndarray:
-        r = lp_xy / G0_MPS2
-        if abs(r[0]) > self.sin_max or abs(r[1]) > self.sin_max:
+    def _tilt_target(self, lp_xy: list[float]) -> tuple[float, float]:
+        rx, ry, m = lp_xy[0] / G0_MPS2, lp_xy[1] / G0_MPS2, self.sin_max
+        if abs(rx) > m or abs(ry) > m:
             self.saturated += 1
-        r = np.minimum(np.maximum(r, -self.sin_max), self.sin_max)
-        return np.array([math.asin(r[0]), -math.asin(r[1])])
+        return math.asin(min(max(rx, -m), m)), -math.asin(min(max(ry, -m), m))
 
-    def _euler(self, ang: np.ndarray) -> np.ndarray:
-        return np.array([ang[0] + self.tilt[1], ang[1] + self.tilt[0], ang[2]])
+    def _euler(self, ang: list[float]) -> list[float]:
+        return [ang[0] + self.tilt[1], ang[1] + self.tilt[0], ang[2]]
 
     def reset(self, cue: Cue) -> MotionCommand:
         f, w = self._inputs(cue)
         self.ang.reset(w)
         self.tilt_lp.reset((f[0], f[1]))
         self.tilt = self._tilt_target(f[:2])
-        a = self._acceleration(cue, self._euler(self.ang.output(w)))
+        a = self._acceleration(cue, self._euler(self.ang.output(w).tolist()))
         self.pos.reset(a)
         x0 = self.pos.f[0]
         self.rail_lp.reset(float(x0.C @ x0.x) + x0.D * a[0])
@@ -201,18 +202,25 @@ class ClassicalWashout:
 
     def step(self, cue: Cue) -> MotionCommand:
         f, w = self._inputs(cue)
-        ang = self.ang.step(w)
-        lp = self.tilt_lp.step((f[0], f[1]))
-        target = self._tilt_target(lp[:2])
+        ang = self.ang.step(w).tolist()
+        target = self._tilt_target(self.tilt_lp.step(f[:2]).tolist())
         if self.tilt_step > 0:
-            step = self.tilt_step  # np.clip's definition, without its wrapper
-            target = self.tilt + np.minimum(np.maximum(target - self.tilt, -step), step)
+            step, (t0, t1) = self.tilt_step, self.tilt
+            target = (
+                t0 + min(max(target[0] - t0, -step), step),
+                t1 + min(max(target[1] - t1, -step), step),
+            )
         self.tilt = target
         euler = self._euler(ang)
         pos = self.pos.step(self._acceleration(cue, euler))
         travel = self.p.rail.travel_m
-        rail = min(max(self.rail_lp.step(pos[0]), -travel), travel)
-        return MotionCommand(pos_I_m=pos, euler_rad=euler, rail_m=rail)
+        rail = min(max(self.rail_lp.step(float(pos[0])), -travel), travel)
+        return MotionCommand(pos_I_m=pos, euler_rad=np.array(euler), rail_m=rail)
+
+
+def _scaled(v: list[float], gain: Vec3, limit: Vec3) -> list[float]:
+    """Each axis times its gain, then held within ±its limit."""
+    return [min(max(g * x, -lim), lim) for x, g, lim in zip(v, gain, limit)]
 
 
 PARAMS, MCA = WashoutParams, ClassicalWashout  # this MCA kind (cosim.cueing.KINDS)
