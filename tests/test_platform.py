@@ -16,8 +16,9 @@ from cosim.config import ConfigError
 from cosim.frames import G0_MPS2
 from cosim.platforms import load_platform
 from cosim.platforms.felt import cockpit_R
-from cosim.platforms.kinematics import Chain
-from cosim.platforms.limiter import JointLimiter
+from cosim.platforms.ik_kernel import eye_sim
+from cosim.platforms.kinematics import Chain, urdf_to_sim_pose
+from cosim.platforms.limiter import JointLimiter, _step_joints
 from cosim.platforms.platform import Platform
 from cosim.signals import MotionCommand
 from tests.conftest import ROOT, same_but_clearance
@@ -178,6 +179,21 @@ def test_fk_of_ik_reproduces_1000_random_reachable_poses():
         # nearest-to-previous: starting from q itself gives q back (angles mod 2π)
         assert np.allclose((sol - q + math.pi) % (2 * math.pi) - math.pi, 0.0, atol=1e-7)
     assert worst < 1e-9
+
+
+def test_the_compiled_eye_pose_is_the_chains_forward_kinematics():
+    """eye_sim (the frame's eye pose, compiled) against Chain.eye and urdf_to_sim_pose in
+    numpy, on 2 000 random joints over the whole range and past it (angles to ±2π): the same
+    pose to 1e-12 m and 1e-14 (the two sum their products in other orders)."""
+    rng = np.random.default_rng(11)
+    neutral = np.array([3.1, -0.2, 2.3])
+    p, R = np.empty(3), np.empty((3, 3))
+    for i in range(2000):
+        span = (CHAIN.upper - CHAIN.lower) * (1.0 if i % 2 else 2.0)
+        q = CHAIN.lower + span * (rng.random(7) - (0.0 if i % 2 else 0.25))
+        eye_sim(q, CHAIN.kernel_geometry, neutral, p, R)
+        p_ref, R_ref = urdf_to_sim_pose(neutral, CHAIN.eye(q))
+        assert np.abs(p - p_ref).max() < 1e-12 and np.abs(R - R_ref).max() < 1e-14, q
 
 
 def test_ik_returns_up_to_eight_exact_solutions():
@@ -447,6 +463,31 @@ def test_limiter_never_exceeds_position_speed_or_acceleration(targets):
         for _ in range(5):
             qs.append(lim.step(np.array(t)).copy())
     _check_limits(qs, ch.lower, ch.upper, ch.vmax, ch.amax)
+
+
+@settings(max_examples=100, deadline=None)
+@given(
+    st.lists(
+        st.lists(st.one_of(st.floats(-10, 10), st.just(float("nan"))), min_size=7, max_size=7),
+        min_size=2,
+        max_size=30,
+    )
+)
+def test_the_compiled_limiter_is_its_source_run_by_the_interpreter(targets):
+    """The limiter's step (numba) against the same function run by the interpreter, to the bit:
+    no reassociation, no fused operation, the same clamps on ties and NaN targets."""
+    ch = CHAIN
+    lim = JointLimiter(ch.lower, ch.upper, ch.vmax, ch.amax, DT)
+    lim.reset((ch.lower + ch.upper) / 2)
+    q, v, last = lim.q.copy(), lim.v.copy(), lim.last_target.copy()
+    for t in targets:
+        for _ in range(5):
+            got = lim.step(np.array(t))
+            out = [np.empty(7) for _ in range(3)]
+            _step_joints.py_func(np.array(t), q, v, last, lim._limits, DT, *out)
+            q, v, last = out
+            assert np.array_equal(got, q) and np.array_equal(lim.v, v)
+            assert np.array_equal(lim.last_target, last)
 
 
 @settings(

@@ -24,9 +24,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.config import config_hash
+from cosim.frames import R_nb_rows
 from cosim.lti import AxisFilters, lp2
 from cosim.platforms.bullet import Contact
-from cosim.platforms.felt import FeltMotion, cockpit_R
+from cosim.platforms.felt import FeltMotion
 from cosim.platforms.limiter import JointLimiter, _stop_speed
 from cosim.signals import MotionCommand
 
@@ -84,9 +85,9 @@ def _off_track(cmd: MotionCommand, p_sim: np.ndarray, R_sim: np.ndarray) -> bool
     attitude (the angle of the rotation between them)."""
     if max(abs(a - b) for a, b in zip(p_sim.tolist(), cmd.pos_I_m)) > TRACK_M:
         return True
-    Rc = cockpit_R(cmd.euler_rad)
-    cos_angle = 0.5 * (float(np.einsum("ij,ij->", Rc, R_sim)) - 1.0)
-    return cos_angle < math.cos(TRACK_RAD)
+    Rc = R_nb_rows(*cmd.euler_rad)
+    trace = sum(a * b for rc, r in zip(Rc, R_sim.tolist()) for a, b in zip(rc, r))  # tr(Rcᵀ·R)
+    return 0.5 * (trace - 1.0) < math.cos(TRACK_RAD)
 
 
 def _brake_frames(v: list[float], lims: list[tuple]) -> int:

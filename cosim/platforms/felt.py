@@ -17,42 +17,53 @@ import numpy as np
 
 from cosim.frames import G0_MPS2, R_nb
 
-G_I = np.array([0.0, 0.0, G0_MPS2])
-
 
 def rotation_log(R: np.ndarray) -> np.ndarray:
     """The rotation vector of a rotation matrix (axis times angle)."""
-    c = (np.trace(R) - 1.0) / 2.0
+    return np.array(_rotation_log(R.tolist()))
+
+
+def _rotation_log(r: list[list[float]]) -> list[float]:
+    """`rotation_log` on the matrix's rows as floats."""
+    c = (r[0][0] + r[1][1] + r[2][2] - 1.0) / 2.0
     c = min(1.0, max(-1.0, c))
     angle = math.acos(c)
-    v = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
-    if angle < 1e-9:
-        return 0.5 * v
-    return v * (angle / (2.0 * math.sin(angle)))
+    v = [r[2][1] - r[1][2], r[0][2] - r[2][0], r[1][0] - r[0][1]]
+    k = 0.5 if angle < 1e-9 else angle / (2.0 * math.sin(angle))
+    return [k * x for x in v]
 
 
 class FeltMotion:
-    """Block: cockpit pose per frame → felt specific force and angular rate, cockpit axes."""
+    """Block: cockpit pose per frame → felt specific force and angular rate, cockpit axes.
+
+    A frame is a few dozen float operations on 3-vectors: done on floats, not numpy calls."""
 
     def __init__(self, dt_s: float) -> None:
         self.dt_s = dt_s
-        self.p = [np.zeros(3), np.zeros(3)]
-        self.R_prev = np.eye(3)
+        self.p = [[0.0] * 3, [0.0] * 3]
+        self.R_prev = np.eye(3).tolist()
 
     def reset(self, pos_I_m: np.ndarray, R: np.ndarray) -> None:
         """Start at rest in this pose."""
-        self.p = [np.array(pos_I_m, float), np.array(pos_I_m, float)]
-        self.R_prev = np.array(R, float)
+        p = np.asarray(pos_I_m, float).tolist()
+        self.p = [p, list(p)]
+        self.R_prev = np.asarray(R, float).tolist()
 
     def step(self, pos_I_m: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         dt = self.dt_s
+        p, r = np.asarray(pos_I_m, float).tolist(), np.asarray(R, float).tolist()
         p2, p1 = self.p
-        a = (pos_I_m - 2.0 * p1 + p2) / (dt * dt)
-        f = R.T @ (a - G_I)
-        w = rotation_log(self.R_prev.T @ R) / dt
-        self.p = [p1, np.array(pos_I_m, float)]
-        self.R_prev = np.array(R, float)
-        return f, w
+        a = [(x - 2.0 * y + z) / (dt * dt) for x, y, z in zip(p, p1, p2)]
+        a[2] -= G0_MPS2  # a − g, g = (0, 0, g)
+        f = [r[0][j] * a[0] + r[1][j] * a[1] + r[2][j] * a[2] for j in range(3)]  # Rᵀ(a − g)
+        q = self.R_prev
+        dR = [
+            [q[0][i] * r[0][j] + q[1][i] * r[1][j] + q[2][i] * r[2][j] for j in range(3)]
+            for i in range(3)
+        ]  # R_prevᵀ·R
+        w = [x / dt for x in _rotation_log(dR)]
+        self.p, self.R_prev = [p1, p], r
+        return np.array(f), np.array(w)
 
 
 def cockpit_R(euler_rad: np.ndarray) -> np.ndarray:

@@ -251,3 +251,48 @@ def farthest(
         else:
             s_hi = mid
     return found
+
+
+@njit(cache=True, inline="always")
+def _rotate(R: np.ndarray, axis: int, a: float) -> None:
+    """R ← R·R_axis(a) in place (axis 0: x, 1: y), the elementary rotations of
+    kinematics.rot_x and rot_y."""
+    c, s = math.cos(a), math.sin(a)
+    for i in range(3):
+        if axis == 0:
+            r1, r2 = R[i, 1], R[i, 2]
+            R[i, 1], R[i, 2] = r1 * c + r2 * s, -r1 * s + r2 * c
+        else:
+            r0, r2 = R[i, 0], R[i, 2]
+            R[i, 0], R[i, 2] = r0 * c - r2 * s, r0 * s + r2 * c
+
+
+@njit(f"void({_A}, {_A}, {_A}, {_A}, {_M})", cache=True)
+def eye_sim(
+    q: np.ndarray, g: np.ndarray, neutral: np.ndarray, p: np.ndarray, R: np.ndarray
+) -> None:
+    """`Chain.eye` for joints q, in the simulator frame as `kinematics.urdf_to_sim_pose` gives
+    it (the eye's displacement from `neutral`, the cockpit's attitude), into p and R. The frame's
+    eye pose is asked for once or twice a frame; in numpy it is two dozen small array calls."""
+    c1, s1 = math.cos(-q[1]), math.sin(-q[1])
+    cb, sb = math.cos(q[2] + q[3]), math.sin(q[2] + q[3])
+    # R3 = Rz(−q1)·Ry(q2 + q3), then the wrist: R6 = R3·Rx(−q4)·Ry(q5)·Rx(−q6)
+    R[0, 0], R[0, 1], R[0, 2] = c1 * cb, -s1, c1 * sb
+    R[1, 0], R[1, 1], R[1, 2] = s1 * cb, c1, s1 * sb
+    R[2, 0], R[2, 1], R[2, 2] = -sb, 0.0, cb
+    u0 = g[1] + g[3] * math.cos(q[2])  # A1→A3 in link 1: offset + L2·cos q2, h2 − L2·sin q2
+    u2 = g[2] - g[3] * math.sin(q[2])
+    wx, wz = g[6], g[7]
+    px = q[0] + c1 * u0 + (R[0, 0] * wx + R[0, 2] * wz)
+    py = s1 * u0 + (R[1, 0] * wx + R[1, 2] * wz)
+    pz = g[0] + u2 + (R[2, 0] * wx + R[2, 2] * wz)
+    _rotate(R, 0, -q[4])
+    _rotate(R, 1, q[5])
+    _rotate(R, 0, -q[6])
+    e = g[8:11]
+    px += R[0, 0] * e[0] + R[0, 1] * e[1] + R[0, 2] * e[2]
+    py += R[1, 0] * e[0] + R[1, 1] * e[1] + R[1, 2] * e[2]
+    pz += R[2, 0] * e[0] + R[2, 1] * e[1] + R[2, 2] * e[2]
+    # S = diag(1, −1, −1): p_sim = S·(p − neutral), R_sim = S·R·S
+    p[0], p[1], p[2] = px - neutral[0], -(py - neutral[1]), -(pz - neutral[2])
+    R[0, 1], R[0, 2], R[1, 0], R[2, 0] = -R[0, 1], -R[0, 2], -R[1, 0], -R[2, 0]

@@ -14,12 +14,54 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 
 def _stop_speed(d: float, adt: float, adt2: float) -> float:
     """The largest speed from which a joint stops within distance d ≥ 0 (adt = a·dt,
     adt2 = a·dt·dt; positions updated q += v·dt after each speed change of at most a·dt)."""
     return adt * (math.sqrt(0.25 + 2.0 * max(d, 0.0) / adt2) - 0.5)
+
+
+_stop_speed_compiled = njit(cache=True, inline="always")(_stop_speed)
+_A = "float64[::1]"
+
+
+@njit(f"void({_A}, {_A}, {_A}, {_A}, float64[:, ::1], float64, {_A}, {_A}, {_A})", cache=True)
+def _step_joints(
+    target: np.ndarray,
+    q: np.ndarray,
+    v: np.ndarray,
+    last: np.ndarray,
+    L: np.ndarray,
+    dt: float,
+    q_out: np.ndarray,
+    v_out: np.ndarray,
+    target_out: np.ndarray,
+) -> None:
+    """`JointLimiter.step` for every joint (L: the limiter's `joints`, one row each), compiled:
+    the planner's kernels and the frame call it, and in the interpreter its per-joint
+    arithmetic cost more than the rest of the limiter."""
+    for i in range(len(q)):
+        lo, hi, vmax, adt, adt2 = L[i, 0], L[i, 1], L[i, 2], L[i, 3], L[i, 4]
+        # a NaN never reaches the joints: hold the joint's target
+        t = target[i] if math.isfinite(target[i]) else last[i]
+        t = min(max(t, lo), hi)
+        err = t - q[i]
+        v_tgt = min(max((t - last[i]) / dt, -vmax), vmax)
+        # (1) follow the target, closing the gap no faster than braking allows; stay inside
+        reach = _stop_speed_compiled(abs(err), adt, adt2)
+        v_des = v_tgt + min(max(err / dt - v_tgt, -reach), reach)
+        if v_des < 0.0:
+            v_des = max(v_des, -_stop_speed_compiled(q[i] - lo, adt, adt2))
+        elif v_des > 0.0:
+            v_des = min(v_des, _stop_speed_compiled(hi - q[i], adt, adt2))
+        # (2) speed, (3) acceleration
+        v_des = min(max(v_des, -vmax), vmax)
+        vn = min(max(v_des, v[i] - adt), v[i] + adt)
+        v_out[i] = vn
+        q_out[i] = min(max(q[i] + vn * dt, lo), hi)
+        target_out[i] = t
 
 
 class JointLimiter:
@@ -37,6 +79,7 @@ class JointLimiter:
                 *(x.tolist() for x in (self.lower, self.upper, self.vmax, self.amax))
             )
         ]
+        self._limits = np.array(self.joints, float).reshape(len(self.joints), 5)
         self.q = np.clip(np.zeros_like(self.lower), self.lower, self.upper)
         self.v = np.zeros_like(self.lower)
         self.last_target = self.q.copy()
@@ -47,47 +90,20 @@ class JointLimiter:
         self.last_target = self.q.copy()
 
     def step(self, q_target: np.ndarray) -> np.ndarray:
-        # plain floats per joint: on 7 joints the interpreter beats a dozen numpy calls. The
-        # clamps are written out as min/max evaluate them (the same operand on ties); a braking
-        # bound that cannot act (v_des on the other side of zero) is not computed.
-        dt = self.dt
-        q_new, v_out, tgt_out = [], [], []
-        targets = q_target.tolist() if isinstance(q_target, np.ndarray) else q_target
-        for t, qi, vi, last, (lo, hi, vmax, adt, adt2) in zip(
-            targets, self.q.tolist(), self.v.tolist(), self.last_target.tolist(), self.joints
-        ):
-            if not math.isfinite(t):  # a NaN never reaches the joints: hold the joint's target
-                t = last
-            t = lo if lo > t else t
-            t = hi if hi < t else t
-            err = t - qi
-            v_tgt = (t - last) / dt
-            v_tgt = -vmax if -vmax > v_tgt else v_tgt
-            v_tgt = vmax if vmax < v_tgt else v_tgt
-            # (1) follow the target, closing the gap no faster than braking allows; stay inside
-            reach = _stop_speed(abs(err), adt, adt2)
-            gap = err / dt - v_tgt
-            gap = -reach if -reach > gap else gap
-            v_des = v_tgt + (reach if reach < gap else gap)
-            if v_des < 0.0:
-                stop = -_stop_speed(qi - lo, adt, adt2)
-                v_des = stop if stop > v_des else v_des
-            elif v_des > 0.0:
-                stop = _stop_speed(hi - qi, adt, adt2)
-                v_des = stop if stop < v_des else v_des
-            # (2) speed, (3) acceleration
-            v_des = -vmax if -vmax > v_des else v_des
-            v_des = vmax if vmax < v_des else v_des
-            vn = vi - adt if vi - adt > v_des else v_des
-            vn = vi + adt if vi + adt < vn else vn
-            v_out.append(vn)
-            qn = qi + vn * dt
-            qn = lo if lo > qn else qn
-            q_new.append(hi if hi < qn else qn)
-            tgt_out.append(t)
-        self.v = np.array(v_out)
-        self.q = np.array(q_new)
-        self.last_target = np.array(tgt_out)
+        n = len(self.joints)
+        q, v, target = np.empty(n), np.empty(n), np.empty(n)
+        _step_joints(
+            np.ascontiguousarray(q_target, float),
+            self.q,
+            self.v,
+            self.last_target,
+            self._limits,
+            self.dt,
+            q,
+            v,
+            target,
+        )
+        self.q, self.v, self.last_target = q, v, target
         return self.q
 
     def brake(self) -> np.ndarray:

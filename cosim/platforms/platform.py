@@ -20,8 +20,8 @@ from cosim.platforms.block import PROJECTION_STEPS, PlatformBlock, PlatformFrame
 from cosim.platforms.bullet import BulletPlatform
 from cosim.platforms.config import PlatformSpec
 from cosim.platforms.follow_kernel import BRAKED, NOT_FINITE, REACHED, UNKNOWN, follow
-from cosim.platforms.ik_kernel import farthest
-from cosim.platforms.kinematics import Chain, Pose, sim_command_to_urdf, urdf_to_sim_pose
+from cosim.platforms.ik_kernel import eye_sim, farthest
+from cosim.platforms.kinematics import Chain, Pose, sim_command_to_urdf
 from cosim.platforms.limiter import JointLimiter
 from cosim.signals import MotionCommand
 
@@ -112,7 +112,10 @@ class Platform(PlatformBlock):
         self._follow_out = (np.empty(7), np.empty(7), np.empty(7), np.zeros(2, dtype=np.int64))
 
     def eye_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return urdf_to_sim_pose(self.neutral_eye, self.chain.eye(q))
+        # urdf_to_sim_pose(self.neutral_eye, self.chain.eye(q)), compiled
+        p, R = np.empty(3), np.empty((3, 3))
+        eye_sim(np.ascontiguousarray(q, float), self.chain.kernel_geometry, self.neutral_eye, p, R)
+        return p, R
 
     def rail_of(self, q: np.ndarray) -> float:
         return float(q[0])
