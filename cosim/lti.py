@@ -162,7 +162,7 @@ class AxisFilters:
 
     def step(self, u: Sequence[float]) -> np.ndarray:
         """Outputs for this frame's inputs, then advance the state (in place)."""
-        u = np.require(u, float, ("C", "W"))
+        u = np.array(u, float)  # a fresh C-contiguous float64 copy, as the kernel takes
         y = np.empty(len(self.f))
         self._step(self.A, self.B, self.C, self.D, self.x, u, y, self._work)
         return y
