@@ -32,11 +32,16 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     ):
         assert key in b, key
     assert b["frames"] == 240  # the 2 s asked for, at 120 Hz
-    # the full loop holds a JSBSim step and more; its timed top-level stages are parts of it
+    # the full loop holds a JSBSim step and more; each stage is its own time, the planner's
+    # PyBullet queries in the PyBullet stages and not again in the planner's: what the named
+    # stages leave of the frame is positive (counted twice, it would not be)
     assert b["full_us_per_frame"] > b["jsbsim_us_per_frame"] > 0
-    top = ("pilot", "aircraft (JSBSim + state + cue)", "recorder")
-    assert 0 < sum(b["stages"][k] for k in top) < b["full_us_per_frame"]
-    assert {"MCA", "collision query (PyBullet)", "workspace limiter + IK"} <= set(b["stages"])
+    st = b["stages"]
+    assert {"MCA", "collision query (PyBullet)", "workspace limiter + IK"} <= set(st)
+    assert all(v > 0 for v in st.values()), st
+    named = sum(v for k, v in st.items() if k != "loop, the rest (scheduler, delays)")
+    assert 0 < named < b["full_us_per_frame"]
+    assert "they add up to the full frame" in text
     cores = os.cpu_count() or 1
     want_keys = {"1", str(cores)}  # one worker, and every core
     assert set(b["campaign_runs_per_min"]) == want_keys

@@ -23,6 +23,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -39,19 +40,29 @@ from cosim.run import Run, RunSpec
 from cosim.signals import Controls
 
 
-class _Timer:
-    """Wraps a callable and adds up its wall time."""
+class _Stage:
+    """A stage's own wall time: what the callables it wraps take, less what the timed callables
+    they call take (another stage's, or the same one's), so that no µs is counted twice and the
+    stages add up to the frame."""
 
-    def __init__(self, fn) -> None:
-        self.fn, self.s, self.n = fn, 0.0, 0
+    def __init__(self, active: list[float]) -> None:
+        self.s, self.n = 0.0, 0
+        self.active = active  # per timed call in progress, its timed callees' time so far
 
-    def __call__(self, *a, **k):
-        t = time.perf_counter()
-        try:
-            return self.fn(*a, **k)
-        finally:
-            self.s += time.perf_counter() - t
-            self.n += 1
+    def wrap(self, fn: Callable) -> Callable:
+        def timed(*a, **k):
+            t = time.perf_counter()
+            self.active.append(0.0)
+            try:
+                return fn(*a, **k)
+            finally:
+                took = time.perf_counter() - t
+                self.s += took - self.active.pop()
+                self.n += 1
+                if self.active:
+                    self.active[-1] += took
+
+        return timed
 
 
 @dataclasses.dataclass(frozen=True)
@@ -85,24 +96,28 @@ def _instrumented_run(duration_s: float | None, flight: BenchFlight, mca: str | 
         )
     )
     p = run.platform
-    stages = {
-        "pilot": "pilot",
-        "aircraft (JSBSim + state + cue)": "aircraft",
-        "recorder": "recorder",
-    }
-    wrapped = {}
-    for label, stage in stages.items():
-        wrapped[label] = _Timer(run.stage(stage))
-        run.wrap_stage(stage, lambda _step, timer=wrapped[label]: timer)
+    active: list[float] = []
+    timers: dict[str, _Stage] = {}
+
+    def stage(label: str) -> _Stage:
+        return timers.setdefault(label, _Stage(active))
+
+    for label, name in (
+        ("pilot", "pilot"),
+        ("aircraft (JSBSim + state + cue)", "aircraft"),
+        ("recorder", "recorder"),
+    ):
+        run.wrap_stage(name, stage(label).wrap)
     # inside the motion stage: the MCA's step and the platform's parts, on this run's instances
-    run.wrap_block("mca", lambda step: wrapped.setdefault("MCA", _Timer(step)))
+    run.wrap_block("mca", lambda step: stage("MCA").wrap(step))
     for part in p.parts:
-        p.wrap_part(part, lambda fn, label=part: wrapped.setdefault(label, _Timer(fn)))
+        p.wrap_part(part, lambda fn, label=part: stage(label).wrap(fn))
+    run.wrap_block("platform", lambda step: stage(PLATFORM_REST).wrap(step))
     t0 = time.perf_counter()
     res = run.execute()
     wall = time.perf_counter() - t0
     run.platform.close()
-    return run, res, wall, wrapped
+    return run, res, wall, timers
 
 
 def _jsbsim_alone(cols, aircraft: str) -> float:
@@ -137,6 +152,10 @@ def _throughput(workers: int, duration_s: float | None, campaign: str) -> float:
 
 
 NO_TUNE = "none"
+# the stages' own time not in a named part: the platform block's step (servo, invariants,
+# tracking, its frame), and the loop's (scheduler, delay lines, the frame's fields)
+PLATFORM_REST = "platform, the rest of its step"
+LOOP_REST = "loop, the rest (scheduler, delays)"
 
 
 def _short_tune(name: str, duration_s: float | None, workers: int) -> dict:
@@ -214,6 +233,7 @@ def bench(
     jsb = _jsbsim_alone(cols, flight.aircraft)
     full = wall / frames
     stages = {k: 1e6 * t.s / frames for k, t in timers.items()}
+    stages[LOOP_REST] = 1e6 * full - sum(stages.values())
     rss_one_run = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
     del run, res, cols, timers  # the next run's memory is not added to this one's
     gc.collect()
@@ -273,7 +293,7 @@ def format_bench(b: dict) -> str:
         f"{b['realtime_factor_full']:7.1f} x real time",
         f"ratio full / JSBSim:        {b['ratio_full_to_jsbsim']:8.1f}",
         f"peak memory:                {b['peak_rss_mb']:8.0f} MB",
-        "stages (us/frame; the platform ones are inside 'motion'):",
+        "stages (us/frame, each its own time: they add up to the full frame):",
     ]
     lines += [f"  {k:34s} {v:8.1f}" for k, v in b["stages"].items()]
     m = b["mpc"]

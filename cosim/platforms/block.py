@@ -299,17 +299,19 @@ class PlatformBlock:
         return tuple(self._part_owners())
 
     def wrap_part(self, name: str, wrap: Callable[[Callable], Callable]) -> None:
-        """Replace one part of step() by `wrap(part)` (the bench's timers)."""
-        owner, attr = self._part_owners()[name]
-        setattr(owner, attr, wrap(getattr(owner, attr)))
+        """Replace one part of step() by `wrap(part)` (the bench's timers), at each of its
+        callables."""
+        for owner, attr in self._part_owners()[name]:
+            setattr(owner, attr, wrap(getattr(owner, attr)))
 
-    def _part_owners(self) -> dict[str, tuple[object, str]]:
+    def _part_owners(self) -> dict[str, tuple[tuple[object, str], ...]]:
         return {
-            "workspace limiter + IK": (self, "reachable"),
-            "joint limiter": (self.limiter, "step"),
-            "kinematic update (PyBullet)": (self.bullet, "set_joints"),
-            "collision query (PyBullet)": (self.bullet, "contact"),
-            "felt motion": (self.felt, "step"),
+            "workspace limiter + IK": ((self, "reachable"),),
+            "joint limiter": ((self.limiter, "step"),),
+            "kinematic update (PyBullet)": ((self.bullet, "set_joints"),),
+            # whether anything touches (every frame) and the clearance (where it is measured)
+            "collision query (PyBullet)": ((self.bullet, "touching"), (self.bullet, "contact")),
+            "felt motion": ((self.felt, "step"),),
         }
 
     def come_home(self, q_now: np.ndarray | None = None, max_s: float = 20.0) -> dict:

@@ -243,8 +243,8 @@ class Hexapod(PlatformBlock):
         # the model is placed when it is queried: its placement and its query timed apart
         return {
             **super()._part_owners(),
-            "kinematic update (PyBullet)": (self.bullet.model, "place"),
-            "collision query (PyBullet)": (self.bullet.model, "contact"),
+            "kinematic update (PyBullet)": ((self.bullet.model, "place"),),
+            "collision query (PyBullet)": ((self.bullet.model, "contact"),),
         }
 
     def open_gui(self) -> int:
