@@ -1,5 +1,5 @@
 """Discrete state-space filters compiled (numba) at their first use: a whole signal offline
-(`simulate`) and one frame of filters stepped together (`step`).
+(`simulate`) and one frame of filters stepped together (`step_kernel`).
 
 Every run's vestibular outputs, its ideal-platform and motionless-cockpit comparisons and its
 perception onsets filter the whole log offline, a few dozen filters per run, which in the
@@ -47,24 +47,11 @@ def kernel() -> Callable:
     return njit(_SIGNATURE, cache=True)(simulate_loop)
 
 
-def step(
-    A: np.ndarray,
-    B: np.ndarray,
-    C: np.ndarray,
-    D: np.ndarray,
-    x: np.ndarray,
-    u: np.ndarray,
-    y: np.ndarray,
-    work: np.ndarray,
-) -> None:
-    """One frame of m filters stacked in one state space (B n×m, C m×n, D m): y = C·x + D·u,
-    then x advanced in place (`work`, n long, holds the new state while the old is read)."""
-    step_kernel()(A, B, C, D, x, u, y, work)
-
-
 @functools.cache
 def step_kernel() -> Callable:
-    """`step_loop` compiled, cached as `kernel` is."""
+    """`step_loop` compiled, cached as `kernel` is: one frame of m filters stacked in one state
+    space (B n×m, C m×n, D m), y = C·x + D·u, then x advanced in place (`work`, n long, holds
+    the new state while the old is read)."""
     from numba import njit
 
     return njit(_STEP_SIGNATURE, cache=True)(step_loop)
@@ -80,7 +67,7 @@ def step_loop(
     y: np.ndarray,
     work: np.ndarray,
 ) -> None:
-    """`step`'s loop, as numba compiles it: `simulate_loop`'s sums, for m inputs."""
+    """`step_kernel`'s loop, as numba compiles it: `simulate_loop`'s sums, for m inputs."""
     n, m = len(x), len(u)
     for r in range(m):
         s = 0.0

@@ -446,14 +446,14 @@ def _check_limits(qs, lower, upper, vmax, amax):
     assert np.all(np.abs(a) <= amax * (1 + 1e-6) + 1e-9)
 
 
+def _joint_targets(max_frames: int):
+    """Sequences of 7 joint targets, within ±10 and NaN."""
+    joint = st.one_of(st.floats(-10, 10), st.just(float("nan")))
+    return st.lists(st.lists(joint, min_size=7, max_size=7), min_size=2, max_size=max_frames)
+
+
 @settings(max_examples=200, deadline=None)
-@given(
-    st.lists(
-        st.lists(st.one_of(st.floats(-10, 10), st.just(float("nan"))), min_size=7, max_size=7),
-        min_size=2,
-        max_size=60,
-    )
-)
+@given(_joint_targets(60))
 def test_limiter_never_exceeds_position_speed_or_acceleration(targets):
     ch = CHAIN
     lim = JointLimiter(ch.lower, ch.upper, ch.vmax, ch.amax, DT)
@@ -466,13 +466,7 @@ def test_limiter_never_exceeds_position_speed_or_acceleration(targets):
 
 
 @settings(max_examples=100, deadline=None)
-@given(
-    st.lists(
-        st.lists(st.one_of(st.floats(-10, 10), st.just(float("nan"))), min_size=7, max_size=7),
-        min_size=2,
-        max_size=30,
-    )
-)
+@given(_joint_targets(30))
 def test_the_compiled_limiter_is_its_source_run_by_the_interpreter(targets):
     """The limiter's step (numba) against the same function run by the interpreter, to the bit:
     no reassociation, no fused operation, the same clamps on ties and NaN targets."""
