@@ -163,6 +163,8 @@ class AxisFilters:
     def step(self, u: Sequence[float]) -> np.ndarray:
         """Outputs for this frame's inputs, then advance the state (in place)."""
         u = np.array(u, float)  # a fresh C-contiguous float64 copy, as the kernel takes
+        if u.shape != (len(self.f),):  # the kernel does not check its bounds
+            raise ValueError(f"{len(self.f)} filters stepped with {u.shape} inputs")
         y = np.empty(len(self.f))
         self._step(self.A, self.B, self.C, self.D, self.x, u, y, self._work)
         return y

@@ -7,7 +7,7 @@ import os
 
 import pytest
 
-from cosim.jobs.bench import _jit_warmup, format_bench
+from cosim.jobs.bench import _jit_warmup, _Stage, format_bench
 from tests.conftest import ROOT
 
 
@@ -38,10 +38,7 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     assert b["full_us_per_frame"] > b["jsbsim_us_per_frame"] > 0
     st = b["stages"]
     assert {"MCA", "collision query (PyBullet)", "workspace limiter + IK"} <= set(st)
-    assert all(v > 0 for v in st.values()), st
-    named = sum(v for k, v in st.items() if k != "loop, the rest (scheduler, delays)")
-    assert 0 < named < b["full_us_per_frame"]
-    assert "they add up to the full frame" in text
+    assert all(v > 0 for v in st.values()), st  # "loop, the rest" among them
     cores = os.cpu_count() or 1
     want_keys = {"1", str(cores)}  # one worker, and every core
     assert set(b["campaign_runs_per_min"]) == want_keys
@@ -75,3 +72,39 @@ def test_bench_times_the_kernels_compiled_apart_from_read_from_the_cache():
     them into an empty cache takes longer than reading them back from it."""
     j = _jit_warmup()
     assert 0 < j["kernel_load_s"] < j["kernel_compile_s"] / 2 and j["numba_import_s"] > 0
+
+
+def test_a_stage_counts_only_its_own_time():
+    """Stages timed on a made-up clock: a timed call inside another stage's is that stage's
+    time only, a nested call of the same stage is not counted twice, and a call that raises
+    still counts."""
+    now = [0.0]
+
+    def spend(s: float) -> None:
+        now[0] += s
+
+    active: list[float] = []
+    outer, inner = _Stage(active, lambda: now[0]), _Stage(active, lambda: now[0])
+
+    def query() -> None:
+        spend(2.0)
+
+    timed_query = inner.wrap(query)
+
+    def contact() -> None:  # calls the same stage's other callable, as contact() does touching()
+        spend(1.0)
+        timed_query()
+
+    timed_contact = inner.wrap(contact)
+
+    def plan() -> None:
+        spend(5.0)
+        timed_contact()
+        spend(0.5)
+        raise RuntimeError("a failing step")
+
+    with pytest.raises(RuntimeError):
+        outer.wrap(plan)()
+    assert (outer.s, inner.s) == (5.5, 3.0)
+    assert (outer.n, inner.n) == (1, 2) and active == []
+    assert outer.s + inner.s == now[0]

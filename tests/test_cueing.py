@@ -454,5 +454,7 @@ def test_offline_filtering_is_scipy_dlsim_and_the_frame_by_frame_filter():
         stack.reset([1.0, u[0], -2.0])
         rows = np.array([stack.step([np.sin(k), x, 3.0]) for k, x in enumerate(u)])
         assert np.array_equal(got, rows[:, 1]), tf
+        with pytest.raises(ValueError, match="3 filters stepped with"):
+            stack.step([1.0, 2.0])  # the kernel would read past the inputs
         # compiled without reassociation: the interpreter's loop, to the bit
         assert np.array_equal(got, simulate_loop(f.A, f.B, f.C, f.D, u, x0)), tf

@@ -482,6 +482,8 @@ def test_the_compiled_limiter_is_its_source_run_by_the_interpreter(targets):
             q, v, last = out
             assert np.array_equal(got, q) and np.array_equal(lim.v, v)
             assert np.array_equal(lim.last_target, last)
+    with pytest.raises(ValueError, match="7 joints given"):
+        lim.step(np.zeros(6))  # the kernel would read past the targets
 
 
 @settings(

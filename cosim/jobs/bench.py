@@ -45,18 +45,19 @@ class _Stage:
     they call take (another stage's, or the same one's), so that no µs is counted twice and the
     stages add up to the frame."""
 
-    def __init__(self, active: list[float]) -> None:
+    def __init__(self, active: list[float], clock: Callable[[], float] = time.perf_counter) -> None:
         self.s, self.n = 0.0, 0
         self.active = active  # per timed call in progress, its timed callees' time so far
+        self.clock = clock
 
     def wrap(self, fn: Callable) -> Callable:
         def timed(*a, **k):
-            t = time.perf_counter()
+            t = self.clock()
             self.active.append(0.0)
             try:
                 return fn(*a, **k)
             finally:
-                took = time.perf_counter() - t
+                took = self.clock() - t
                 self.s += took - self.active.pop()
                 self.n += 1
                 if self.active:

@@ -239,7 +239,7 @@ class Hexapod(PlatformBlock):
     def extra_columns(self) -> tuple[tuple[str, Callable[[PlatformFrame], float]], ...]:
         return (("rail_m", _no_rail),)
 
-    def _part_owners(self) -> dict[str, tuple[object, str]]:
+    def _part_owners(self) -> dict[str, tuple[tuple[object, str], ...]]:
         # the model is placed when it is queried: its placement and its query timed apart
         return {
             **super()._part_owners(),

@@ -40,8 +40,8 @@ def _step_joints(
     target_out: np.ndarray,
 ) -> None:
     """`JointLimiter.step` for every joint (L: the limiter's `joints`, one row each), compiled:
-    the planner's kernels and the frame call it, and in the interpreter its per-joint
-    arithmetic cost more than the rest of the limiter."""
+    in the interpreter its per-joint arithmetic was most of the limiter's time. The clamps are
+    min/max in the order the hand-written ones evaluated them (ties keep the same operand)."""
     for i in range(len(q)):
         lo, hi, vmax, adt, adt2 = L[i, 0], L[i, 1], L[i, 2], L[i, 3], L[i, 4]
         # a NaN never reaches the joints: hold the joint's target
@@ -91,9 +91,12 @@ class JointLimiter:
 
     def step(self, q_target: np.ndarray) -> np.ndarray:
         n = len(self.joints)
+        q_target = np.ascontiguousarray(q_target, float)
+        if q_target.shape != (n,):  # the kernel does not check its bounds
+            raise ValueError(f"{n} joints given {q_target.shape} targets")
         q, v, target = np.empty(n), np.empty(n), np.empty(n)
         _step_joints(
-            np.ascontiguousarray(q_target, float),
+            q_target,
             self.q,
             self.v,
             self.last_target,

@@ -113,8 +113,11 @@ class Platform(PlatformBlock):
 
     def eye_pose(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         # urdf_to_sim_pose(self.neutral_eye, self.chain.eye(q)), compiled
+        q = np.ascontiguousarray(q, float)
+        if q.shape != (7,):  # the kernel does not check its bounds
+            raise ValueError(f"the arm's eye pose asked for {q.shape} joints, not 7")
         p, R = np.empty(3), np.empty((3, 3))
-        eye_sim(np.ascontiguousarray(q, float), self.chain.kernel_geometry, self.neutral_eye, p, R)
+        eye_sim(q, self.chain.kernel_geometry, self.neutral_eye, p, R)
         return p, R
 
     def rail_of(self, q: np.ndarray) -> float:
