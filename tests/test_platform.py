@@ -1063,6 +1063,38 @@ def test_a_flight_logs_the_same_with_the_clearance_measured_every_frame(tmp_path
     assert details[1]["clearance_queries"] == n > details[0]["clearance_queries"]
 
 
+def test_where_the_arm_touches_itself_in_the_envelope_the_cockpit_is_near_something(platform):
+    """The clearance bound covers the cockpit, not link against link: the planner takes a pose
+    the bound shows `envelope_clearance_m` clear without asking PyBullet whether two links
+    touch. That is safe only if, wherever two links touch at a pose the envelope can plan, the
+    cockpit is nearer than that to something, so that no bound (never above the clearance)
+    shows the pose clear. Checked on the IK poses (the neutral's branch, every joint limit, A3's
+    range, the wrist margin) of 3 000 random commands within the workspace box: some touch
+    (the wrist against the forearm or the rail), none with the cockpit that clear."""
+    m, p = platform.box, platform
+    rng = np.random.default_rng(2)
+    axes = ("x", "y", "z", "roll", "pitch", "yaw")
+    touching = 0
+    try:
+        for _ in range(3000):
+            u = 2.0 * rng.random(6) - 1.0
+            ends = [m[("+" if x > 0 else "-") + a] for x, a in zip(u, axes)]
+            disp = [x * e for x, e in zip(u[:3], ends[:3])]
+            rail = (2.0 * rng.random() - 1.0) * p.rail_travel_m
+            euler = [math.radians(x * e) for x, e in zip(u[3:], ends[3:])]
+            q = p._ik_far(cmd((disp[0] + rail, disp[1], disp[2]), euler, rail), p.q_neutral)
+            if q is None:
+                continue
+            p.bullet.set_joints(q)
+            if p.bullet.self_colliding():
+                touching += 1
+                clearance, nearest = p.bullet.closest()
+                assert clearance < p.envelope_m, (q.tolist(), clearance, nearest)
+    finally:
+        p.bullet.set_joints(p.limiter.q)
+    assert touching > 0  # the property is tested where it matters
+
+
 def test_a_contact_the_cockpits_clearance_does_not_see_is_found_between_measurements():
     """Joints at which two of the arm's bodies touch while the cockpit is 0.3 m clear of
     everything, and a bound from a measurement at those very joints that would skip the next
