@@ -855,21 +855,15 @@ class PlatformBlock:
         dt = self.dt_s
         ql = q.tolist()
         lo, hi, vmax, amax = self._tolerated
-        prev = self._q_hist
-        bad = False
-        if prev is None:
-            for i, x in enumerate(ql):
-                if not (lo[i] <= x <= hi[i]):  # NaN fails this too
-                    bad = True
-            v = None
-        else:
-            q0, v0 = prev
+        # NaN fails every position check
+        bad = any(not (a <= x <= b) for x, a, b in zip(ql, lo, hi))
+        v = None
+        if self._q_hist is not None:
+            q0, v0 = self._q_hist
             v = [(x - x0) / dt for x, x0 in zip(ql, q0)]
-            for i, x in enumerate(ql):
-                if not (lo[i] <= x <= hi[i]) or abs(v[i]) > vmax[i]:
-                    bad = True
-                elif v0 is not None and abs(v[i] - v0[i]) / dt > amax[i]:
-                    bad = True
+            bad = bad or any(abs(s) > m for s, m in zip(v, vmax))
+            if v0 is not None:
+                bad = bad or any(abs(s - s0) / dt > m for s, s0, m in zip(v, v0, amax))
         self._q_hist = (ql, v)
         self.limit_violations += int(bad)
 
