@@ -27,7 +27,7 @@ _FAIL, _PASS, _ASK = 0, 1, 2
 UNKNOWN = -1  # a candidate whose query has not been made (`known`; 0 failed, 1 passed)
 
 
-_stop_speed = njit(cache=True, inline="always")(limiter._stop_speed)  # the limiter's own
+_stop_speed = limiter._stop_speed_compiled  # the limiter's own, compiled there
 
 
 @njit(cache=True, inline="always")
