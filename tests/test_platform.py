@@ -914,9 +914,11 @@ def test_after_a_halt_the_joints_take_every_target_on_the_way_home(platform):
 
 def test_the_compiled_step_planner_plans_the_interpreters_step_to_the_bit(platform):
     """`Platform._follow` (its kernel, PyBullet queried between calls) against the block's
-    `_follow` in the interpreter, from random targets, speeds, aims and last clearances near
-    and far from the obstacles: the same joints, speeds and reached flag to the last bit, the
-    same queries counted, the same braking frames; each of the planner's ends is among them."""
+    `_follow` in the interpreter, from random targets, speeds, aims and the bound's anchors
+    (clearances measured at the target and near it) near and far from the obstacles: the same
+    joints, speeds and reached flag to the last bit, the same queries counted, the same braking
+    frames; each of the planner's ends is among them. The lever bound compiled is the
+    interpreter's to the bit."""
     from cosim.platforms.block import PlatformBlock
 
     p = platform
@@ -934,13 +936,18 @@ def test_the_compiled_step_planner_plans_the_interpreters_step_to_the_bit(platfo
         aim = (target + u * DT * rng.choice([1.0, 5.0, 100.0])).tolist()
         aim_prev = (np.array(aim) - u * DT).tolist()
         clear = float(rng.uniform(0.1, 1.0))
+        anchors = [(target + rng.uniform(-0.05, 0.05, 7), rng.uniform(0.1, 1.0)) for _ in "ab"]
         got = []
         for follow in (Platform._follow, PlatformBlock._follow):
             p.q_last_target, p._tv, p._aim_prev = target.copy(), list(speed), list(aim_prev)
-            p._actual = (target.tolist(), clear)
+            p._forget_anchors()  # the last query at the target, two more near it
+            p._keep_anchor(target, clear)
+            for near, c in anchors:
+                p._keep_anchor(near, c)
             p.target_queries = p.braking_frames = 0
             got.append((follow(p, list(aim)), p.target_queries, p.braking_frames))
         assert repr(got[0]) == repr(got[1])  # to the bit, -0.0 told from 0.0
+        assert repr(p._clearance_bound(aim)) == repr(PlatformBlock._clearance_bound(p, aim))
         (_, _, reached), queries, braked = got[0]
         ends["reached"] += reached
         ends["braked"] += braked

@@ -37,6 +37,8 @@ FIRST_TARGET_STEPS = 2000  # at most this many steps to the first command: 16 s 
 # or to the run's least clearance so far (PyBullet's distances near contact are good to ~1e-6 m)
 CLEARANCE_SLACK_M = 1e-3
 PROJECTION_STEPS = 8  # bisection steps onto the envelope's boundary: 1/256 of a frame's step
+# the last exact clearances (any pose PyBullet measured) kept as anchors of the lever bound
+CLEARANCE_ANCHORS = 8
 TRACK_M, TRACK_RAD = 0.02, math.radians(2.0)  # a pose off its command by more is counted
 # the envelope's projection held this long without moving, its command elsewhere, the target
 # goes the joints' way to the command's own joints (`_ik_far`) where there are any
@@ -215,6 +217,9 @@ class PlatformBlock:
         limiter's limits as they are now."""
         self.q_neutral = q_neutral
         self._actual = (q_neutral.tolist(), 0.0)  # the last clearance query: joints, clearance
+        # the lever bound's anchors: joints and clearance of the poses last measured
+        self._anchor_q = np.zeros((CLEARANCE_ANCHORS, len(q_neutral)))
+        self._forget_anchors()
         self.q_last_target = q_neutral.copy()
         self._plan_limits = self.limiter.joints
         self._tv = [0.0] * len(q_neutral)
@@ -492,6 +497,9 @@ class PlatformBlock:
         """Move the target (q_last_target, its speeds `_tv`) one step toward the aim's joints
         (`_follow`); True if it is on the aim."""
         q_new, v_new, reached = self._follow(aim)
+        for q, clear in self._planned:
+            self._keep_anchor(q, clear)
+        self._planned.clear()
         self.q_last_target = np.array(q_new)
         self._tv = v_new
         self._aim_prev = aim
@@ -595,15 +603,31 @@ class PlatformBlock:
         return q
 
     def _clearance_bound(self, q: list[float]) -> float:
-        """The least clearance q can have: the last query's clearance less the most any point
-        can have moved between its joints and q (-inf where no bound is known)."""
+        """The least clearance q can have: over the anchors (the last CLEARANCE_ANCHORS poses
+        PyBullet measured), the best of an anchor's clearance less the most any point can have
+        moved between its joints and q (-inf where no bound is known)."""
         if self.levers is None:
             return -math.inf
-        q_act, clear = self._actual
-        move = 0.0  # added in order, as the compiled planner does (sum() compensates from 3.12)
-        for r, a, b in zip(self.levers, q, q_act):
-            move += r * abs(a - b)
-        return clear - move
+        best = -math.inf
+        for a, clear in zip(self._anchor_q.tolist(), self._anchor_clear.tolist()):
+            move = 0.0  # added in order, as the compiled planner does (sum() compensates)
+            for r, x, y in zip(self.levers, q, a):
+                move += r * abs(x - y)
+            best = max(best, clear - move)
+        return best
+
+    def _keep_anchor(self, q, clearance_m: float) -> None:
+        """A pose PyBullet measured: an anchor of the bound, in place of the oldest."""
+        i = self._anchor_next % CLEARANCE_ANCHORS
+        self._anchor_q[i] = q
+        self._anchor_clear[i] = clearance_m
+        self._anchor_next += 1
+
+    def _forget_anchors(self) -> None:
+        """No anchor: a run's query counts do not depend on the run before it."""
+        self._anchor_clear = np.full(CLEARANCE_ANCHORS, -math.inf)
+        self._anchor_next = 0
+        self._planned: list[tuple[np.ndarray, float]] = []  # the plan's queries, to keep
 
     def _clear_by_bound(self, q: list[float], margin: float) -> bool:
         """True if q is certainly at least `margin` from every obstacle."""
@@ -627,8 +651,9 @@ class PlatformBlock:
         return c
 
     def _measured(self, q: np.ndarray, clearance_m: float) -> None:
-        """q's clearance is known: the anchor of every bound until the next measurement."""
+        """The joints' clearance is known: the last measurement (`_actual`) and an anchor."""
         self._actual = (np.asarray(q, float).tolist(), clearance_m)
+        self._keep_anchor(q, clearance_m)
 
     def _queried_clear(self, q) -> bool:
         """PyBullet's answer for a planned pose: `envelope_clearance_m` clear of everything (a
@@ -636,6 +661,9 @@ class PlatformBlock:
         self.target_queries += 1
         self.bullet.set_joints(np.array(q))
         c = self.bullet.contact()
+        # an anchor once the step is planned, so that every candidate of one plan (and each
+        # replay of the compiled planner) is bounded from the same anchors
+        self._planned.append((np.array(q, dtype=float), c.clearance_m))
         return not (c.colliding or c.clearance_m < self.envelope_m)
 
     def _must_stop(self, q: np.ndarray, clearance_m: float) -> bool:
@@ -655,6 +683,7 @@ class PlatformBlock:
         self.target_queries += 1
         self.bullet.set_joints(np.array(stop))
         c = self.bullet.contact()
+        self._keep_anchor(stop, c.clearance_m)
         self.bullet.set_joints(q)
         return c.colliding or c.clearance_m < self.protection_m
 
@@ -764,6 +793,7 @@ class PlatformBlock:
         self._clear_held()
         self.halted = False
         self.bullet.set_joints(q)
+        self._forget_anchors()
         self._measured(q, self.bullet.contact().clearance_m)
         self._lim = None
 

@@ -45,12 +45,24 @@ def _admissible(q: np.ndarray, a3_lo: float, a3_hi: float, wrist_min: float) -> 
     return a3_lo <= q[3] <= a3_hi and abs(q[5]) >= wrist_min
 
 
+@njit("float64(float64[::1], float64[::1], float64[:, ::1], float64[::1])", cache=True)
+def clearance_bound(q, levers, anchors_q, anchors_clear) -> float:
+    """`PlatformBlock._clearance_bound`: the best over the anchors of an anchor's clearance
+    less the lever bound on the move from its joints to q."""
+    best = -math.inf
+    for j in range(anchors_q.shape[0]):
+        move = 0.0
+        for i in range(len(q)):
+            move += levers[i] * abs(q[i] - anchors_q[j, i])
+        b = anchors_clear[j] - move
+        if b > best:
+            best = b
+    return best
+
+
 @njit(cache=True, inline="always")
-def _bound_clear(q, levers, q_act, clear: float, margin: float) -> bool:
-    move = 0.0
-    for i in range(len(q)):
-        move += levers[i] * abs(q[i] - q_act[i])
-    return clear - move >= margin
+def _bound_clear(q, levers, anchors_q, anchors_clear, margin: float) -> bool:
+    return clearance_bound(q, levers, anchors_q, anchors_clear) >= margin
 
 
 @njit(cache=True)
@@ -82,10 +94,10 @@ def _candidate(lam, T, v, aim, v_aim, v_brake, v_reach, L, dt, adm, bound, qn, v
         _admissible(qn, a3_lo, a3_hi, wrist_min) and _admissible(stop, a3_lo, a3_hi, wrist_min)
     ):
         return _FAIL
-    levers, q_act, clear, margin = bound
+    levers, anchors_q, anchors_clear, margin = bound
     if margin > 0.0:
-        need[0] = 0 if _bound_clear(qn, levers, q_act, clear, margin) else 1
-        need[1] = 0 if _bound_clear(stop, levers, q_act, clear, margin) else 1
+        need[0] = 0 if _bound_clear(qn, levers, anchors_q, anchors_clear, margin) else 1
+        need[1] = 0 if _bound_clear(stop, levers, anchors_q, anchors_clear, margin) else 1
         if need[0] or need[1]:
             return _ASK
     return _PASS
@@ -93,8 +105,8 @@ def _candidate(lam, T, v, aim, v_aim, v_brake, v_reach, L, dt, adm, bound, qn, v
 
 _A = "float64[::1]"
 _FOLLOW = (
-    f"int64({_A}, {_A}, {_A}, {_A}, float64[:, ::1], float64, {_A}, {_A}, {_A}, float64, "
-    f"float64, int64, int64[::1], {_A}, {_A}, {_A}, int64[::1])"
+    f"int64({_A}, {_A}, {_A}, {_A}, float64[:, ::1], float64, {_A}, {_A}, float64[:, ::1], "
+    f"{_A}, float64, int64, int64[::1], {_A}, {_A}, {_A}, int64[::1])"
 )
 
 
@@ -108,8 +120,8 @@ def follow(
     dt: float,
     adm: np.ndarray,
     levers: np.ndarray,
-    q_act: np.ndarray,
-    clear: float,
+    anchors_q: np.ndarray,
+    anchors_clear: np.ndarray,
     margin: float,
     steps: int,
     known: np.ndarray,
@@ -119,8 +131,8 @@ def follow(
     need: np.ndarray,
 ) -> int:
     """The target's next step from T (speeds v) toward the aim, as `PlatformBlock._follow`
-    plans it (adm: A3's range and the wrist margin, the arm's `_admissible`; levers, q_act and
-    clear: `_clear_by_bound`'s; margin: the envelope's clearance; steps: its bisection's).
+    plans it (adm: A3's range and the wrist margin, the arm's `_admissible`; levers and the
+    anchors: `_clear_by_bound`'s; margin: the envelope's clearance; steps: its bisection's).
     REACHED, SHORT or BRAKED with the joints and speeds in out_q and out_v; or the index (≥ 0)
     of a candidate whose query is missing from `known`, its step in out_q, its braking stop in
     out_stop, which of them to query in `need`."""
@@ -150,7 +162,7 @@ def follow(
     if nb >= 1:
         for i in range(n):
             v_brake[i] = v[i] * (1.0 - 1.0 / nb)
-    bound = (levers, q_act, clear, margin)
+    bound = (levers, anchors_q, anchors_clear, margin)
     qn, vn, stop = np.empty(n), np.empty(n), np.empty(n)
     # candidate 0 is λ = 1, 1..steps the bisection's shares, steps + 1 is λ = 0
     found = False

@@ -19,7 +19,14 @@ from cosim.platforms import JointAxis
 from cosim.platforms.block import PROJECTION_STEPS, PlatformBlock, PlatformFrame, margins_cached
 from cosim.platforms.bullet import BulletPlatform
 from cosim.platforms.config import PlatformSpec
-from cosim.platforms.follow_kernel import BRAKED, NOT_FINITE, REACHED, UNKNOWN, follow
+from cosim.platforms.follow_kernel import (
+    BRAKED,
+    NOT_FINITE,
+    REACHED,
+    UNKNOWN,
+    clearance_bound,
+    follow,
+)
 from cosim.platforms.ik_kernel import eye_sim, farthest
 from cosim.platforms.kinematics import Chain, Pose, sim_command_to_urdf
 from cosim.platforms.limiter import JointLimiter
@@ -285,7 +292,6 @@ class Platform(PlatformBlock):
         L, adm, levers = self._follow_fixed
         out_q, out_v, out_stop, need = self._follow_out
         known = np.full(PROJECTION_STEPS + 2, UNKNOWN, dtype=np.int64)
-        q_act, clear = self._actual
         args = (
             np.ascontiguousarray(self.q_last_target, dtype=float),
             np.array(self._tv, dtype=float),
@@ -295,8 +301,8 @@ class Platform(PlatformBlock):
             self.dt_s,
             adm,
             levers,
-            np.array(q_act, dtype=float),
-            float(clear),
+            self._anchor_q,
+            self._anchor_clear,
             self.envelope_m,
             PROJECTION_STEPS,
             known,
@@ -312,6 +318,11 @@ class Platform(PlatformBlock):
         if k == BRAKED:
             self.braking_frames += 1
         return out_q.tolist(), out_v.tolist(), k == REACHED
+
+    def _clearance_bound(self, q: list[float]) -> float:
+        """`PlatformBlock._clearance_bound` compiled: the same bound to the bit."""
+        levers = self._follow_fixed[2]
+        return clearance_bound(np.array(q, dtype=float), levers, self._anchor_q, self._anchor_clear)
 
     def _candidate_clear(self, step: np.ndarray, stop: np.ndarray, need: np.ndarray) -> int:
         """1 if a planned step and its braking stop, each queried where `need` says, are
