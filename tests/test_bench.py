@@ -7,7 +7,7 @@ import os
 
 import pytest
 
-from cosim.jobs.bench import _jit_warmup, _Stage, format_bench
+from cosim.jobs.bench import TARGETS, _jit_warmup, _Stage, format_bench, judge_targets
 from tests.conftest import ROOT
 
 
@@ -60,6 +60,13 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     assert (t["candidates"], t["runs"], t["run_s"], t["workers"]) == (6, 6, 2.0, cores)
     assert b["tune_s"] == t["wall_s"] > 0
     assert "short tune (" in text and "6 candidates, 6 2 s runs" in text
+    # every target beside its figure: the memory always judged, the capped pair's speed-up never
+    targets = {t["target"]: t for t in b["targets"]}
+    assert list(targets) == [t.what for t in TARGETS]
+    mem = targets["peak memory per worker"]
+    assert mem["measured"] == b["peak_rss_mb_with_mpc_run"] and mem["met"] in (True, False)
+    assert targets["default campaign on 2 cores against 1"]["met"] is None
+    assert "targets:" in text and "peak memory per worker <= 450 MB: " in text
     # with --tune none no tune is timed, and the text says so
     assert "short tune: not timed (--tune none)" in format_bench(
         {**b, "tune": None, "tune_s": None}
@@ -108,3 +115,41 @@ def test_a_stage_counts_only_its_own_time():
     assert (outer.s, inner.s) == (5.5, 3.0)
     assert (outer.n, inner.n) == (1, 2) and active == []
     assert outer.s + inner.s == now[0]
+
+
+def _figures(**over) -> dict:
+    """A bench's figures, made up: each target just met."""
+    b = {
+        "ratio_full_to_jsbsim": 8.0,
+        "realtime_factor_full": 100.0,
+        "mpc": {"realtime_factor_full": 60.0, "solve_ms_p99": 2.0},
+        "campaign_speedup": 1.8,
+        "campaign": "fighter-washout",
+        "campaign_run_s": None,
+        "machine": {"cores": 2},
+        "peak_rss_mb_with_mpc_run": 450.0,
+    }
+    return {**b, **over}
+
+
+def test_targets_are_met_at_their_limits_and_judged_only_where_the_run_measures_them():
+    met = {t["target"]: t["met"] for t in judge_targets(_figures())}
+    tune = "the shipped tune to its end on 2 cores"
+    assert met.pop(tune) is None  # the bench never flies a whole tune
+    assert set(met.values()) == {True}, met
+    worse = _figures(
+        ratio_full_to_jsbsim=8.01,
+        realtime_factor_full=99.9,
+        mpc={"realtime_factor_full": 59.9, "solve_ms_p99": 2.01},
+        campaign_speedup=1.79,
+        peak_rss_mb_with_mpc_run=450.1,
+    )
+    missed = {t["target"]: t["met"] for t in judge_targets(worse)}
+    assert missed.pop(tune) is None and set(missed.values()) == {False}, missed
+    speedup = "default campaign on 2 cores against 1"
+    for over in ({"campaign_run_s": 60.0}, {"machine": {"cores": 4}}, {"campaign": "x.yaml"}):
+        t = {t["target"]: t for t in judge_targets(_figures(**over))}[speedup]
+        assert t["met"] is None and t["measured"] is None and "2 cores" in t["not_judged"]
+    no_mpc = {t["target"]: t for t in judge_targets(_figures(mpc=None))}
+    for name in ("the MPC run, real time", "MPC solve p99"):
+        assert no_mpc[name]["met"] is None and "mpc" in no_mpc[name]["not_judged"]

@@ -153,6 +153,75 @@ def _throughput(workers: int, duration_s: float | None, campaign: str) -> float:
 
 
 NO_TUNE = "none"
+
+
+@dataclasses.dataclass(frozen=True)
+class Target:
+    """A performance target the bench judges its own figures against."""
+
+    what: str
+    limit: float
+    unit: str
+    at_most: bool  # met when the figure is at most the limit (else at least)
+
+
+# the project's performance targets (docs/performance.md, "Targets not met, and why")
+TARGETS = (
+    Target("full loop against JSBSim alone", 8.0, "x", True),
+    Target("full loop, real time at 120 Hz on one core", 100.0, "x", False),
+    Target("the MPC run, real time", 60.0, "x", False),
+    Target("MPC solve p99", 2.0, "ms", True),
+    Target("default campaign on 2 cores against 1", 1.8, "x", False),
+    Target("peak memory per worker", 450.0, "MB", True),
+    Target("the shipped tune to its end on 2 cores", 8.0, "min", True),
+)
+DEFAULT_CAMPAIGN = BenchFlight.campaign
+
+
+def judge_targets(b: dict) -> list[dict]:
+    """Each target beside the figure of this bench that measures it: met (True or False), or
+    None with why this run cannot judge it (no MPC preset, a campaign other than the default or
+    capped, not 2 cores, the tune only started)."""
+    m = b["mpc"]
+    whole_default = b["campaign"] == DEFAULT_CAMPAIGN and b["campaign_run_s"] is None
+    cores = b["machine"]["cores"]
+    runs = "whole" if b["campaign_run_s"] is None else f"{b['campaign_run_s']:g} s"
+    speedup_why = None
+    if not (whole_default and cores == 2):
+        speedup_why = (
+            f"needs the whole default campaign on 2 cores (here {b['campaign']}, {runs} runs, "
+            f"{cores} cores)"
+        )
+    no_mpc = "the platform has no `mpc` preset"
+    figures = (
+        (b["ratio_full_to_jsbsim"], None),
+        (b["realtime_factor_full"], None),
+        (None, no_mpc) if m is None else (m["realtime_factor_full"], None),
+        (None, no_mpc) if m is None else (m["solve_ms_p99"], None),
+        (b["campaign_speedup"], speedup_why),
+        # a worker flies one run at a time, the MPC's among them: the process's peak after both
+        (b["peak_rss_mb_with_mpc_run"], None),
+        (None, "the bench times only its start and first population (time `cosim tune`)"),
+    )
+    out = []
+    for t, (value, why) in zip(TARGETS, figures):
+        met = None
+        if why is None:
+            met = value <= t.limit if t.at_most else value >= t.limit
+        out.append(
+            {
+                "target": t.what,
+                "limit": t.limit,
+                "unit": t.unit,
+                "at_most": t.at_most,
+                "measured": None if why is not None else value,
+                "met": met,
+                "not_judged": why,
+            }
+        )
+    return out
+
+
 # the stages' own time not in a named part: the platform block's step (servo, invariants,
 # tracking, its frame), and the loop's (scheduler, delay lines, the frame's fields)
 PLATFORM_REST = "platform, the rest of its step"
@@ -280,6 +349,7 @@ def bench(
         "tune": short_tune,
         "machine": {"cores": cores, "platform": os.uname().machine},
     }
+    out["targets"] = judge_targets(out)
     if json_path is not None:
         write_atomic(Path(json_path), json.dumps(out, indent=2) + "\n")
     return out
@@ -330,4 +400,12 @@ def format_bench(b: dict) -> str:
             f"short tune ({t['name']}, start and first population: {t['candidates']} "
             f"candidates, {t['runs']} {length}, {t['workers']} worker(s)): {b['tune_s']:.1f} s"
         )
+    lines.append("targets:")
+    for t in b["targets"]:
+        bound = f"{'<=' if t['at_most'] else '>='} {t['limit']:g} {t['unit']}"
+        if t["met"] is None:
+            verdict = f"not judged: {t['not_judged']}"
+        else:
+            verdict = f"{t['measured']:.2f} {t['unit']}, {'met' if t['met'] else 'NOT met'}"
+        lines.append(f"  {t['target']} {bound}: {verdict}")
     return "\n".join(lines)
