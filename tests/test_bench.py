@@ -64,7 +64,7 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     targets = {t["target"]: t for t in b["targets"]}
     assert list(targets) == [t.what for t in TARGETS]
     mem = targets["peak memory per worker"]
-    assert mem["measured"] == b["peak_rss_mb_with_mpc_run"] and mem["met"] in (True, False)
+    assert mem["measured"] == b["peak_rss_mb"] and mem["met"] in (True, False)
     assert targets["default campaign on 2 cores against 1"]["met"] is None
     assert "targets:" in text and "peak memory per worker <= 450 MB: " in text
     # with --tune none no tune is timed, and the text says so
@@ -127,7 +127,7 @@ def _figures(**over) -> dict:
         "campaign": "fighter-washout",
         "campaign_run_s": None,
         "machine": {"cores": 2},
-        "peak_rss_mb_with_mpc_run": 450.0,
+        "peak_rss_mb": 450.0,
     }
     return {**b, **over}
 
@@ -142,7 +142,7 @@ def test_targets_are_met_at_their_limits_and_judged_only_where_the_run_measures_
         realtime_factor_full=99.9,
         mpc={"realtime_factor_full": 59.9, "solve_ms_p99": 2.01},
         campaign_speedup=1.79,
-        peak_rss_mb_with_mpc_run=450.1,
+        peak_rss_mb=450.1,
     )
     missed = {t["target"]: t["met"] for t in judge_targets(worse)}
     assert missed.pop(tune) is None and set(missed.values()) == {False}, missed

@@ -199,8 +199,9 @@ def judge_targets(b: dict) -> list[dict]:
         (None, no_mpc) if m is None else (m["realtime_factor_full"], None),
         (None, no_mpc) if m is None else (m["solve_ms_p99"], None),
         (b["campaign_speedup"], speedup_why),
-        # a worker flies one run at a time, the MPC's among them: the process's peak after both
-        (b["peak_rss_mb_with_mpc_run"], None),
+        # a worker flies one run at a time: the peak of one run of the full chain (the process's
+        # peak after the MPC run too holds what the bench itself keeps, the first run's arenas)
+        (b["peak_rss_mb"], None),
         (None, "the bench times only its start and first population (time `cosim tune`)"),
     )
     out = []
