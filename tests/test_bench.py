@@ -60,13 +60,17 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     assert (t["candidates"], t["runs"], t["run_s"], t["workers"]) == (6, 6, 2.0, cores)
     assert b["tune_s"] == t["wall_s"] > 0
     assert "short tune (" in text and "6 candidates, 6 2 s runs" in text
-    # every target beside its figure: the memory always judged, the capped pair's speed-up never
+    # every target beside its figure: the loop's judged on any flight, the memory and the capped
+    # pair's speed-up not on these capped runs
     targets = {t["target"]: t for t in b["targets"]}
     assert list(targets) == [t.what for t in TARGETS]
-    mem = targets["peak memory per worker"]
-    assert mem["measured"] == b["peak_rss_mb"] and mem["met"] in (True, False)
+    loop = targets["full loop against JSBSim alone"]
+    assert loop["measured"] == b["ratio_full_to_jsbsim"] and loop["met"] in (True, False)
+    assert targets["peak memory per worker"]["met"] is None
     assert targets["default campaign on 2 cores against 1"]["met"] is None
-    assert "targets:" in text and "peak memory per worker <= 450 MB: " in text
+    assert b["flight_s"] == 2.0
+    assert "targets:" in text
+    assert "peak memory per worker <= 450 MB: not judged: needs the whole bench flight" in text
     # with --tune none no tune is timed, and the text says so
     assert "short tune: not timed (--tune none)" in format_bench(
         {**b, "tune": None, "tune_s": None}
@@ -128,6 +132,8 @@ def _figures(**over) -> dict:
         "campaign_run_s": None,
         "machine": {"cores": 2},
         "peak_rss_mb": 450.0,
+        "flight_s": None,
+        "tune": {"wall_s": 60.0},
     }
     return {**b, **over}
 
@@ -150,6 +156,12 @@ def test_targets_are_met_at_their_limits_and_judged_only_where_the_run_measures_
     for over in ({"campaign_run_s": 60.0}, {"machine": {"cores": 4}}, {"campaign": "x.yaml"}):
         t = {t["target"]: t for t in judge_targets(_figures(**over))}[speedup]
         assert t["met"] is None and t["measured"] is None and "2 cores" in t["not_judged"]
+    memory = {t["target"]: t for t in judge_targets(_figures(flight_s=20.0))}
+    assert memory["peak memory per worker"]["not_judged"] == (
+        "needs the whole bench flight (here capped at 20 s)"
+    )
+    untimed = {t["target"]: t for t in judge_targets(_figures(tune=None))}[tune]
+    assert untimed["not_judged"] == "no tune timed (--tune none)"
     no_mpc = {t["target"]: t for t in judge_targets(_figures(mpc=None))}
     for name in ("the MPC run, real time", "MPC solve p99"):
         assert no_mpc[name]["met"] is None and "mpc" in no_mpc[name]["not_judged"]

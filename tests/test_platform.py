@@ -912,6 +912,35 @@ def test_after_a_halt_the_joints_take_every_target_on_the_way_home(platform):
         assert f.q == pytest.approx(p.q_last_target, abs=1e-9)
 
 
+def test_the_bound_keeps_the_last_measured_poses_and_a_plans_queries_once_it_is_made(platform):
+    """The lever bound's anchors: the last CLEARANCE_ANCHORS poses, the oldest given up first;
+    a pose the planner asked PyBullet about bounds nothing until the plan is made, then bounds
+    itself by its own measured clearance."""
+    from cosim.platforms.block import CLEARANCE_ANCHORS
+
+    p = platform
+    p.reset(p.q_neutral)
+    q0, step = p.q_neutral.copy(), 0.01  # along A1, whose lever is levers[1]
+    p._forget_anchors()
+    # the first anchor would bound q0 best; it and the next are given up for the newer ones
+    for i in range(CLEARANCE_ANCHORS + 2):
+        q = q0.copy()
+        q[1] += i * step
+        p._keep_anchor(q, 1.0 if i == 0 else 0.1)
+    assert p._clearance_bound(q0.tolist()) == pytest.approx(0.1 - p.levers[1] * 2 * step, 1e-12)
+    p.reset(p.q_neutral)
+    pose = q0.copy()
+    pose[2] += 0.05
+    before = p._clearance_bound(pose.tolist())
+    p._queried_clear(pose)
+    p.bullet.set_joints(pose)
+    measured = p.bullet.contact().clearance_m
+    assert p._clearance_bound(pose.tolist()) == before < measured  # not an anchor yet
+    p._step_target(p.q_last_target.tolist())  # a plan made (at rest, on its aim)
+    assert p._clearance_bound(pose.tolist()) == pytest.approx(measured, abs=1e-12)
+    p.reset(p.q_neutral)
+
+
 def test_the_compiled_step_planner_plans_the_interpreters_step_to_the_bit(platform):
     """`Platform._follow` (its kernel, PyBullet queried between calls) against the block's
     `_follow` in the interpreter, from random targets, speeds, aims and the bound's anchors

@@ -181,17 +181,25 @@ DEFAULT_CAMPAIGN = BenchFlight.campaign
 def judge_targets(b: dict) -> list[dict]:
     """Each target beside the figure of this bench that measures it: met (True or False), or
     None with why this run cannot judge it (no MPC preset, a campaign other than the default or
-    capped, not 2 cores, the tune only started)."""
+    capped, not 2 cores, the bench flight capped for the memory, the tune only started or not
+    timed)."""
     m = b["mpc"]
     whole_default = b["campaign"] == DEFAULT_CAMPAIGN and b["campaign_run_s"] is None
     cores = b["machine"]["cores"]
-    runs = "whole" if b["campaign_run_s"] is None else f"{b['campaign_run_s']:g} s"
+    runs = "whole flights" if b["campaign_run_s"] is None else f"{b['campaign_run_s']:g} s runs"
     speedup_why = None
     if not (whole_default and cores == 2):
         speedup_why = (
-            f"needs the whole default campaign on 2 cores (here {b['campaign']}, {runs} runs, "
-            f"{cores} cores)"
+            f"needs the whole default campaign on 2 cores (here {b['campaign']}, {runs}, "
+            f"{cores} core(s))"
         )
+    # a flight's peak memory grows with its length: a capped one says nothing of a worker's
+    memory_why = None
+    if b["flight_s"] is not None:
+        memory_why = f"needs the whole bench flight (here capped at {b['flight_s']:g} s)"
+    tune_why = "the bench times only its start and first population (time `cosim tune`)"
+    if b["tune"] is None:
+        tune_why = "no tune timed (--tune none)"
     no_mpc = "the platform has no `mpc` preset"
     figures = (
         (b["ratio_full_to_jsbsim"], None),
@@ -201,11 +209,11 @@ def judge_targets(b: dict) -> list[dict]:
         (b["campaign_speedup"], speedup_why),
         # a worker flies one run at a time: the peak of one run of the full chain (the process's
         # peak after the MPC run too holds what the bench itself keeps, the first run's arenas)
-        (b["peak_rss_mb"], None),
-        (None, "the bench times only its start and first population (time `cosim tune`)"),
+        (b["peak_rss_mb"], memory_why),
+        (None, tune_why),
     )
     out = []
-    for t, (value, why) in zip(TARGETS, figures):
+    for t, (value, why) in zip(TARGETS, figures, strict=True):
         met = None
         if why is None:
             met = value <= t.limit if t.at_most else value >= t.limit
@@ -332,6 +340,7 @@ def bench(
     out = {
         "flight": flight.label(),
         "frames": frames,
+        "flight_s": duration_s,  # the bench flight's cap (None: flown whole)
         "jsbsim_us_per_frame": 1e6 * jsb,
         "full_us_per_frame": 1e6 * full,
         "ratio_full_to_jsbsim": full / jsb,

@@ -37,7 +37,8 @@ FIRST_TARGET_STEPS = 2000  # at most this many steps to the first command: 16 s 
 # or to the run's least clearance so far (PyBullet's distances near contact are good to ~1e-6 m)
 CLEARANCE_SLACK_M = 1e-3
 PROJECTION_STEPS = 8  # bisection steps onto the envelope's boundary: 1/256 of a frame's step
-# the last exact clearances (any pose PyBullet measured) kept as anchors of the lever bound
+# the last clearances PyBullet measured in flight (the joints, a plan's poses, the protection's
+# stop), each with its pose, kept as anchors of the lever bound
 CLEARANCE_ANCHORS = 8
 TRACK_M, TRACK_RAD = 0.02, math.radians(2.0)  # a pose off its command by more is counted
 # the envelope's projection held this long without moving, its command elsewhere, the target
@@ -216,7 +217,8 @@ class PlatformBlock:
         """At neutral, with the invariants' bounds (rounding tolerance included) on the
         limiter's limits as they are now."""
         self.q_neutral = q_neutral
-        self._actual = (q_neutral.tolist(), 0.0)  # the last clearance query: joints, clearance
+        # the joints' last clearance measurement (the hexapod's bound is from it alone)
+        self._actual = (q_neutral.tolist(), 0.0)
         # the lever bound's anchors: joints and clearance of the poses last measured
         self._anchor_q = np.zeros((CLEARANCE_ANCHORS, len(q_neutral)))
         self._forget_anchors()
@@ -604,8 +606,9 @@ class PlatformBlock:
 
     def _clearance_bound(self, q: list[float]) -> float:
         """The least clearance q can have: over the anchors (the last CLEARANCE_ANCHORS poses
-        PyBullet measured), the best of an anchor's clearance less the most any point can have
-        moved between its joints and q (-inf where no bound is known)."""
+        PyBullet measured in flight, a plan's once it is made), the best of an anchor's
+        clearance less the most any point can have moved between its joints and q (-inf where
+        no bound is known)."""
         if self.levers is None:
             return -math.inf
         best = -math.inf
@@ -635,7 +638,7 @@ class PlatformBlock:
 
     def _contact(self, q: np.ndarray) -> Contact:
         """Collision and clearance of the joints just set. Whether anything touches is read
-        every frame; the clearance is queried only where the bound from the last query
+        every frame; the clearance is queried only where the bound from the poses last measured
         (`_clearance_bound`) could come within CLEARANCE_SLACK_M of the protection margin or
         of the run's least clearance so far, so the protection, the margin count and the
         least clearance are what a query every frame would give. Between queries

@@ -75,9 +75,9 @@ class Safety:
     envelope_clearance_m: float = num(0.20, 0.0, 1.0)
     # ... and keep the wrist (A5) this far from its singularity at 0
     wrist_margin_deg: float = num(15.0, 0.0, 60.0)
-    # false: the clearance is queried where a bound from the last query could come within
-    # 1 mm of the protection margin or of the run's least clearance (log.csv's clearance_m is
-    # that lower bound between queries); true: queried on every frame
+    # false: the clearance is queried where a bound from the poses last measured could come
+    # within 1 mm of the protection margin or of the run's least clearance (log.csv's
+    # clearance_m is that lower bound between queries); true: queried on every frame
     clearance_every_frame: bool = False
 
 
