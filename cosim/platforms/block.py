@@ -217,8 +217,6 @@ class PlatformBlock:
         """At neutral, with the invariants' bounds (rounding tolerance included) on the
         limiter's limits as they are now."""
         self.q_neutral = q_neutral
-        # the joints' last clearance measurement (the hexapod's bound is from it alone)
-        self._actual = (q_neutral.tolist(), 0.0)
         # the lever bound's anchors: joints and clearance of the poses last measured
         self._anchor_q = np.zeros((CLEARANCE_ANCHORS, len(q_neutral)))
         self._forget_anchors()
@@ -654,8 +652,7 @@ class PlatformBlock:
         return c
 
     def _measured(self, q: np.ndarray, clearance_m: float) -> None:
-        """The joints' clearance is known: the last measurement (`_actual`) and an anchor."""
-        self._actual = (np.asarray(q, float).tolist(), clearance_m)
+        """The joints' clearance is known: an anchor of the bound."""
         self._keep_anchor(q, clearance_m)
 
     def _queried_clear(self, q) -> bool:

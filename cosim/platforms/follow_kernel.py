@@ -60,11 +60,6 @@ def clearance_bound(q, levers, anchors_q, anchors_clear) -> float:
     return best
 
 
-@njit(cache=True, inline="always")
-def _bound_clear(q, levers, anchors_q, anchors_clear, margin: float) -> bool:
-    return clearance_bound(q, levers, anchors_q, anchors_clear) >= margin
-
-
 @njit(cache=True)
 def _candidate(lam, T, v, aim, v_aim, v_brake, v_reach, L, dt, adm, bound, qn, vn, stop, need):
     """`_follow`'s step(λ) up to PyBullet: _FAIL, _PASS, or _ASK with `need` saying which of
@@ -96,8 +91,8 @@ def _candidate(lam, T, v, aim, v_aim, v_brake, v_reach, L, dt, adm, bound, qn, v
         return _FAIL
     levers, anchors_q, anchors_clear, margin = bound
     if margin > 0.0:
-        need[0] = 0 if _bound_clear(qn, levers, anchors_q, anchors_clear, margin) else 1
-        need[1] = 0 if _bound_clear(stop, levers, anchors_q, anchors_clear, margin) else 1
+        need[0] = 0 if clearance_bound(qn, levers, anchors_q, anchors_clear) >= margin else 1
+        need[1] = 0 if clearance_bound(stop, levers, anchors_q, anchors_clear) >= margin else 1
         if need[0] or need[1]:
             return _ASK
     return _PASS

@@ -103,7 +103,7 @@ class Hexapod(PlatformBlock):
         self._init_block(spec, dt_s, limits, on_collision, limit_workspace)
         self._poses: dict[tuple[float, ...], tuple[np.ndarray, np.ndarray]] = {}
         self._fk = (g.neutral_p.copy(), g.neutral_R.copy())  # the last pose found
-        self._anchor = None  # the last clearance query's legs and pose
+        self._anchor = None  # the last clearance query: legs, pose (p, R), clearance
         self.eye_in_platform = np.array(spec.cockpit.eye_m, float)
         self.neutral_eye = g.neutral_p + self.eye_in_platform
         self._neutral = self.neutral_eye.tolist()
@@ -194,10 +194,9 @@ class Hexapod(PlatformBlock):
         no pose has). A point of the cab or upper platform moves at most D = |Δp| +
         reach·|Δθ|, the upper joints among them; a leg's point at most k·D (`bound_factor` =
         2k: both bodies of a pair can move)."""
-        q_act, clear = self._actual
-        if self._anchor is None or self._anchor[0] != q_act:
-            return -math.inf  # a placeholder (neutral before its first measurement)
-        _, p_a, R_a = self._anchor
+        if self._anchor is None:  # not measured yet, or legs no pose has
+            return -math.inf
+        _, p_a, R_a, clear = self._anchor
         try:
             p_b, R_b = self.pose_of(np.asarray(q, float))
         except ValueError:
@@ -210,10 +209,10 @@ class Hexapod(PlatformBlock):
         once out of the pose cache, it would move the forward kinematics' starting point and
         with it the last bits of every pose after it."""
         super()._measured(q, clearance_m)
-        legs = self._actual[0]
+        legs = np.asarray(q, float).tolist()
         model = self.bullet.model
         placed = model.placed_legs == tuple(legs)  # not for legs no pose has
-        self._anchor = (legs, *model.placed_pose) if placed else None
+        self._anchor = (legs, *model.placed_pose, clearance_m) if placed else None
 
     def _check_model(self) -> None:
         """The park pose and neutral touch nothing: a geometry whose cockpit meets its legs
