@@ -10,6 +10,7 @@ from __future__ import annotations
 import csv
 import io
 import os
+import re
 from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from pathlib import Path
@@ -90,18 +91,34 @@ def _block(rows: list[tuple]) -> list[np.ndarray]:
 def csv_chunks(cols: dict[str, np.ndarray], rows: int = 4096, header: bool = True):
     """The CSV text of whole columns (the header line first, unless not wanted) in pieces of
     `rows` rows (a whole flight's text at once would take hundreds of MB of strings), formatted
-    a column at a time (`_text_column`)."""
+    a column at a time (`_text_column`). The text is the csv module's, to the byte: its writer
+    is used only for the header and for pieces with text it would quote (a join is five times
+    faster than its writer on numbers, which it never quotes)."""
     n = len(next(iter(cols.values()))) if cols else 0
-    buf = io.StringIO()
-    w = csv.writer(buf, lineterminator="\n")
     if header:
-        w.writerow(list(cols))
+        yield _csv_text([list(cols)])
     for a in range(0, n, rows):
-        w.writerows(zip(*(_text_column(c[a : a + rows]) for c in cols.values())))
-        yield buf.getvalue()
-        buf.seek(0)
-        buf.truncate()
-    yield buf.getvalue()
+        texts = [_text_column(c[a : a + rows]) for c in cols.values()]
+        quoted = any(
+            c.dtype.kind not in "fiub" and (c.dtype.kind != "U" or _needs_quotes(t, len(cols)))
+            for c, t in zip(cols.values(), texts)
+        )
+        yield _csv_text(zip(*texts)) if quoted else "\n".join(map(",".join, zip(*texts))) + "\n"
+
+
+_QUOTED = re.compile(r'[,"\r\n]')
+
+
+def _needs_quotes(texts: list[str], n_columns: int) -> bool:
+    """Whether the csv writer could quote one of a text column's strings: a delimiter, quote or
+    line break in it, or an empty string alone on its row."""
+    return _QUOTED.search("".join(texts)) is not None or (n_columns == 1 and "" in texts)
+
+
+def _csv_text(rows) -> str:
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="\n").writerows(rows)
+    return buf.getvalue()
 
 
 def _text_column(c: np.ndarray) -> list[str]:

@@ -2,6 +2,7 @@
 
 import csv
 import importlib.util
+import io
 import json
 import re
 import shutil
@@ -10,6 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from cosim.config import ConfigError
 from cosim.jobs.campaign import load_spec, run_campaign
@@ -651,6 +654,41 @@ def test_recorder_blocks_give_the_same_columns_rows_and_text():
     tail_a, tail_b = a.columns_from(2999), b.columns_from(2999)
     for n in tail_a:
         assert np.array_equal(tail_a[n], tail_b[n]) and np.array_equal(tail_a[n], cb[n][2999:])
+
+
+_TEXT = st.text(alphabet=st.sampled_from(list('ab ,"\r\n\t\u00e9')), max_size=4)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    n_rows=st.integers(0, 9),
+    kinds=st.lists(st.sampled_from("fibU"), min_size=1, max_size=4),
+    data=st.data(),
+)
+def test_csv_text_is_the_csv_modules_to_the_byte(n_rows, kinds, data):
+    """csv_chunks joins rows itself where the csv writer would quote nothing: the text is what
+    the csv module writes of the same values (floats as repr, integers and booleans as integers,
+    text as it is), header, quotes, empty values and pieces included."""
+    from cosim.recorder import csv_chunks
+
+    values = {
+        "f": st.floats(allow_nan=True, allow_infinity=True),
+        "i": st.integers(-(2**40), 2**40),
+        "b": st.booleans(),
+        "U": _TEXT,
+    }
+    cols = {}
+    for j, k in enumerate(kinds):
+        column = data.draw(st.lists(values[k], min_size=n_rows, max_size=n_rows))
+        cols[f"c{j}"] = np.array(column, dtype={"f": float, "i": int, "b": bool, "U": str}[k])
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(list(cols))
+    as_text = {"f": repr, "i": str, "b": lambda v: str(int(v)), "U": str}
+    w.writerows(
+        [as_text[k](c[r].item()) for k, c in zip(kinds, cols.values())] for r in range(n_rows)
+    )
+    assert "".join(csv_chunks(cols, rows=data.draw(st.integers(1, 4)))) == buf.getvalue()
 
 
 def test_partial_log_flushed_in_pieces_is_the_recorded_log(tmp_path):
