@@ -137,27 +137,55 @@ def _check_presets(args: argparse.Namespace) -> None:
             )
 
 
+# the run's keys `cosim fly` sets, by the option that sets them
+_FLY_OPTIONS = {
+    "aircraft": "--aircraft",
+    "duration_s": "--duration",
+    "base_hz": "--rate",
+    "pilot_hz": "--rate",
+    "record_hz": "--rate",
+    "seed": "--seed",
+    "plan": "--plan",
+    "profile": "--profile",
+    "mca": "--mca",
+    "platform": "--platform",
+}
+
+
+def _named_as_options(e: ConfigError, source: str, options: dict[str, str]) -> Exception:
+    """A mistake in a key the command line set, said of the option that set it."""
+    rest = str(e).removeprefix(f"{source}: ")
+    key, _, tail = rest.removeprefix("<top level>: ").partition(": ")
+    if rest == str(e) or key not in options:
+        return e
+    return UsageError(f"{options[key]}: {tail}")
+
+
 def _fly(args: argparse.Namespace) -> int:
     from cosim import config
     from cosim.jobs.fly import fly
     from cosim.run import RunSpec
 
-    spec = config.build(
-        RunSpec,
-        {
-            "aircraft": args.aircraft,
-            "duration_s": args.duration if args.duration or args.plan else 30.0,
-            "base_hz": args.rate,
-            "pilot_hz": args.rate,
-            "record_hz": args.rate,
-            "seed": args.seed,
-            "plan": args.plan,
-            "profile": args.profile if args.plan else None,
-            "mca": args.mca,
-            "platform": args.platform if args.mca else None,
-        },
-        "command line",
-    )
+    no_end = args.duration is None and not args.plan  # hands-off level flight never ends
+    try:
+        spec = config.build(
+            RunSpec,
+            {
+                "aircraft": args.aircraft,
+                "duration_s": 30.0 if no_end else args.duration,
+                "base_hz": args.rate,
+                "pilot_hz": args.rate,
+                "record_hz": args.rate,
+                "seed": args.seed,
+                "plan": args.plan,
+                "profile": args.profile if args.plan else None,
+                "mca": args.mca,
+                "platform": args.platform if args.mca else None,
+            },
+            "command line",
+        )
+    except ConfigError as e:
+        raise _named_as_options(e, "command line", _FLY_OPTIONS) from None
     out = fly(spec, args.out)
     files = sorted(p.name for p in out.iterdir() if p.suffix in (".csv", ".json", ".png"))
     print(f"wrote {', '.join(files)} in {out}")
@@ -594,7 +622,50 @@ def _terminate(signum, frame) -> None:
     raise Terminated()
 
 
+class _ClosedPipeTolerant:
+    """stdout that, once its reader has gone (`cosim list | head -1`), drops what is printed:
+    the job goes on to write its files and exits with its own status."""
+
+    def __init__(self, stream) -> None:
+        self._stream = stream
+        self._gone = False
+
+    def write(self, text: str) -> int:
+        if not self._gone:
+            try:
+                return self._stream.write(text)
+            except BrokenPipeError:
+                self._drop()
+        return len(text)
+
+    def flush(self) -> None:
+        if not self._gone:
+            try:
+                self._stream.flush()
+            except BrokenPipeError:
+                self._drop()
+
+    def _drop(self) -> None:
+        self._gone = True
+        try:  # the interpreter's flush at exit must not meet the closed pipe either
+            os.dup2(os.open(os.devnull, os.O_WRONLY), self._stream.fileno())
+        except (OSError, ValueError):  # a stream without a descriptor (a test's capture)
+            pass
+
+    def __getattr__(self, name: str):
+        return getattr(self._stream, name)
+
+
 def main(argv: list[str] | None = None) -> int:
+    stdout = sys.stdout
+    sys.stdout = _ClosedPipeTolerant(stdout)
+    try:
+        return _main(argv)
+    finally:
+        sys.stdout = stdout
+
+
+def _main(argv: list[str] | None) -> int:
     parser = build_parser()
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _terminate)

@@ -31,9 +31,11 @@ def test_help_lists_the_commands(cosim_cli):
     [
         (["fly", "--out", "o", "--bogus"], "unrecognized arguments: --bogus"),
         (["fly", "--out", "o", "--duration", "abc"], "invalid float value"),
-        (["fly", "--out", "o", "--duration", "-5"], "duration_s: -5 is out of range"),
+        (["fly", "--out", "o", "--duration", "-5"], "--duration: -5 is out of range"),
+        (["fly", "--out", "o", "--duration", "0"], "--duration: 0 is out of range"),
+        (["fly", "--out", "o", "--duration", "0.001"], "--duration: 0.001 s records fewer"),
         (["fly", "--out", "o", "--aircraft", "concorde"], "no such aircraft 'concorde'"),
-        (["fly", "--out", "o", "--rate", "0"], "base_hz: 0 is out of range"),
+        (["fly", "--out", "o", "--rate", "0"], "--rate: 0 is out of range"),
         (["nonsense"], "invalid choice"),
         (
             ["fly", "--out", "o", "--platform", "ffs", "--mca", "tuned"],
@@ -111,6 +113,31 @@ def test_two_runs_of_the_same_setup_give_identical_bytes(tmp_path):
 def test_python_m_cosim_version(cosim_cli):
     code, out, _ = cosim_cli("--version")
     assert code == 0 and out.startswith("cosim ")
+
+
+@pytest.mark.parametrize(
+    "argv, files",
+    [(["list"], []), (["delay-test", "--axis", "pitch", "--out", "d"], ["d/delay.json"])],
+)
+def test_a_reader_that_went_away_is_no_error(tmp_path, argv, files):
+    """`cosim list | head -1`: stdout's reader is gone before the first line; the job still
+    writes its files and exits with its own status, not an internal error."""
+    r, w = os.pipe()
+    os.close(r)  # every write to w now fails with EPIPE
+    try:
+        p = subprocess.run(
+            [sys.executable, "-m", "cosim", *argv],
+            stdout=w,
+            stderr=subprocess.PIPE,
+            text=True,
+            cwd=tmp_path,
+            env={**os.environ, "PYTHONPATH": str(ROOT)},
+            timeout=300,
+        )
+    finally:
+        os.close(w)
+    assert p.returncode == 0 and p.stderr == "", p.stderr
+    assert all((tmp_path / f).is_file() for f in files)
 
 
 @pytest.mark.parametrize(

@@ -151,6 +151,32 @@ def test_hostile_yaml_is_one_short_line(tmp_path, cosim_main, content, needle):
     assert not (tmp_path / "o").exists()
 
 
+def test_numbers_in_exponent_form_are_numbers(tmp_path):
+    """YAML 1.1 reads 5e0 and 1e12 as strings; a user means numbers, and a number out of range
+    is said as such."""
+    from cosim.config import load_yaml
+
+    p = tmp_path / "n.yaml"
+    p.write_text("a: 5e0\nb: 1e12\nc: -2E-3\nd: .5e1\ne: 1.5e3\nf: e5\ng: 1e\nh: 12\n")
+    got = load_yaml(p)
+    assert got == {
+        "a": 5.0,
+        "b": 1e12,
+        "c": -0.002,
+        "d": 5.0,
+        "e": 1500.0,
+        "f": "e5",
+        "g": "1e",
+        "h": 12,
+    }
+    assert all(type(got[k]) is float for k in "abcde")
+    p.write_text("name: x\ninner: {gain: 1e12}\n")
+    with pytest.raises(
+        ConfigError, match=r"inner\.gain: 1e\+12 is out of range, allowed \[0, 10\]"
+    ):
+        config.load(Outer, p)
+
+
 def test_a_yaml_file_is_read_anew_each_time_and_given_as_a_copy(tmp_path):
     """Parsed trees are remembered by their text: a file rewritten at once (within the
     filesystem's timestamp granularity, same size) gives its new contents, and changing what
