@@ -88,6 +88,19 @@ def test_a_urdf_that_no_longer_matches_platform_yaml_is_refused(tmp_path, old, n
     Platform(load_platform(folder), DT).close()
 
 
+def test_a_cockpit_box_moved_in_the_urdf_is_refused(tmp_path):
+    """The clearance bound's levers hold for the box where make_urdf puts it: one moved by hand
+    (here 0.4 m up) would leave them short, so it is refused."""
+    folder = tmp_path / "sivor"
+    shutil.copytree(SPEC.folder, folder)
+    urdf = (folder / "sivor.urdf").read_text()
+    old = '<collision><origin xyz="0.81 0 0"'
+    assert urdf.count(old) == 1
+    (folder / "sivor.urdf").write_text(urdf.replace(old, '<collision><origin xyz="0.81 0 0.4"'))
+    with pytest.raises(ConfigError, match=r"cockpit box centred at \[0\.81, 0\.0, 0\.4\] m"):
+        Platform(load_platform(folder), DT).close()
+
+
 @pytest.mark.parametrize(
     "park, needle",
     [
@@ -910,6 +923,43 @@ def test_after_a_halt_the_joints_take_every_target_on_the_way_home(platform):
     for _ in range(300):
         f = p.step(cmd())
         assert f.q == pytest.approx(p.q_last_target, abs=1e-9)
+
+
+@pytest.mark.parametrize("size", ["[1.6, 1.1, 1.3]", "[1.6, 0.3, 0.3]"])
+def test_the_levers_bound_how_far_any_corner_of_the_cockpit_moves(tmp_path, size):
+    """The clearance bound's premise, in the URDF PyBullet loads: per joint, no corner of the
+    cockpit's collision box (its farthest points from any axis) moves farther than its lever
+    times the joint's step, over random poses in the joints' limits. A narrow cockpit, whose
+    corners lie nearly on the line from the wrist, leaves no slack to hide a lever too short."""
+    folder = _edited_sivor(tmp_path, "size_m: [1.6, 1.1, 1.3]", f"size_m: {size}", True)
+    p = Platform(load_platform(folder), DT)
+    try:
+        b = p.bullet
+        box_size, centre = b.collision_box("cockpit")
+        signs = np.array([(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+        corners = np.array(centre) + 0.5 * np.array(box_size) * signs
+
+        def world_corners(q):
+            b.set_joints(q)
+            pos, R = b.link_pose("cockpit")
+            return pos + corners @ R.T
+
+        rng = np.random.default_rng(7)
+        lo, hi = p.chain.lower, p.chain.upper
+        # a chord is shorter than its arc: a finite step bounds exactly; 0.01 keeps PyBullet's
+        # single-precision link poses (1e-7 m) a 1e-5 part of the displacement
+        step, worst = 0.01, np.zeros(7)
+        for _ in range(150):
+            q = lo + (hi - lo) * (0.001 + 0.998 * rng.random(7))
+            c0 = world_corners(q)
+            for i in range(7):
+                qi = q.copy()
+                qi[i] += step
+                moved = np.linalg.norm(world_corners(qi) - c0, axis=1).max() / step
+                worst[i] = max(worst[i], moved)
+        assert np.all(worst <= np.array(p.levers) * (1 + 1e-4)), (worst, p.levers)
+    finally:
+        p.close()
 
 
 def test_the_bound_keeps_the_last_measured_poses_and_a_plans_queries_once_it_is_made(platform):

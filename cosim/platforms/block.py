@@ -631,7 +631,9 @@ class PlatformBlock:
         self._planned: list[tuple[np.ndarray, float]] = []  # the plan's queries, to keep
 
     def _clear_by_bound(self, q: list[float], margin: float) -> bool:
-        """True if q is certainly at least `margin` from every obstacle."""
+        """True if the cockpit at q is certainly at least `margin` from every obstacle its
+        clearance is measured against. Link-against-link contacts are not in that clearance:
+        the joints' are read every frame (`_contact`), and A3's range keeps the arm off itself."""
         return self._clearance_bound(q) >= margin
 
     def _contact(self, q: np.ndarray) -> Contact:

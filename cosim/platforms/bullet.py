@@ -139,12 +139,17 @@ class BulletPlatform:
         info = [pb.getJointInfo(self.robot, i, physicsClientId=self.cid) for i in self.joint_ids]
         return [(float(j[8]), float(j[9])) for j in info]
 
-    def box_size(self, name: str) -> tuple[float, ...] | None:
-        """The full size of a link's collision box (None if its shape is not one box)."""
+    def collision_box(self, name: str) -> tuple[tuple[float, ...], tuple[float, ...]] | None:
+        """A link's collision box: its full size and its centre in the link's frame (None if
+        its shape is not one box, unrotated)."""
         shapes = pb.getCollisionShapeData(self.robot, self.link[name], physicsClientId=self.cid)
         if len(shapes) != 1 or shapes[0][2] != pb.GEOM_BOX:
             return None
-        return tuple(float(x) for x in shapes[0][3])
+        # the centre is given from the link's centre of mass, which the URDFs put at its origin
+        size, centre, orn = shapes[0][3], shapes[0][5], shapes[0][6]
+        if max(abs(a - b) for a, b in zip(orn, (0.0, 0.0, 0.0, 1.0))) > 1e-9:
+            return None
+        return tuple(float(x) for x in size), tuple(float(x) for x in centre)
 
     def close(self) -> None:
         if pb.isConnected(self.cid):

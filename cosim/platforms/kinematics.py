@@ -28,6 +28,8 @@ from cosim.platforms.ik_kernel import SGN_EPS, ik_command, ik_nearest
 
 A4_X = 0.5  # where along the forearm the A4 joint sits (kinematically irrelevant)
 A6_X = 0.2  # where between wrist centre and flange the A6 joint sits (irrelevant too)
+# the cockpit box's back face stands this far ahead of its back_to_flange plane (clear of link6)
+COCKPIT_BOX_GAP_M = 0.01
 TWO_PI = 2.0 * math.pi
 
 
@@ -147,7 +149,8 @@ class Chain:
         c = self.spec.cockpit
         lx, wy, hz = c.size_m
         back = c.back_to_flange_m
-        cockpit = math.sqrt((back + lx) ** 2 + (wy / 2) ** 2 + (hz / 2) ** 2)
+        far_x = back + COCKPIT_BOX_GAP_M + lx  # the box's front face, ahead of the flange
+        cockpit = math.sqrt(far_x**2 + (wy / 2) ** 2 + (hz / 2) ** 2)
         r5 = self.wf + cockpit  # A4 and A5 (the wrist centre), and A6 within it
         r3 = float(np.linalg.norm(self.wrist_in_3)) + r5
         r2 = self.L2 + r3

@@ -28,7 +28,7 @@ from cosim.platforms.follow_kernel import (
     follow,
 )
 from cosim.platforms.ik_kernel import eye_sim, farthest
-from cosim.platforms.kinematics import Chain, Pose, sim_command_to_urdf
+from cosim.platforms.kinematics import COCKPIT_BOX_GAP_M, Chain, Pose, sim_command_to_urdf
 from cosim.platforms.limiter import JointLimiter
 from cosim.signals import MotionCommand
 
@@ -211,12 +211,20 @@ class Platform(PlatformBlock):
             if abs(lo - lo_s) > URDF_TOL or abs(hi - hi_s) > URDF_TOL:
                 yaml_lim = f"[{lo_s:.6g}, {hi_s:.6g}]"
                 return f"joint {n}: limits [{lo:.6g}, {hi:.6g}], platform.yaml {yaml_lim}"
-        size = b.box_size("cockpit")
-        if (
-            size is not None
-            and max(abs(x - y) for x, y in zip(size, self.spec.cockpit.size_m)) > 1e-3
-        ):
-            return f"cockpit box {size} m, platform.yaml size_m {list(self.spec.cockpit.size_m)}"
+        # the clearance bound's levers assume this box, where make_urdf puts it
+        size_m = self.spec.cockpit.size_m
+        want = (tuple(size_m), (COCKPIT_BOX_GAP_M + size_m[0] / 2, 0.0, 0.0))
+        box = b.collision_box("cockpit")
+        if box is None:
+            return "the cockpit's collision shape is not one unrotated box"
+        if max(abs(x - y) for x, y in zip(box[0], want[0])) > 1e-3:
+            return f"cockpit box {box[0]} m, platform.yaml size_m {list(size_m)}"
+        if max(abs(x - y) for x, y in zip(box[1], want[1])) > 1e-3:
+            centre = [round(x, 4) for x in box[1]]
+            return (
+                f"cockpit box centred at {centre} m in the cockpit link's frame, allowed "
+                f"{list(want[1])}"
+            )
         span = ch.upper - ch.lower
         for q in [self.q_park, self.q_neutral, *(ch.lower + f * span for f in FK_CHECKS)]:
             b.set_joints(q)
