@@ -175,7 +175,9 @@ def read_csv(path: str | Path, columns: Sequence[str] | None = None) -> dict[str
         reader = csv.reader(fh)
         header = next(reader, None)
         first = next(reader, None)
-    if header is None or first is None or len(first) != len(header):
+    if header is not None:
+        _check_rows_whole(path, len(header))
+    if header is None or first is None:
         return _read_csv_plain(path, columns)
     wanted = [i for i, n in enumerate(header) if columns is None or n in columns]
     numeric = [i for i in wanted if _is_number(first[i])]
@@ -189,6 +191,31 @@ def read_csv(path: str | Path, columns: Sequence[str] | None = None) -> dict[str
     cols = {i: nums[:, j].copy() for j, i in enumerate(numeric)}
     cols.update({i: np.array(strs[:, j].tolist()) for j, i in enumerate(text)})
     return {header[i]: cols[i] for i in wanted}
+
+
+def _check_rows_whole(path: str | Path, n_fields: int) -> None:
+    """A row with another number of fields than the header (a log cut mid-row, by a copy or a
+    full disk) is refused, naming its line: read, it would be a frame that never was."""
+    with open(path, "rb") as fh:
+        for line_no, line in enumerate(fh, 1):
+            fields = line.count(b",") + 1
+            if b'"' in line:  # a quoted field may hold commas, or a line break
+                return _check_rows_whole_quoted(path, n_fields)
+            if fields != n_fields:
+                raise ValueError(
+                    f"line {line_no}: {fields} fields, the header has {n_fields} (a row cut short?)"
+                )
+
+
+def _check_rows_whole_quoted(path: str | Path, n_fields: int) -> None:
+    with open(path, newline="") as fh:
+        reader = csv.reader(fh)
+        for row in reader:
+            if len(row) != n_fields:
+                raise ValueError(
+                    f"line {reader.line_num}: {len(row)} fields, the header has {n_fields} "
+                    "(a row cut short?)"
+                )
 
 
 def _is_number(v: str) -> bool:

@@ -138,6 +138,10 @@ def _log(times: list[float]) -> str:
         (_log([0, 0.0083, 0.0166, 0.025, 0.0333, 0.05]), "row 6 comes 0.0167 s after"),
         (_log([0, 1, 2, 3]), "column t: a step of 1 s; allowed 0.0005 to 0.1 s"),
         (_log([0, 1e-5, 2e-5, 3e-5]), "a step of 1e-05 s"),
+        # cut mid-row, the last row in the needed columns and beyond them
+        (_log([0, 0.01, 0.02, 0.03])[:-9], "line 5: 5 fields, the header has 9"),
+        (_log([0, 0.01, 0.02, 0.03])[:-3], "line 5: 8 fields, the header has 9"),
+        (_log([0, 0.01, 0.02, 0.03]).replace("0.01,0", '0.01,"0",0'), "line 3: 10 fields"),
     ],
 )
 def test_bad_logs_for_replay_exit_2_in_one_line_and_write_nothing(
