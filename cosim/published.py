@@ -212,20 +212,34 @@ def side_by_side_rows(spec, results: list[dict], ref: Reference | None = None) -
                                 "status": run[(fl.label, mca)].get("status"),
                             }
                             study = run[(fl.label, mca)].get("signal_study") or {}
-                            row["note"] = note(row, study if seg == "whole" else {})
+                            row["note"] = note(
+                                row, study if seg == "whole" else {}, _cut_s(run[(fl.label, mca)])
+                            )
                             rows.append(row)
     return rows
 
 
-def note(row: dict, study: Mapping[str, dict]) -> str:
+def _cut_s(result: dict) -> float | None:
+    """Where a run that is a result was cut short of its plan's end (a campaign's
+    `duration_s`), or None."""
+    s = result.get("summary") or {}
+    if result.get("status") == "ok" and s.get("plan_completed") is False:
+        return s.get("duration_s")
+    return None
+
+
+def note(row: dict, study: Mapping[str, dict], cut_s: float | None = None) -> str:
     """A row's short explanation, from its numbers: for an RMSE, how much of it any platform
     that does not move makes (the floor), what the MCA adds on an ideal platform and what the
-    real platform adds; for the otolith z channel what the signal definition changes."""
+    real platform adds; for the otolith z channel what the signal definition changes. A flight
+    cut short of its plan (`cut_s`) is said to be another flight than the paper's."""
     parts = []
     v, fl, ide = row["cosim"], row["floor"], row["ideal"]
     ch, metric = row["channel"], row["metric"]
     if row["status"] not in (None, "ok"):
         parts.append(f"run {row['status']}: not a result")
+    if cut_s is not None:
+        parts.append(f"cut at {cut_s:g} s, before the plan's end: not the paper's flight")
     if metric == "rmse" and None not in (v, fl, ide):
         parts.append(f"floor {fl:.2f}, MCA {ide - fl:+.2f}, platform {v - ide:+.2f}")
     if metric == "rmse" and fl is not None and row["published"] < fl:
@@ -271,6 +285,14 @@ def side_by_side_section(spec, results: list[dict], labels: Mapping[str, str]) -
         "`side_by_side.csv`; what the signal definitions change: the appendix below.",
         "",
     ]
+    cut = sorted({c for c in map(_cut_s, results) if c is not None})
+    if cut:
+        lines += [
+            f"**The flights were cut at {', '.join(f'{c:g}' for c in cut)} s (the campaign's "
+            "`duration_s`), before their plan ended: cosim's values are of a shorter flight "
+            "than the paper's, and the ratios compare different flights.**",
+            "",
+        ]
     by = {
         (r["flight"], r["channel"], r["metric"], r["published_mca"], r["reading"]): r
         for r in rows

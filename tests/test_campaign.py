@@ -224,7 +224,10 @@ def test_short_campaign_sets_the_published_table_beside_each_reading(fighter_sho
         else:
             assert r["ratio"] == ""
     assert seen == set(pinned)
+    # flown 15 s of each plan: every row and the report say it is not the paper's flight
+    assert all(r["note"].startswith("cut at 15 s, before the plan's end") for r in rows)
     report = (res.out / "report.md").read_text()
+    assert "**The flights were cut at 15 s (the campaign's `duration_s`)" in report
     assert "## Beside the published results" in report
     assert "## Appendix: signal definitions" in report
 

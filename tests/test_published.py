@@ -167,3 +167,10 @@ def test_side_by_side_rows_pair_each_published_cell_with_each_reading_flown():
     # a ratio to a published correlation of 0.039 would read as "12.8 times": only Δ is given
     assert rx["ratio"] is None and rx["delta"] == pytest.approx(0.5 - 0.039)
     assert r["floor"] is None and r["ideal"] is None  # not computed for these results
+    # a flight cut short of its plan's end is said to be another flight in every row
+    assert not any("cut at" in r["note"] for r in rows)
+    flown = [{**r, "summary": {"plan_completed": True, "duration_s": 160.0}} for r in results]
+    assert not any("cut at" in r["note"] for r in side_by_side_rows(spec, flown, ref))
+    cut = [{**r, "summary": {"plan_completed": False, "duration_s": 6.0}} for r in results]
+    notes = [r["note"] for r in side_by_side_rows(spec, cut, ref)]
+    assert notes and all(n.startswith("cut at 6 s, before the plan's end") for n in notes)
