@@ -352,7 +352,7 @@ def _omct(args: argparse.Namespace) -> int:
     from cosim.jobs.omct import omct
 
     out = omct(args.platform, args.mca, args.out)
-    print(f"wrote omct.csv, omct.png in {out}")
+    print(f"wrote omct.csv, omct.json, omct.png in {out}")
     return 0
 
 
@@ -513,10 +513,17 @@ def build_parser() -> argparse.ArgumentParser:
         "aircraft bypassed) and the latency (aircraft response onset to platform onset) per "
         "axis, with a per-stage budget. Exit status 0 when every axis passes, 1 otherwise.",
     )
-    d.add_argument("--aircraft", default="f16")
-    d.add_argument("--platform", default="sivor")
+    d.add_argument(
+        "--aircraft", default="f16", help="aircraft for the latency, by name or path (default f16)"
+    )
+    d.add_argument("--platform", default="sivor", help="motion platform (default sivor)")
     d.add_argument("--mca", default="baseline", help="MCA preset (default baseline)")
-    d.add_argument("--axis", choices=["pitch", "roll", "yaw", "all"], default="all")
+    d.add_argument(
+        "--axis",
+        choices=["pitch", "roll", "yaw", "all"],
+        default="all",
+        help="the axis measured (default all three)",
+    )
     d.add_argument(
         "--standard",
         choices=["faa-cd", "faa-ab", "icao-motion", "kabanyachyi-hrytsan"],
@@ -535,7 +542,7 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="skip Kabanyachyi & Hrytsan's forecast comparison",
     )
-    d.add_argument("--out", required=True)
+    d.add_argument("--out", required=True, help="output folder")
     d.set_defaults(func=_delay_test)
 
     k = sub.add_parser(
@@ -545,9 +552,9 @@ def build_parser() -> argparse.ArgumentParser:
         "roll (down pulls), z/x rudder, w/s throttle, p pause, r reset, q quit. In a terminal "
         "(works over SSH) or, with --gui, in the PyBullet window showing the arm and cockpit.",
     )
-    k.add_argument("--aircraft", default="f16")
-    k.add_argument("--platform", default="sivor")
-    k.add_argument("--mca", default="tuned")
+    k.add_argument("--aircraft", default="f16", help="aircraft, by name or path (default f16)")
+    k.add_argument("--platform", default="sivor", help="motion platform (default sivor)")
+    k.add_argument("--mca", default="tuned", help="MCA preset of the platform (default tuned)")
     k.add_argument("--gui", action="store_true", help="the PyBullet GUI window (needs a display)")
     k.add_argument("--record", default=None, help="write log.csv, summary.json, keys.csv here")
     k.add_argument(
@@ -609,11 +616,14 @@ def build_parser() -> argparse.ArgumentParser:
         description="Sinusoids at the twelve OMCT frequencies (0.1-15.85 rad/s) through the MCA, "
         "pipeline, limiters, IK, servo and platform; gain and phase of the first harmonic at the "
         "eye for pitch, roll, yaw, surge, sway, heave and four cross-couplings: OUT/omct.csv "
-        "(test, omega_rps, gain, phase_deg) and OUT/omct.png.",
+        "(test, omega_rps, gain, phase_deg), OUT/omct.json (the run's settings and limit "
+        "violations) and OUT/omct.png.",
     )
-    o.add_argument("--platform", default="sivor")
-    o.add_argument("--mca", default="baseline")
-    o.add_argument("--out", required=True)
+    o.add_argument("--platform", default="sivor", help="motion platform (default sivor)")
+    o.add_argument(
+        "--mca", default="baseline", help="MCA preset of the platform (default baseline)"
+    )
+    o.add_argument("--out", required=True, help="output folder")
     o.set_defaults(func=_omct)
     return p
 
