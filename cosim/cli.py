@@ -633,8 +633,8 @@ def _terminate(signum, frame) -> None:
 
 
 class _ClosedPipeTolerant:
-    """stdout that, once its reader has gone (`cosim list | head -1`), drops what is printed:
-    the job goes on to write its files and exits with its own status."""
+    """stdout or stderr that, once its reader has gone (`cosim list | head -1`), drops what is
+    printed: the job goes on to write its files and exits with its own status."""
 
     def __init__(self, stream) -> None:
         self._stream = stream
@@ -667,12 +667,12 @@ class _ClosedPipeTolerant:
 
 
 def main(argv: list[str] | None = None) -> int:
-    stdout = sys.stdout
-    sys.stdout = _ClosedPipeTolerant(stdout)
+    stdout, stderr = sys.stdout, sys.stderr
+    sys.stdout, sys.stderr = _ClosedPipeTolerant(stdout), _ClosedPipeTolerant(stderr)
     try:
         return _main(argv)
     finally:
-        sys.stdout = stdout
+        sys.stdout, sys.stderr = stdout, stderr
 
 
 def _main(argv: list[str] | None) -> int:

@@ -116,19 +116,24 @@ def test_python_m_cosim_version(cosim_cli):
 
 
 @pytest.mark.parametrize(
-    "argv, files",
-    [(["list"], []), (["delay-test", "--axis", "pitch", "--out", "d"], ["d/delay.json"])],
+    "argv, files, both",
+    [
+        (["list"], [], False),
+        (["delay-test", "--axis", "pitch", "--out", "d"], ["d/delay.json"], False),
+        (["campaign", "checkout", "--out", "c", "--workers", "1"], ["c/report.md"], True),
+    ],
 )
-def test_a_reader_that_went_away_is_no_error(tmp_path, argv, files):
-    """`cosim list | head -1`: stdout's reader is gone before the first line; the job still
-    writes its files and exits with its own status, not an internal error."""
+def test_a_reader_that_went_away_is_no_error(tmp_path, argv, files, both):
+    """`cosim list | head -1`, `cosim campaign ... 2>&1 | head -1`: the reader of stdout (and
+    stderr) is gone before the first line; the job still writes its files and exits with its
+    own status, not an internal error."""
     r, w = os.pipe()
     os.close(r)  # every write to w now fails with EPIPE
     try:
         p = subprocess.run(
             [sys.executable, "-m", "cosim", *argv],
             stdout=w,
-            stderr=subprocess.PIPE,
+            stderr=w if both else subprocess.PIPE,
             text=True,
             cwd=tmp_path,
             env={**os.environ, "PYTHONPATH": str(ROOT)},
@@ -136,7 +141,7 @@ def test_a_reader_that_went_away_is_no_error(tmp_path, argv, files):
         )
     finally:
         os.close(w)
-    assert p.returncode == 0 and p.stderr == "", p.stderr
+    assert p.returncode == 0 and not p.stderr, p.stderr
     assert all((tmp_path / f).is_file() for f in files)
 
 
