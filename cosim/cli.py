@@ -658,9 +658,15 @@ class _ClosedPipeTolerant:
     def _drop(self) -> None:
         self._gone = True
         try:  # the interpreter's flush at exit must not meet the closed pipe either
-            os.dup2(os.open(os.devnull, os.O_WRONLY), self._stream.fileno())
+            devnull = os.open(os.devnull, os.O_WRONLY)
+        except OSError:
+            return
+        try:
+            os.dup2(devnull, self._stream.fileno())
         except (OSError, ValueError):  # a stream without a descriptor (a test's capture)
             pass
+        finally:
+            os.close(devnull)
 
     def __getattr__(self, name: str):
         return getattr(self._stream, name)
@@ -672,6 +678,9 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return _main(argv)
     finally:
+        # what a pipe's buffer still holds, flushed here where a gone reader is caught
+        sys.stdout.flush()
+        sys.stderr.flush()
         sys.stdout, sys.stderr = stdout, stderr
 
 

@@ -136,7 +136,8 @@ def test_a_reader_that_went_away_is_no_error(tmp_path, argv, files, both):
             stderr=w if both else subprocess.PIPE,
             text=True,
             cwd=tmp_path,
-            env={**os.environ, "PYTHONPATH": str(ROOT)},
+            # buffered, as a pipe is by default: the last lines leave at the final flush
+            env={**os.environ, "PYTHONPATH": str(ROOT), "PYTHONUNBUFFERED": ""},
             timeout=300,
         )
     finally:
