@@ -81,12 +81,11 @@ class _UniqueKeyLoader(yaml.SafeLoader):
 
 
 # YAML 1.1 reads 5e0, 1e12 or 1.5e3 (no dot, or an unsigned exponent) as strings; YAML 1.2 and
-# every user read them as numbers
-_UniqueKeyLoader.add_implicit_resolver(
-    "tag:yaml.org,2002:float",
-    re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
-    list("-+.0123456789"),
-)
+# every user read them as numbers. safe_dump learns it too, so it quotes a string '1e5' it
+# writes (a tune's best.yaml) and the file reads back as written.
+_EXPONENT_FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9][0-9_]*)[eE][-+]?[0-9]+$")
+for _cls in (_UniqueKeyLoader, yaml.SafeDumper):
+    _cls.add_implicit_resolver("tag:yaml.org,2002:float", _EXPONENT_FLOAT, list("-+.0123456789"))
 
 MAX_YAML_BYTES = 1_000_000  # the shipped files are under 10 kB; a spec is never megabytes
 _PROBLEM_CHARS = 200  # an error line stays a line

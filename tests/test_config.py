@@ -5,6 +5,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 import pytest
+import yaml
 
 from cosim import config
 from cosim.aircraft import AircraftConfig, load_config
@@ -157,8 +158,9 @@ def test_numbers_in_exponent_form_are_numbers(tmp_path):
     from cosim.config import load_yaml
 
     p = tmp_path / "n.yaml"
-    p.write_text("a: 5e0\nb: 1e12\nc: -2E-3\nd: .5e1\ne: 1.5e3\nf: e5\ng: 1e\nh: 12\n")
+    p.write_text("a: 5e0\nb: 1e12\nc: -2E-3\nd: .5e1\ne: 1.5e3\nf: e5\ng: 1e\nh: 12\ni: ._e1\n")
     got = load_yaml(p)
+    assert got.pop("i") == "._e1"  # no digit: text, as YAML reads it
     assert got == {
         "a": 5.0,
         "b": 1e12,
@@ -170,6 +172,9 @@ def test_numbers_in_exponent_form_are_numbers(tmp_path):
         "h": 12,
     }
     assert all(type(got[k]) is float for k in "abcde")
+    # what cosim writes reads back as written: a text that looks like a number is quoted
+    p.write_text(yaml.safe_dump({"name": "1e5", "x": 1e5}))
+    assert load_yaml(p) == {"name": "1e5", "x": 1e5}
     p.write_text("name: x\ninner: {gain: 1e12}\n")
     with pytest.raises(
         ConfigError, match=r"inner\.gain: 1e\+12 is out of range, allowed \[0, 10\]"
