@@ -194,24 +194,40 @@ def read_csv(path: str | Path, columns: Sequence[str] | None = None) -> dict[str
 
 
 def _check_rows_whole(path: str | Path, n_fields: int) -> None:
-    """A row with another number of fields than the header (a log cut mid-row, by a copy or a
-    full disk) is refused, naming its line: read, it would be a frame that never was."""
+    """A log cut mid-row (by a copy or a full disk) is refused, naming its line: a row with
+    another number of fields than the header, or a last row without its line break (a cut in
+    its last field keeps the count); read, it would be a frame that never was. Blank lines
+    are skipped, as the readers skip them."""
+    line_no, line = 0, b"\n"
     with open(path, "rb") as fh:
         for line_no, line in enumerate(fh, 1):
-            fields = line.count(b",") + 1
             if b'"' in line:  # a quoted field may hold commas, or a line break
-                return _check_rows_whole_quoted(path, n_fields)
-            if fields != n_fields:
+                _check_rows_whole_quoted(path, n_fields)
+                break
+            fields = line.count(b",") + 1
+            if fields != n_fields and line.strip(b"\r\n"):
                 raise ValueError(
                     f"line {line_no}: {fields} fields, the header has {n_fields} (a row cut short?)"
                 )
+        else:
+            if not line.endswith(b"\n"):
+                raise ValueError(
+                    f"line {line_no}: the last row ends without a line break (a row cut short?)"
+                )
+            return
+    with open(path, "rb") as fh:  # the quoted file's last byte
+        fh.seek(0, 2)
+        if fh.tell():
+            fh.seek(-1, 2)
+            if fh.read(1) != b"\n":
+                raise ValueError("the last row ends without a line break (a row cut short?)")
 
 
 def _check_rows_whole_quoted(path: str | Path, n_fields: int) -> None:
     with open(path, newline="") as fh:
         reader = csv.reader(fh)
         for row in reader:
-            if len(row) != n_fields:
+            if row and len(row) != n_fields:
                 raise ValueError(
                     f"line {reader.line_num}: {len(row)} fields, the header has {n_fields} "
                     "(a row cut short?)"
@@ -231,7 +247,7 @@ def _read_csv_plain(
 ) -> dict[str, np.ndarray]:
     with open(path, newline="") as fh:
         rows = list(csv.reader(fh))
-    header, body = rows[0], rows[1:]
+    header, body = rows[0], [r for r in rows[1:] if r]  # blank lines hold no row
     cols = list(zip(*body)) if body else [()] * len(header)
     out: dict[str, np.ndarray] = {}
     for name, col in zip(header, cols):

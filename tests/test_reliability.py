@@ -121,6 +121,17 @@ def _log(times: list[float]) -> str:
     return head + "".join(f"{t!r},0,0,-9.8,0,0,0,0,0\n" for t in times)
 
 
+def test_blank_lines_in_a_log_are_no_rows(tmp_path):
+    from cosim.recorder import read_csv
+
+    text = _log([0, 0.01, 0.02])
+    quoted = text.replace("t,", '"t",', 1)  # read by the csv module's path
+    for content, name in ((text, "plain.csv"), (quoted, "quoted.csv")):
+        (tmp_path / name).write_text(content.replace("\n0.01,", "\n\n0.01,", 1) + "\n")
+        got = read_csv(tmp_path / name)
+        assert got["t"].tolist() == [0, 0.01, 0.02] and got["ac_fz"].tolist() == [-9.8] * 3
+
+
 @pytest.mark.parametrize(
     "content,needle",
     [
@@ -141,6 +152,8 @@ def _log(times: list[float]) -> str:
         # cut mid-row, the last row in the needed columns and beyond them
         (_log([0, 0.01, 0.02, 0.03])[:-9], "line 5: 5 fields, the header has 9"),
         (_log([0, 0.01, 0.02, 0.03])[:-3], "line 5: 8 fields, the header has 9"),
+        # cut in the last field: the count holds, the line break is gone
+        (_log([0, 0.01, 0.02, 0.03])[:-2], "line 5: the last row ends without a line break"),
         (_log([0, 0.01, 0.02, 0.03]).replace("0.01,0", '0.01,"0",0'), "line 3: 10 fields"),
     ],
 )
