@@ -285,7 +285,9 @@ def side_by_side_section(spec, results: list[dict], labels: Mapping[str, str]) -
         "`side_by_side.csv`; what the signal definitions change: the appendix below.",
         "",
     ]
-    cut = sorted({c for c in map(_cut_s, results) if c is not None})
+    shown = {(r["flight"], r["mca"]) for r in rows}  # the paper's plan's runs only
+    cut_of = (_cut_s(r) for r in results if (r["flight"], r["mca"]) in shown)
+    cut = sorted({c for c in cut_of if c is not None})
     if cut:
         lines += [
             f"**The flights were cut at {', '.join(f'{c:g}' for c in cut)} s (the campaign's "

@@ -13,6 +13,7 @@ from cosim.published import (
     load_reference,
     motionless_platform,
     side_by_side_rows,
+    side_by_side_section,
     signal_study,
 )
 
@@ -174,3 +175,10 @@ def test_side_by_side_rows_pair_each_published_cell_with_each_reading_flown():
     cut = [{**r, "summary": {"plan_completed": False, "duration_s": 6.0}} for r in results]
     notes = [r["note"] for r in side_by_side_rows(spec, cut, ref)]
     assert notes and all(n.startswith("cut at 6 s, before the plan's end") for n in notes)
+    # the report's line above the table: only for the runs the table shows
+    labels = {c: c for c in CHANNELS}
+    other = {"flight": "f16-checkout-smooth", "mca": "baseline", "status": "ok"}
+    other |= {"metrics": metrics, "summary": {"plan_completed": False, "duration_s": 6.0}}
+    banner = "**The flights were cut at 6 s"
+    assert not any(banner in ln for ln in side_by_side_section(spec, [*flown, other], labels))
+    assert any(banner in ln for ln in side_by_side_section(spec, cut, labels))
