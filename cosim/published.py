@@ -191,6 +191,7 @@ def side_by_side_rows(spec, results: list[dict], ref: Reference | None = None) -
                             mca = presets[pm]
                             if mca not in flown:
                                 continue
+                            result = run[(fl.label, mca)]
                             k = (fl.label, mca, seg, ch)
                             v = ours.get(k, {}).get(metric)
                             row = {
@@ -209,12 +210,10 @@ def side_by_side_rows(spec, results: list[dict], ref: Reference | None = None) -
                                 "delta": v - pub if v is not None else None,
                                 "floor": floor.get(k, {}).get(metric),
                                 "ideal": ideal.get(k, {}).get(metric),
-                                "status": run[(fl.label, mca)].get("status"),
+                                "status": result.get("status"),
                             }
-                            study = run[(fl.label, mca)].get("signal_study") or {}
-                            row["note"] = note(
-                                row, study if seg == "whole" else {}, _cut_s(run[(fl.label, mca)])
-                            )
+                            study = result.get("signal_study") or {}
+                            row["note"] = note(row, study if seg == "whole" else {}, _cut_s(result))
                             rows.append(row)
     return rows
 

@@ -198,29 +198,22 @@ def _check_rows_whole(path: str | Path, n_fields: int) -> None:
     another number of fields than the header, or a last row without its line break (a cut in
     its last field keeps the count); read, it would be a frame that never was. Blank lines
     are skipped, as the readers skip them."""
-    line_no, line = 0, b"\n"
+    where, line = "", b"\n"
     with open(path, "rb") as fh:
         for line_no, line in enumerate(fh, 1):
+            where = f"line {line_no}: "
             if b'"' in line:  # a quoted field may hold commas, or a line break
                 _check_rows_whole_quoted(path, n_fields)
+                fh.seek(-1, 2)
+                where, line = "", fh.read(1)
                 break
             fields = line.count(b",") + 1
             if fields != n_fields and line.strip(b"\r\n"):
                 raise ValueError(
-                    f"line {line_no}: {fields} fields, the header has {n_fields} (a row cut short?)"
+                    f"{where}{fields} fields, the header has {n_fields} (a row cut short?)"
                 )
-        else:
-            if not line.endswith(b"\n"):
-                raise ValueError(
-                    f"line {line_no}: the last row ends without a line break (a row cut short?)"
-                )
-            return
-    with open(path, "rb") as fh:  # the quoted file's last byte
-        fh.seek(0, 2)
-        if fh.tell():
-            fh.seek(-1, 2)
-            if fh.read(1) != b"\n":
-                raise ValueError("the last row ends without a line break (a row cut short?)")
+    if not line.endswith(b"\n"):
+        raise ValueError(f"{where}the last row ends without a line break (a row cut short?)")
 
 
 def _check_rows_whole_quoted(path: str | Path, n_fields: int) -> None:

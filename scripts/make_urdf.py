@@ -17,7 +17,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from cosim.platforms import load_platform  # noqa: E402
 from cosim.platforms.config import PlatformSpec  # noqa: E402
-from cosim.platforms.kinematics import A4_X, A6_X, COCKPIT_BOX_GAP_M  # noqa: E402
+from cosim.platforms.kinematics import A4_X, A6_X, cockpit_box_centre_m  # noqa: E402
 
 GREY, ORANGE, BLUE, DARK = "0.6 0.6 0.6 1", "1.0 0.45 0.0 1", "0.2 0.3 0.7 1", "0.2 0.2 0.2 1"
 
@@ -158,9 +158,7 @@ def urdf(spec: PlatformSpec) -> str:
     out.append(_link("flange", "", 1.0))
     out.append(_joint("cockpit_joint", "fixed", "flange", "cockpit", (c.back_to_flange_m, 0, 0)))
     lx, ly, lz = c.size_m
-    out.append(
-        _link("cockpit", _box((lx, ly, lz), (COCKPIT_BOX_GAP_M + lx / 2, 0, 0), BLUE), 800.0)
-    )
+    out.append(_link("cockpit", _box((lx, ly, lz), cockpit_box_centre_m(c.size_m), BLUE), 800.0))
     out.append(_joint("seat_joint", "fixed", "cockpit", "seat", c.seat_m))
     out.append(_link("seat", "", 1.0))
     out.append(_joint("eye_joint", "fixed", "cockpit", "eye", c.eye_m))

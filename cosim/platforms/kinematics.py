@@ -30,6 +30,14 @@ A4_X = 0.5  # where along the forearm the A4 joint sits (kinematically irrelevan
 A6_X = 0.2  # where between wrist centre and flange the A6 joint sits (irrelevant too)
 # the cockpit box's back face stands this far ahead of its back_to_flange plane (clear of link6)
 COCKPIT_BOX_GAP_M = 0.01
+
+
+def cockpit_box_centre_m(size_m) -> tuple[float, float, float]:
+    """The cockpit's collision box centre in the cockpit link's frame: where make_urdf puts it
+    and the clearance bound's levers assume it."""
+    return (COCKPIT_BOX_GAP_M + size_m[0] / 2, 0.0, 0.0)
+
+
 TWO_PI = 2.0 * math.pi
 
 

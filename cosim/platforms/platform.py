@@ -28,7 +28,7 @@ from cosim.platforms.follow_kernel import (
     follow,
 )
 from cosim.platforms.ik_kernel import eye_sim, farthest
-from cosim.platforms.kinematics import COCKPIT_BOX_GAP_M, Chain, Pose, sim_command_to_urdf
+from cosim.platforms.kinematics import Chain, Pose, cockpit_box_centre_m, sim_command_to_urdf
 from cosim.platforms.limiter import JointLimiter
 from cosim.signals import MotionCommand
 
@@ -213,7 +213,7 @@ class Platform(PlatformBlock):
                 return f"joint {n}: limits [{lo:.6g}, {hi:.6g}], platform.yaml {yaml_lim}"
         # the clearance bound's levers assume this box, where make_urdf puts it
         size_m = self.spec.cockpit.size_m
-        want = (tuple(size_m), (COCKPIT_BOX_GAP_M + size_m[0] / 2, 0.0, 0.0))
+        want = (tuple(size_m), cockpit_box_centre_m(size_m))
         box = b.collision_box("cockpit")
         if box is None:
             return "the cockpit's collision shape is not one unrotated box"
