@@ -18,7 +18,7 @@ $(STAMP): pyproject.toml
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e '.[dev]'
 	@# numba's cache, filled once here rather than by every test worker and campaign process at once
-	$(BIN)/python -c 'import cosim.platforms.ik_kernel, cosim.platforms.follow_kernel, cosim.platforms.stewart_kernel, cosim.lti_kernel as k; k.kernel(); k.step_kernel()'
+	$(BIN)/python -c 'import cosim.platforms.compiled as c; c.warm()'
 	touch $(STAMP)
 
 # the optional Ray executor (`--executor ray`), for the tests that use it

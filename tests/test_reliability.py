@@ -460,10 +460,12 @@ def test_limit_invariant_counts_each_kind_of_violation(platform):
     q0 = platform.q_neutral.copy()
 
     def count(*frames):
-        platform._q_hist = None
+        platform._hist_known = 0
         before = platform.limit_violations
         for q in frames:
-            platform._check_invariants(np.asarray(q, float))
+            q = np.asarray(q, float)
+            p, R = platform.eye_pose(q)
+            platform._check_frame(q, p, R, MotionCommand(p, np.zeros(3), 0.0))
         return platform.limit_violations - before
 
     small = np.full(7, 0.2 * dt) * ch.vmax  # a fifth of every speed limit, reached gently

@@ -270,8 +270,7 @@ def _short_tune(name: str, duration_s: float | None, workers: int) -> dict:
 
 _WARMUP = (
     "import time; t0 = time.perf_counter(); import numba; t1 = time.perf_counter(); "
-    "import cosim.platforms.ik_kernel, cosim.platforms.follow_kernel, "
-    "cosim.platforms.stewart_kernel, cosim.lti_kernel as k; k.kernel(); k.step_kernel(); "
+    "import cosim.platforms.compiled as c; c.warm(); "
     "print(t1 - t0, time.perf_counter() - t1)"
 )
 

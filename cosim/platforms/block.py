@@ -17,17 +17,16 @@ from __future__ import annotations
 import hashlib
 import itertools
 import math
-from collections import deque
 from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from cosim.config import config_hash
-from cosim.frames import R_nb_rows
 from cosim.lti import AxisFilters, lp2
 from cosim.platforms.bullet import Contact
 from cosim.platforms.felt import FeltMotion
+from cosim.platforms.frame_kernel import LIMIT_BROKEN, OFF_LAGGED, OFF_NOW, frame_checks
 from cosim.platforms.limiter import JointLimiter, _stop_speed
 from cosim.signals import MotionCommand
 
@@ -40,7 +39,6 @@ PROJECTION_STEPS = 8  # bisection steps onto the envelope's boundary: 1/256 of a
 # the last clearances PyBullet measured in flight (the joints, a plan's poses, the protection's
 # stop), each with its pose, kept as anchors of the lever bound
 CLEARANCE_ANCHORS = 8
-TRACK_M, TRACK_RAD = 0.02, math.radians(2.0)  # a pose off its command by more is counted
 # the envelope's projection held this long without moving, its command elsewhere, the target
 # goes the joints' way to the command's own joints (`_ik_far`) where there are any
 HELD_S = 0.5
@@ -81,16 +79,6 @@ def _euler_321(R: np.ndarray) -> tuple[float, float, float]:
 
 def _as_command(p_sim: np.ndarray, R_sim: np.ndarray, rail_m: float) -> MotionCommand:
     return MotionCommand(np.asarray(p_sim, float).copy(), np.array(_euler_321(R_sim)), rail_m)
-
-
-def _off_track(cmd: MotionCommand, p_sim: np.ndarray, R_sim: np.ndarray) -> bool:
-    """The pose differs from the command by more than TRACK_M on an axis or TRACK_RAD in
-    attitude (the angle of the rotation between them)."""
-    if max(abs(a - b) for a, b in zip(p_sim.tolist(), cmd.pos_I_m)) > TRACK_M:
-        return True
-    Rc = R_nb_rows(*cmd.euler_rad)
-    trace = sum(a * b for rc, r in zip(Rc, R_sim.tolist()) for a, b in zip(rc, r))  # tr(Rcᵀ·R)
-    return 0.5 * (trace - 1.0) < math.cos(TRACK_RAD)
 
 
 def _brake_frames(v: list[float], lims: list[tuple]) -> int:
@@ -182,7 +170,8 @@ class PlatformBlock:
         self.collisions = 0  # frames in collision
         self.collision_events = 0  # collisions that began (rising edges)
         self.limit_violations = 0  # frames where a joint broke a limit (must stay 0)
-        self._q_hist = None
+        # the joints and speeds of the frame before (hist), known for none, one or two frames
+        self._hist, self._hist_known = np.zeros((2, n)), 0
         self._was_colliding = False
         self.nan_commands = 0
         # frames where the pose is off the limited command of the servo's lag ago (> 2 cm/2°),
@@ -210,8 +199,13 @@ class PlatformBlock:
         self.servo_lag_s = 0.0
         if self.servo is not None:
             self.servo_lag_s = 2.0 * pipe.servo_damping / (2 * math.pi * pipe.servo_bandwidth_hz)
-        self._lag_frames = self.servo_lag_s / dt_s
-        self._lims: deque[tuple[float, ...]] = deque(maxlen=int(self._lag_frames) + 2)
+        lag = self.servo_lag_s / dt_s
+        self._lag_k, self._lag_f = int(lag), lag - int(lag)
+        # the limited commands (x, y, z, roll, pitch, yaw) of the servo's lag and one frame more,
+        # a ring whose newest row is at _lims_head
+        self._lims = np.zeros((self._lag_k + 2, 6))
+        self._lims_head = 0
+        self._pose = np.empty(6)
 
     def _init_neutral(self, q_neutral: np.ndarray) -> None:
         """At neutral, with the invariants' bounds (rounding tolerance included) on the
@@ -225,13 +219,15 @@ class PlatformBlock:
         self._tv = [0.0] * len(q_neutral)
         self._aim_prev = q_neutral.tolist()
         p_sim, R_sim = self.eye_pose(q_neutral)  # the servo's lag looks back at rest here
-        self._lims.extend([(*p_sim.tolist(), *_euler_321(R_sim))] * self._lims.maxlen)
+        self._lims[:] = (*p_sim.tolist(), *_euler_321(R_sim))
         lim = self.limiter
-        self._tolerated = (
-            [x - 1e-9 for x in self.lower.tolist()],
-            [x + 1e-9 for x in self.upper.tolist()],
-            [x * (1 + 1e-6) + 1e-9 for x in lim.vmax.tolist()],
-            [x * (1 + 1e-6) + 1e-6 for x in lim.amax.tolist()],
+        self._tolerated = np.array(
+            [
+                [x - 1e-9 for x in self.lower.tolist()],
+                [x + 1e-9 for x in self.upper.tolist()],
+                [x * (1 + 1e-6) + 1e-9 for x in lim.vmax.tolist()],
+                [x * (1 + 1e-6) + 1e-6 for x in lim.amax.tolist()],
+            ]
         )
 
     def close(self) -> None:
@@ -778,7 +774,7 @@ class PlatformBlock:
         return traj
 
     def reset(self, q: np.ndarray) -> None:
-        self._q_hist = (np.asarray(q, float).tolist(), [0.0] * len(self.lower))
+        self._hist[0], self._hist[1], self._hist_known = q, 0.0, 2
         self.limiter.reset(q)
         if self.servo is not None:
             self.servo.reset(q)
@@ -787,8 +783,7 @@ class PlatformBlock:
         self._last_ok = _as_command(p_sim, R_sim, self.rail_of(q))  # the pose it rests in
         # at rest there for as long as the servo's lag looks back
         rest = (*p_sim.tolist(), *self._last_ok.euler_rad.tolist())
-        self._lims.clear()
-        self._lims.extend([rest] * self._lims.maxlen)
+        self._lims[:] = rest
         self.q_last_target = q.copy()
         self._tv = [0.0] * len(q)
         self._aim_prev = np.asarray(q, float).tolist()
@@ -851,15 +846,13 @@ class PlatformBlock:
         self.lost_frames += int(contact.colliding or self.halted)
         if contact.clearance_m < self.min_clearance[0]:
             self.min_clearance = (contact.clearance_m, q.copy(), contact.colliding, contact.nearest)
-        self._check_invariants(q)
         p_sim, R_sim = self.eye_pose(q)
         f, w = self.felt.step(p_sim, R_sim)
         if self._lim is None:
             self._lim = _as_command(p_sim, R_sim, self.rail_of(q))
-        pose = (*p_sim.tolist(), *_euler_321(R_sim))
-        self._lims.append((*self._lim.pos_I_m, *self._lim.euler_rad))
-        self.tracking_frames += int(_off_track(self._lagged_lim(), p_sim, R_sim))
-        self.untimed_tracking_frames += int(_off_track(self._lim, p_sim, R_sim))
+        flags = self._check_frame(q, p_sim, R_sim, self._lim)
+        self.tracking_frames += int(bool(flags & OFF_LAGGED))
+        self.untimed_tracking_frames += int(bool(flags & OFF_NOW))
         return PlatformFrame(
             f,
             w,
@@ -869,35 +862,36 @@ class PlatformBlock:
             saturated,
             self.halted,
             self._lim,
-            pose,
+            tuple(self._pose.tolist()),
         )
 
-    def _lagged_lim(self) -> MotionCommand:
-        """The limited command of the servo's lag ago (linear between frames)."""
-        k = int(self._lag_frames)
-        f = self._lag_frames - k
-        a, b = self._lims[-1 - k], self._lims[-2 - k]
-        x = [u + f * (w - u) for u, w in zip(a[:3], b[:3])]
-        ang = [u + f * math.remainder(w - u, math.tau) for u, w in zip(a[3:], b[3:])]
-        return MotionCommand(x, ang, 0.0)
-
-    def _check_invariants(self, q: np.ndarray) -> None:
-        """Every frame: the joints as they are within position, speed and acceleration limits
-        (a small tolerance for rounding). A violation is counted, never silent."""
-        dt = self.dt_s
-        ql = q.tolist()
-        lo, hi, vmax, amax = self._tolerated
-        # NaN fails every position check
-        bad = any(not (a <= x <= b) for x, a, b in zip(ql, lo, hi))
-        v = None
-        if self._q_hist is not None:
-            q0, v0 = self._q_hist
-            v = [(x - x0) / dt for x, x0 in zip(ql, q0)]
-            bad = bad or any(abs(s) > m for s, m in zip(v, vmax))
-            if v0 is not None:
-                bad = bad or any(abs(s - s0) / dt > m for s, s0, m in zip(v, v0, amax))
-        self._q_hist = (ql, v)
-        self.limit_violations += int(bad)
+    def _check_frame(
+        self, q: np.ndarray, p_sim: np.ndarray, R_sim: np.ndarray, lim: MotionCommand
+    ) -> int:
+        """Every frame (`frame_kernel.frame_checks`): the joints as they are within position,
+        speed and acceleration limits (a small tolerance for rounding; a violation is counted,
+        never silent); the pose against the limited command, this frame's and the servo's lag
+        ago; the pose's Euler angles into `_pose`. The tracking flags."""
+        self._lims_head = (self._lims_head + 1) % len(self._lims)
+        flags = frame_checks(
+            np.ascontiguousarray(q, float),
+            self._tolerated,
+            self.dt_s,
+            self._hist,
+            self._hist_known,
+            np.ascontiguousarray(p_sim, float),
+            np.ascontiguousarray(R_sim, float),
+            np.ascontiguousarray(lim.pos_I_m, float),
+            np.ascontiguousarray(lim.euler_rad, float),
+            self._lims,
+            self._lims_head,
+            self._lag_k,
+            self._lag_f,
+            self._pose,
+        )
+        self._hist_known = min(self._hist_known + 1, 2)
+        self.limit_violations += int(bool(flags & LIMIT_BROKEN))
+        return flags
 
     def _servo(self, q_cmd: np.ndarray) -> np.ndarray:
         """The joints' response to their commands (critically damped: within every limit)."""

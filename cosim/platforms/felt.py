@@ -14,6 +14,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 from cosim.frames import G0_MPS2, R_nb
 
@@ -36,34 +37,59 @@ def _rotation_log(r: list[list[float]]) -> list[float]:
 class FeltMotion:
     """Block: cockpit pose per frame → felt specific force and angular rate, cockpit axes.
 
-    A frame is a few dozen float operations on 3-vectors: done on floats, not numpy calls."""
+    A frame is a few dozen float operations on 3-vectors: compiled (`felt_step`)."""
 
     def __init__(self, dt_s: float) -> None:
         self.dt_s = dt_s
-        self.p = [[0.0] * 3, [0.0] * 3]
-        self.R_prev = np.eye(3).tolist()
+        self.p = np.zeros((2, 3))  # the eye's last two positions, the older first
+        self.R_prev = np.eye(3)
 
     def reset(self, pos_I_m: np.ndarray, R: np.ndarray) -> None:
         """Start at rest in this pose."""
-        p = np.asarray(pos_I_m, float).tolist()
-        self.p = [p, list(p)]
-        self.R_prev = np.asarray(R, float).tolist()
+        self.p = np.array([pos_I_m, pos_I_m], float)
+        self.R_prev = np.array(R, float)
 
     def step(self, pos_I_m: np.ndarray, R: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        dt = self.dt_s
-        p, r = np.asarray(pos_I_m, float).tolist(), np.asarray(R, float).tolist()
-        p2, p1 = self.p
-        a = [(x - 2.0 * y + z) / (dt * dt) for x, y, z in zip(p, p1, p2)]
-        a[2] -= G0_MPS2  # a − g, g = (0, 0, g)
-        f = [r[0][j] * a[0] + r[1][j] * a[1] + r[2][j] * a[2] for j in range(3)]  # Rᵀ(a − g)
-        q = self.R_prev
-        dR = [
-            [q[0][i] * r[0][j] + q[1][i] * r[1][j] + q[2][i] * r[2][j] for j in range(3)]
-            for i in range(3)
-        ]  # R_prevᵀ·R
-        w = [x / dt for x in _rotation_log(dR)]
-        self.p, self.R_prev = [p1, p], r
-        return np.array(f), np.array(w)
+        p, R = np.ascontiguousarray(pos_I_m, float), np.ascontiguousarray(R, float)
+        if p.shape != (3,) or R.shape != (3, 3):  # the kernel does not check its bounds
+            raise ValueError(f"felt motion stepped with a {p.shape} position, {R.shape} attitude")
+        f, w = np.empty(3), np.empty(3)
+        felt_step(p, R, self.p, self.R_prev, self.dt_s, f, w)
+        return f, w
+
+
+_A = "float64[::1]"
+_M = "float64[:, ::1]"
+
+
+@njit(f"void({_A}, {_M}, {_M}, {_M}, float64, {_A}, {_A})", cache=True)
+def felt_step(p, R, p_last, R_prev, dt, f, w):
+    """One frame of FeltMotion: f = Rᵀ(a − g), a the second backward difference of p over
+    p_last (the two positions before, the older first); ω = log(R_prevᵀ·R) / dt
+    (`_rotation_log`'s arithmetic). p_last and R_prev then move on a frame."""
+    a = np.empty(3)
+    for i in range(3):
+        a[i] = (p[i] - 2.0 * p_last[1, i] + p_last[0, i]) / (dt * dt)
+    a[2] -= G0_MPS2  # a − g, g = (0, 0, g)
+    for j in range(3):
+        f[j] = R[0, j] * a[0] + R[1, j] * a[1] + R[2, j] * a[2]
+    d = np.empty((3, 3))  # R_prevᵀ·R
+    for i in range(3):
+        for j in range(3):
+            d[i, j] = R_prev[0, i] * R[0, j] + R_prev[1, i] * R[1, j] + R_prev[2, i] * R[2, j]
+    c = (d[0, 0] + d[1, 1] + d[2, 2] - 1.0) / 2.0
+    c = c if c > -1.0 else -1.0
+    c = c if c < 1.0 else 1.0
+    angle = math.acos(c)
+    k = 0.5 if angle < 1e-9 else angle / (2.0 * math.sin(angle))
+    w[0] = k * (d[2, 1] - d[1, 2]) / dt
+    w[1] = k * (d[0, 2] - d[2, 0]) / dt
+    w[2] = k * (d[1, 0] - d[0, 1]) / dt
+    for i in range(3):
+        p_last[0, i] = p_last[1, i]
+        p_last[1, i] = p[i]
+        for j in range(3):
+            R_prev[i, j] = R[i, j]
 
 
 def cockpit_R(euler_rad: np.ndarray) -> np.ndarray:
