@@ -352,7 +352,7 @@ def test_legs_far_apart_are_skipped_without_changing_any_answer(ffs):
             for pt in pb.getClosestPoints(a, b, model.query_m, physicsClientId=model.cid):
                 if pt[8] < best:
                     best, nearest = pt[8], name
-        assert model.contact() == Contact(best < 0.0, float(best), nearest)
+        assert model.contact() == Contact(best < 0.0, float(best), nearest, (float(best),))
         collided += int(best < 0.0)
         skipped += int(model._far_leg_pairs(geo.base, model._tops, model._far_m).sum())
         tops = p + geo.upper @ R.T

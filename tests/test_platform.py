@@ -962,11 +962,50 @@ def test_the_levers_bound_how_far_any_corner_of_the_cockpit_moves(tmp_path, size
         p.close()
 
 
+def test_each_obstacles_levers_bound_how_its_distance_to_the_cockpit_changes(platform):
+    """The per-obstacle bound's premise, in PyBullet: from 300 random poses, a step of one
+    joint changes the cockpit's distance to each obstacle (`BulletPlatform.clearances`) by at
+    most that obstacle's lever of the joint times the step; where the lever is 0 (a joint on
+    the obstacle's own way from the rail, moving it with the cockpit) by nothing but rounding.
+    Every obstacle's distance and every joint is seen, with a lever and without."""
+    from cosim.platforms.bullet import CLEARANCE_TO
+
+    p, b = platform, platform.bullet
+    levers = p.obstacle_levers
+    assert levers.shape == (len(CLEARANCE_TO), 7)
+    # the rail and the floor stand still; a link rides on the joints before it
+    assert np.all(levers[0] == p.levers) and np.all(levers[-1] == p.levers)
+    for k in range(1, len(CLEARANCE_TO) - 1):
+        assert np.all(levers[k, :k] == 0.0) and np.all(levers[k, k:] == p.levers[k:])
+    rng = np.random.default_rng(3)
+    lo, hi = p.chain.lower, p.chain.upper
+    step, query = 0.01, p.bullet.query_m
+    seen = np.zeros(levers.shape, dtype=int)
+    try:
+        for _ in range(300):
+            q = lo + (hi - lo) * (0.001 + 0.998 * rng.random(7))
+            b.set_joints(q)
+            d0 = np.array(b.clearances())
+            for i in range(7):
+                qi = q.copy()
+                qi[i] += step
+                b.set_joints(qi)
+                d1 = np.array(b.clearances())
+                # both measured within the query's reach and apart (a contact's depth is not
+                # a distance)
+                for k in np.flatnonzero((d0 < query) & (d1 < query) & (d0 > 0) & (d1 > 0)):
+                    assert abs(d1[k] - d0[k]) <= levers[k, i] * step * (1 + 1e-4) + 1e-9, (k, i)
+                    seen[k, i] += 1
+    finally:
+        b.set_joints(p.limiter.q)
+    assert np.all(seen > 0), seen
+
+
 def test_the_bound_keeps_the_last_measured_poses_and_a_plans_queries_once_it_is_made(platform):
     """The lever bound's anchors: the last CLEARANCE_ANCHORS poses, the oldest given up first;
     a pose the planner asked PyBullet about bounds nothing until the plan is made, then bounds
     itself by its own measured clearance."""
-    from cosim.platforms.block import CLEARANCE_ANCHORS
+    from cosim.platforms.block import CLEARANCE_ANCHORS, DISTANCE_ROUNDING_M
 
     p = platform
     p.reset(p.q_neutral)
@@ -977,7 +1016,10 @@ def test_the_bound_keeps_the_last_measured_poses_and_a_plans_queries_once_it_is_
         q = q0.copy()
         q[1] += i * step
         p._keep_anchor(q, 1.0 if i == 0 else 0.1)
-    assert p._clearance_bound(q0.tolist()) == pytest.approx(0.1 - p.levers[1] * 2 * step, 1e-12)
+    rounding = DISTANCE_ROUNDING_M
+    assert p._clearance_bound(q0.tolist()) == pytest.approx(
+        0.1 - rounding - p.levers[1] * 2 * step, abs=1e-12
+    )
     p.reset(p.q_neutral)
     pose = q0.copy()
     pose[2] += 0.05
@@ -987,7 +1029,7 @@ def test_the_bound_keeps_the_last_measured_poses_and_a_plans_queries_once_it_is_
     measured = p.bullet.contact().clearance_m
     assert p._clearance_bound(pose.tolist()) == before < measured  # not an anchor yet
     p._step_target(p.q_last_target.tolist())  # a plan made (at rest, on its aim)
-    assert p._clearance_bound(pose.tolist()) == pytest.approx(measured, abs=1e-12)
+    assert p._clearance_bound(pose.tolist()) == pytest.approx(measured - rounding, abs=1e-12)
     p.reset(p.q_neutral)
 
 
@@ -1190,7 +1232,7 @@ def test_a_contact_the_cockpits_clearance_does_not_see_is_found_between_measurem
         q = np.array([-0.078, 2.559, -1.798, 2.366, 3.676, -0.077, 3.831])
         p.bullet.set_joints(q)
         assert p.bullet.touching() and p.bullet.closest()[0] > 0.3
-        p._measured(q, 0.5)
+        p._keep_anchor(q, 0.5)
         p.min_clearance = (0.3, q, False, "")
         assert p._clearance_bound(q.tolist()) > max(p.protection_m, 0.3) + 0.01
         before = p.clearance_queries

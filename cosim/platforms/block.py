@@ -8,8 +8,9 @@ motion from the joints' forward kinematics, parking, and the safety summary.
 A kind subclasses PlatformBlock and gives its kinematics: `_ik_near` (the joints of a command
 near the last ones, or None), `eye_pose` (the eye's pose in the simulator frame from joints),
 `_admissible` (a kind's own test of a target, e.g. a joint range free of self contact),
-`rail_of` and `rail_travel_m`, `levers` (a bound on how far any cockpit point moves per unit of
-each joint, or None to query PyBullet every time), and `bullet` (set_joints, contact, snapshot).
+`rail_of` and `rail_travel_m`, `obstacle_levers` (per obstacle its `Contact.each_m` measures,
+a bound on how far any cockpit point moves relative to it per unit of each joint; None to query
+PyBullet every time), and `bullet` (set_joints, contact, snapshot).
 """
 
 from __future__ import annotations
@@ -39,6 +40,10 @@ PROJECTION_STEPS = 8  # bisection steps onto the envelope's boundary: 1/256 of a
 # the last clearances PyBullet measured in flight (the joints, a plan's poses, the protection's
 # stop), each with its pose, kept as anchors of the lever bound
 CLEARANCE_ANCHORS = 8
+# an anchor's clearance is kept this much lower: PyBullet's distance to an obstacle, measured
+# again after a motion that cannot change it (a joint that moves both together), differs by
+# rounding (up to 2e-15 m seen)
+DISTANCE_ROUNDING_M = 1e-6
 # the envelope's projection held this long without moving, its command elsewhere, the target
 # goes the joints' way to the command's own joints (`_ik_far`) where there are any
 HELD_S = 0.5
@@ -133,7 +138,7 @@ class PlatformBlock:
     """Block: parameters (spec), state (limiter, servo, felt motion, halt), step(cmd). A
     subclass sets its kinematics up, then calls `_init_block`, then `_init_neutral`."""
 
-    levers: list[float] | None = None
+    obstacle_levers: np.ndarray | None = None
     rail_travel_m: float = 0.0
 
     def _init_block(
@@ -599,32 +604,41 @@ class PlatformBlock:
         return q
 
     def _clearance_bound(self, q: list[float]) -> float:
-        """The least clearance q can have: over the anchors (the last CLEARANCE_ANCHORS poses
-        PyBullet measured in flight, a plan's once it is made), the best of an anchor's
-        clearance less the most any point can have moved between its joints and q (-inf where
-        no bound is known)."""
-        if self.levers is None:
+        """The least clearance q can have: over the obstacles, the least of each one's bound;
+        an obstacle's, over the anchors (the last CLEARANCE_ANCHORS poses PyBullet measured in
+        flight, a plan's once it is made), the best of an anchor's clearance to it less the
+        most any cockpit point can have moved relative to it between the anchor's joints and q
+        (the joints between it and the cockpit; the others move both together). -inf where no
+        bound is known."""
+        if self.obstacle_levers is None:
             return -math.inf
-        best = -math.inf
-        for a, clear in zip(self._anchor_q.tolist(), self._anchor_clear.tolist()):
-            move = 0.0  # added in order, as the compiled planner does (sum() compensates)
-            for r, x, y in zip(self.levers, q, a):
-                move += r * abs(x - y)
-            best = max(best, clear - move)
-        return best
+        least = math.inf
+        anchors = self._anchor_q.tolist()
+        for levers, clears in zip(self.obstacle_levers.tolist(), self._anchor_clear.T.tolist()):
+            best = -math.inf
+            for a, clear in zip(anchors, clears):
+                move = 0.0  # added in order, as the compiled planner does (sum() compensates)
+                for r, x, y in zip(levers, q, a):
+                    move += r * abs(x - y)
+                best = max(best, clear - move)
+            least = min(least, best)
+        return least
 
-    def _keep_anchor(self, q, clearance_m: float) -> None:
-        """A pose PyBullet measured: an anchor of the bound, in place of the oldest."""
+    def _keep_anchor(self, q, clearance_m) -> None:
+        """A pose PyBullet measured, with its clearance to each obstacle (or one clearance, a
+        bound of each): an anchor of the bound, in place of the oldest."""
         i = self._anchor_next % CLEARANCE_ANCHORS
         self._anchor_q[i] = q
-        self._anchor_clear[i] = clearance_m
+        self._anchor_clear[i] = np.asarray(clearance_m, float) - DISTANCE_ROUNDING_M
         self._anchor_next += 1
 
     def _forget_anchors(self) -> None:
         """No anchor: a run's query counts do not depend on the run before it."""
-        self._anchor_clear = np.full(CLEARANCE_ANCHORS, -math.inf)
+        obstacles = 1 if self.obstacle_levers is None else len(self.obstacle_levers)
+        self._anchor_clear = np.full((CLEARANCE_ANCHORS, obstacles), -math.inf)
         self._anchor_next = 0
-        self._planned: list[tuple[np.ndarray, float]] = []  # the plan's queries, to keep
+        # the plan's queries, to keep: joints and clearances (`Contact.each_m`)
+        self._planned: list[tuple[np.ndarray, tuple[float, ...]]] = []
 
     def _clear_by_bound(self, q: list[float], margin: float) -> bool:
         """True if the cockpit at q is certainly at least `margin` from every obstacle its
@@ -646,12 +660,12 @@ class PlatformBlock:
                 return Contact(False, bound, "")
         self.clearance_queries += 1
         c = self.bullet.contact()
-        self._measured(q, c.clearance_m)
+        self._measured(q, c)
         return c
 
-    def _measured(self, q: np.ndarray, clearance_m: float) -> None:
+    def _measured(self, q: np.ndarray, c: Contact) -> None:
         """The joints' clearance is known: an anchor of the bound."""
-        self._keep_anchor(q, clearance_m)
+        self._keep_anchor(q, c.each_m)
 
     def _queried_clear(self, q) -> bool:
         """PyBullet's answer for a planned pose: `envelope_clearance_m` clear of everything (a
@@ -661,7 +675,7 @@ class PlatformBlock:
         c = self.bullet.contact()
         # an anchor once the step is planned, so that every candidate of one plan (and each
         # replay of the compiled planner) is bounded from the same anchors
-        self._planned.append((np.array(q, dtype=float), c.clearance_m))
+        self._planned.append((np.array(q, dtype=float), c.each_m))
         return not (c.colliding or c.clearance_m < self.envelope_m)
 
     def _must_stop(self, q: np.ndarray, clearance_m: float) -> bool:
@@ -681,7 +695,7 @@ class PlatformBlock:
         self.target_queries += 1
         self.bullet.set_joints(np.array(stop))
         c = self.bullet.contact()
-        self._keep_anchor(stop, c.clearance_m)
+        self._keep_anchor(stop, c.each_m)
         self.bullet.set_joints(q)
         return c.colliding or c.clearance_m < self.protection_m
 
@@ -791,7 +805,7 @@ class PlatformBlock:
         self.halted = False
         self.bullet.set_joints(q)
         self._forget_anchors()
-        self._measured(q, self.bullet.contact().clearance_m)
+        self._measured(q, self.bullet.contact())
         self._lim = None
 
     def step(self, cmd: MotionCommand) -> PlatformFrame:

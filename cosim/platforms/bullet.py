@@ -41,6 +41,7 @@ pb = _import_pybullet_quietly()
 
 MOVING = ["rail_joint", "a1", "a2", "a3", "a4", "a5", "a6"]
 CLEARANCE_LINKS = ["rail", "carriage", "link1", "link2", "link3", "link4"]
+CLEARANCE_TO = (*CLEARANCE_LINKS, "floor")  # what the cockpit's clearance is measured to
 
 
 def _write_picture(cid: int, path, target, distance_m, yaw_deg, pitch_deg, far_m, size) -> None:
@@ -79,6 +80,8 @@ class Contact:
     colliding: bool
     clearance_m: float
     nearest: str  # what the cockpit is closest to
+    # the clearance to each obstacle (the kind's order, at most the query's reach), where known
+    each_m: tuple[float, ...] = ()
 
 
 class BulletPlatform:
@@ -127,12 +130,22 @@ class BulletPlatform:
             self.close()
             raise ConfigError(f"{path}: has no joint or link {', '.join(missing)}")
         self.joint_ids = [joints[n] for n in MOVING]
+        # per link, the moving joints on its way from the rail (indices into MOVING)
+        self.moved_by = {"rail": frozenset(), "floor": frozenset()}
+        for name, i in self.link.items():
+            on_way, j = set(), i
+            while j >= 0:
+                info = pb.getJointInfo(self.robot, j, physicsClientId=c)
+                if info[1].decode() in MOVING:
+                    on_way.add(MOVING.index(info[1].decode()))
+                j = info[16]
+            self.moved_by[name] = frozenset(on_way)
         self.cockpit = self.link["cockpit"]
         # the carriage always rests on the rail bed
         pb.setCollisionFilterPair(
             self.robot, self.robot, -1, self.link["carriage"], 0, physicsClientId=c
         )
-        self.clearance_names = {self.link[n]: n for n in CLEARANCE_LINKS}
+        self.clearance_index = {self.link[n]: i for i, n in enumerate(CLEARANCE_LINKS)}
 
     def joint_limits(self) -> list[tuple[float, float]]:
         """The moving joints' lower and upper limits as the URDF gives them (m, rad)."""
@@ -171,8 +184,9 @@ class BulletPlatform:
     def contact(self) -> Contact:
         """Collision and clearance of the pose last set (collision detection run first)."""
         colliding = self.touching()
-        best, nearest = self.closest()
-        return Contact(colliding or best < 0.0, float(best), nearest)
+        each = self.clearances()
+        best, nearest = _nearest(each, self.query_m)
+        return Contact(colliding or best < 0.0, float(best), nearest, tuple(each))
 
     def touching(self) -> bool:
         """Whether anything touches anything (a link, the cockpit, the floor) in the pose last
@@ -185,21 +199,27 @@ class BulletPlatform:
         """The cockpit's clearance to the links that count and to the floor (at most
         `clearance_query_m`), and what it is closest to, in the pose last set once
         `touching` has run."""
+        return _nearest(self.clearances(), self.query_m)
+
+    def clearances(self) -> list[float]:
+        """The cockpit's clearance to each of CLEARANCE_TO (at most `clearance_query_m`), in
+        the pose last set once `touching` has run."""
         c = self.cid
-        best, nearest = self.query_m, ""
+        each = [self.query_m] * len(CLEARANCE_TO)
         # one query against the whole robot, then keep the links that count
         for p in pb.getClosestPoints(
             self.robot, self.robot, self.query_m, self.cockpit, physicsClientId=c
         ):
-            name = self.clearance_names.get(p[4])
-            if name is not None and p[8] < best:
-                best, nearest = p[8], name
+            i = self.clearance_index.get(p[4])
+            if i is not None and p[8] < each[i]:
+                each[i] = p[8]
+        floor = len(CLEARANCE_TO) - 1
         for p in pb.getClosestPoints(
             self.robot, self.floor, self.query_m, self.cockpit, -1, physicsClientId=c
         ):
-            if p[8] < best:
-                best, nearest = p[8], "floor"
-        return best, nearest
+            if p[8] < each[floor]:
+                each[floor] = p[8]
+        return each
 
     def link_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
         st = pb.getLinkState(
@@ -219,6 +239,13 @@ class BulletPlatform:
         pb.changeVisualShape(
             self.robot, self.cockpit, rgbaColor=[0.2, 0.3, 0.7, 1], physicsClientId=c
         )
+
+
+def _nearest(each: list[float], query_m: float) -> tuple[float, str]:
+    """The least of the clearances to CLEARANCE_TO and what it is to ("" if nothing is within
+    the query's reach)."""
+    best = min(each)
+    return best, (CLEARANCE_TO[each.index(best)] if best < query_m else "")
 
 
 def _quat_z_to(d: list[float]) -> list[float]:
@@ -447,7 +474,7 @@ class HexapodBullet:
             for pt in pb.getClosestPoints(a, b, self.query_m, physicsClientId=c):
                 if pt[8] < best:
                     best, nearest = pt[8], name
-        return Contact(best < 0.0, float(best), nearest)
+        return Contact(best < 0.0, float(best), nearest, (float(best),))
 
     def snapshot(self, path, colliding: bool, size=(800, 600)) -> None:
         """A headless picture of the pose last placed, the cockpit red if it collides."""

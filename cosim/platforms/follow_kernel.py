@@ -45,19 +45,24 @@ def _admissible(q: np.ndarray, a3_lo: float, a3_hi: float, wrist_min: float) -> 
     return a3_lo <= q[3] <= a3_hi and abs(q[5]) >= wrist_min
 
 
-@njit("float64(float64[::1], float64[::1], float64[:, ::1], float64[::1])", cache=True)
+@njit("float64(float64[::1], float64[:, ::1], float64[:, ::1], float64[:, ::1])", cache=True)
 def clearance_bound(q, levers, anchors_q, anchors_clear) -> float:
-    """`PlatformBlock._clearance_bound`: the best over the anchors of an anchor's clearance
-    less the lever bound on the move from its joints to q."""
-    best = -math.inf
-    for j in range(anchors_q.shape[0]):
-        move = 0.0
-        for i in range(len(q)):
-            move += levers[i] * abs(q[i] - anchors_q[j, i])
-        b = anchors_clear[j] - move
-        if b > best:
-            best = b
-    return best
+    """`PlatformBlock._clearance_bound`: over the obstacles (a row of levers each, a column of
+    anchors_clear), the least of the best over the anchors of an anchor's clearance to it less
+    the lever bound on the move from its joints to q."""
+    least = math.inf
+    for k in range(levers.shape[0]):
+        best = -math.inf
+        for j in range(anchors_q.shape[0]):
+            move = 0.0
+            for i in range(len(q)):
+                move += levers[k, i] * abs(q[i] - anchors_q[j, i])
+            b = anchors_clear[j, k] - move
+            if b > best:
+                best = b
+        if best < least:
+            least = best
+    return least
 
 
 @njit(cache=True)
@@ -100,8 +105,9 @@ def _candidate(lam, T, v, aim, v_aim, v_brake, v_reach, L, dt, adm, bound, qn, v
 
 _A = "float64[::1]"
 _FOLLOW = (
-    f"int64({_A}, {_A}, {_A}, {_A}, float64[:, ::1], float64, {_A}, {_A}, float64[:, ::1], "
-    f"{_A}, float64, int64, int64[::1], {_A}, {_A}, {_A}, int64[::1])"
+    f"int64({_A}, {_A}, {_A}, {_A}, float64[:, ::1], float64, {_A}, float64[:, ::1], "
+    f"float64[:, ::1], float64[:, ::1], float64, int64, int64[::1], {_A}, {_A}, {_A}, "
+    "int64[::1])"
 )
 
 

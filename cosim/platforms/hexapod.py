@@ -70,7 +70,7 @@ class LegSpace:
 
     def contact(self) -> Contact:
         if not self._place():  # legs no pose can have: treated as a collision
-            return Contact(True, -1.0, "no pose")
+            return Contact(True, -1.0, "no pose", (-1.0,))
         return self.model.contact()
 
     def snapshot(self, q: np.ndarray, path, colliding: bool) -> None:
@@ -204,15 +204,15 @@ class Hexapod(PlatformBlock):
         move = stewart_kernel.pose_move(p_a, R_a, p_b, R_b, self.reach_m)
         return clear - self.bound_factor * move
 
-    def _measured(self, q: np.ndarray, clearance_m: float) -> None:
+    def _measured(self, q: np.ndarray, c: Contact) -> None:
         """Also keep the measured pose, as placed for the measurement: solved again later,
         once out of the pose cache, it would move the forward kinematics' starting point and
         with it the last bits of every pose after it."""
-        super()._measured(q, clearance_m)
+        super()._measured(q, c)
         legs = np.asarray(q, float).tolist()
         model = self.bullet.model
         placed = model.placed_legs == tuple(legs)  # not for legs no pose has
-        self._anchor = (legs, *model.placed_pose, clearance_m) if placed else None
+        self._anchor = (legs, *model.placed_pose, c.clearance_m) if placed else None
 
     def _check_model(self) -> None:
         """The park pose and neutral touch nothing: a geometry whose cockpit meets its legs

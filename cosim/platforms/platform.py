@@ -17,7 +17,7 @@ import numpy as np
 from cosim.config import ConfigError
 from cosim.platforms import JointAxis
 from cosim.platforms.block import PROJECTION_STEPS, PlatformBlock, PlatformFrame, margins_cached
-from cosim.platforms.bullet import BulletPlatform
+from cosim.platforms.bullet import CLEARANCE_TO, BulletPlatform
 from cosim.platforms.config import PlatformSpec
 from cosim.platforms.follow_kernel import (
     BRAKED,
@@ -73,6 +73,12 @@ class Platform(PlatformBlock):
         self.rail_travel_m = spec.rail.travel_m
         self.wrist_min = math.radians(spec.safety.wrist_margin_deg)
         self.levers = self.chain.levers_m().tolist()
+        # per obstacle, the levers of the joints between it and the cockpit: the joints on its
+        # own way from the rail move it with the cockpit, its distance to the cockpit unchanged
+        moved = self.bullet.moved_by
+        self.obstacle_levers = np.array(
+            [[0.0 if i in moved[o] else r for i, r in enumerate(self.levers)] for o in CLEARANCE_TO]
+        )
         self._any_step = np.full(7, math.inf)
         self._inside_step = np.array(self._target_step)
         self.neutral_eye = np.array(spec.neutral.eye_m, float)
@@ -114,7 +120,7 @@ class Platform(PlatformBlock):
         self._follow_fixed = (
             np.array(self._plan_limits, dtype=float),
             np.array([*self.a3_range, self.wrist_min], dtype=float),
-            np.array(self.levers, dtype=float),
+            self.obstacle_levers,
         )
         self._follow_out = (np.empty(7), np.empty(7), np.empty(7), np.zeros(2, dtype=np.int64))
 
@@ -211,6 +217,8 @@ class Platform(PlatformBlock):
             if abs(lo - lo_s) > URDF_TOL or abs(hi - hi_s) > URDF_TOL:
                 yaml_lim = f"[{lo_s:.6g}, {hi_s:.6g}]"
                 return f"joint {n}: limits [{lo:.6g}, {hi:.6g}], platform.yaml {yaml_lim}"
+        if b.moved_by["cockpit"] != frozenset(range(len(names))):
+            return "the cockpit link is not carried by every moving joint (the rail, A1–A6)"
         # the clearance bound's levers assume this box, where make_urdf puts it
         size_m = self.spec.cockpit.size_m
         want = (tuple(size_m), cockpit_box_centre_m(size_m))
@@ -293,9 +301,9 @@ class Platform(PlatformBlock):
         """`PlatformBlock._follow` compiled (`follow_kernel.follow`): the same step to the bit.
         PyBullet is queried here, for each candidate the lever bound cannot show clear, and the
         kernel called again with the answer. Its limits, A3's range, the wrist margin and the
-        levers are the platform's as built; without levers, or on a non-finite input, the
+        obstacles' levers are the platform's as built; without levers, or on a non-finite input, the
         interpreter's planner answers."""
-        if self.levers is None:
+        if self.obstacle_levers is None:
             return super()._follow(aim)
         L, adm, levers = self._follow_fixed
         out_q, out_v, out_stop, need = self._follow_out
