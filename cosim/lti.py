@@ -101,6 +101,11 @@ class DiscreteSS:
             return
         self.x = np.linalg.solve(np.eye(self.n) - self.A, self.B * u0)
 
+    def bank(self) -> tuple[np.ndarray, ...]:
+        """The stepping kernel's arguments (`lti_kernel.step_loop`): A, B, C, D in its
+        one-input form, the state (advanced in place) and its work buffer."""
+        return self.A, self._B2, self._C2, self._D1, self.x, self._work
+
     def step(self, u: float) -> float:
         """Output for this frame's input, then advance the state (in place)."""
         if not self.n:
@@ -159,6 +164,11 @@ class AxisFilters:
     def output(self, u: Sequence[float]) -> np.ndarray:
         """What `step(u)` would return, without stepping the state."""
         return self.C @ self.x + self.D * np.asarray(u, float)
+
+    def bank(self) -> tuple[np.ndarray, ...]:
+        """The stepping kernel's arguments (`lti_kernel.step_loop`): A, B, C, D, the state
+        (advanced in place) and its work buffer."""
+        return self.A, self.B, self.C, self.D, self.x, self._work
 
     def step(self, u: Sequence[float]) -> np.ndarray:
         """Outputs for this frame's inputs, then advance the state (in place)."""

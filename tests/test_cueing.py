@@ -458,3 +458,52 @@ def test_offline_filtering_is_scipy_dlsim_and_the_frame_by_frame_filter():
             stack.step([1.0, 2.0])  # the kernel would read past the inputs
         # compiled without reassociation: the interpreter's loop, to the bit
         assert np.array_equal(got, simulate_loop(f.A, f.B, f.C, f.D, u, x0)), tf
+
+
+def _washout_variants():
+    base = load_preset("sivor", "baseline")
+    body = dataclasses.replace(
+        base,
+        name="baseline-body-form",
+        translational=dataclasses.replace(base.translational, frame="body"),
+    )
+    tight = dataclasses.replace(
+        base,
+        name="baseline-clipped",
+        scaling=dataclasses.replace(base.scaling, f_limit_mps2=(6.0, 4.0, 30.0)),
+        tilt=dataclasses.replace(base.tilt, rate_limit_dps=3.0, max_tilt_deg=10.0),
+    )
+    named = [load_preset("sivor", n) for n in ("baseline", "tuned", "tuned-tiltlimit")]
+    return [*named, body, tight]
+
+
+@pytest.mark.parametrize("params", _washout_variants(), ids=lambda p: p.name)
+def test_the_compiled_washout_step_is_the_interpreters_to_the_bit(params):
+    """`ClassicalWashout.step` (compiled) against `step_python` on 3 000 frames of a random,
+    sometimes violent cue (specific forces up to ±4 g, rates up to ±200 °/s, the aircraft's
+    gravity turning): the same command to the last bit, the same tilt and saturation count, in
+    the inertial and the body form, with and without the tilt's rate limit, the input limits
+    clipping."""
+    rng = np.random.default_rng(5)
+    fast, slow = ClassicalWashout(params, DT), ClassicalWashout(params, DT)
+    first = cue()
+    for m in (fast, slow):
+        m.reset(first)
+    f, w, att = np.array([0.0, 0.0, -G0_MPS2]), np.zeros(3), np.zeros(2)
+    for k in range(3000):
+        burst = 4.0 if k % 500 > 420 else 0.5
+        f = np.clip(f + rng.normal(0.0, burst, 3), -4 * G0_MPS2, 4 * G0_MPS2)
+        w = np.clip(w + rng.normal(0.0, 0.05 * burst, 3), -3.5, 3.5)
+        att += rng.normal(0.0, 0.01, 2)
+        g_B = G0_MPS2 * np.array(
+            [-math.sin(att[1]), math.sin(att[0]) * math.cos(att[1]), math.cos(att[0])]
+        )
+        c = Cue(f.copy(), w.copy(), np.zeros(3), g_B)
+        a, b = fast.step(c), slow.step_python(c)
+        got = (a.pos_I_m.tolist(), a.euler_rad.tolist(), a.rail_m)
+        want = (list(map(float, b.pos_I_m)), list(map(float, b.euler_rad)), float(b.rail_m))
+        assert repr(got) == repr(want), k
+        assert fast.tilt == slow.tilt
+    assert fast.saturated == slow.saturated
+    if params.scaling.f_limit_mps2[0] < 10.0:
+        assert fast.saturated > 0  # the bounds were reached

@@ -49,6 +49,7 @@ from typing import TYPE_CHECKING, Literal
 import numpy as np
 
 from cosim.config import num
+from cosim.cueing.washout_kernel import SATURATED, washout_step
 from cosim.frames import G0_MPS2, R_nb_rows
 from cosim.lti import AxisFilters, DiscreteSS, hp1, hp2, integrated, lp2
 from cosim.signals import Cue, MotionCommand
@@ -163,6 +164,12 @@ class ClassicalWashout:
         self.tilt = (0.0, 0.0)  # (pitch tilt θ, roll tilt φ), explicit state for the rate limit
         self.inertial = p.translational.frame == "inertial"
         self.saturated = 0  # frames where an input limit or the tilt bound clipped
+        # the compiled step's constants (washout_kernel.washout_step) and its output
+        self._scale = np.array([self.f_gain, self.f_lim, self.w_gain, self.w_lim])
+        self._consts = np.array(
+            [self.sin_max, self.tilt_step, float(self.inertial), float(p.rail.travel_m)]
+        )
+        self._out = np.empty(7)
 
     def _inputs(self, cue: Cue) -> tuple[list[float], list[float]]:
         f = _scaled(cue.f_P_B_mps2.tolist(), self.f_gain, self.f_lim)
@@ -201,6 +208,29 @@ class ClassicalWashout:
         return self.step(cue)
 
     def step(self, cue: Cue) -> MotionCommand:
+        """The next command (compiled: `washout_kernel.washout_step`, `step_python`'s
+        arithmetic)."""
+        tilt, out = np.array(self.tilt), self._out
+        saturated = washout_step(
+            np.ascontiguousarray(cue.f_P_B_mps2, float),
+            np.ascontiguousarray(cue.omega_B_rps, float),
+            np.ascontiguousarray(cue.g_B_mps2, float),
+            self._scale,
+            self._consts,
+            *self.ang.bank(),
+            *self.tilt_lp.bank(),
+            *self.pos.bank(),
+            *self.rail_lp.bank(),
+            tilt,
+            out,
+        )
+        self.saturated += int(saturated == SATURATED)
+        self.tilt = (float(tilt[0]), float(tilt[1]))
+        return MotionCommand(out[:3].copy(), out[3:6].copy(), float(out[6]))
+
+    def step_python(self, cue: Cue) -> MotionCommand:
+        """`step` in the interpreter: the washout's frame as written (the module's steps 1-5),
+        which the compiled step follows operation for operation."""
         f, w = self._inputs(cue)
         ang = self.ang.step(w).tolist()
         target = self._tilt_target(self.tilt_lp.step(f[:2]).tolist())
