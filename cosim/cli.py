@@ -330,18 +330,22 @@ def _session(args: argparse.Namespace) -> int:
 
 
 def _bench(args: argparse.Namespace) -> int:
-    from cosim.jobs.bench import BenchFlight, bench, format_bench
+    from cosim.jobs.bench import BenchError, BenchFlight, bench, format_bench
 
     flight = BenchFlight(
         args.aircraft, args.plan, args.profile, args.mca, args.platform, args.campaign, args.tune
     )
-    b = bench(
-        json_path=args.json,
-        duration_s=args.duration,
-        campaign_s=args.campaign_s,
-        flight=flight,
-        jit=not args.no_jit,
-    )
+    try:
+        b = bench(
+            json_path=args.json,
+            duration_s=args.duration,
+            campaign_s=args.campaign_s,
+            flight=flight,
+            jit=not args.no_jit,
+        )
+    except BenchError as e:
+        print(f"cosim: bench failed: {e}", file=sys.stderr)
+        return EXIT_FAILED
     print(format_bench(b))
     if args.json:
         print(f"wrote {args.json}")

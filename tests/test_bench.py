@@ -165,3 +165,30 @@ def test_targets_are_met_at_their_limits_and_judged_only_where_the_run_measures_
     no_mpc = {t["target"]: t for t in judge_targets(_figures(mpc=None))}
     for name in ("the MPC run, real time", "MPC solve p99"):
         assert no_mpc[name]["met"] is None and "mpc" in no_mpc[name]["not_judged"]
+
+
+def test_a_campaign_whose_runs_fail_gives_no_throughput(monkeypatch):
+    """A failed run ends at once: counted, it would make a broken campaign the fastest. The
+    bench refuses to time a campaign with a failed run, naming it and its error."""
+    from cosim.cueing import washout
+    from cosim.jobs import bench
+
+    def broken(self, cue):
+        raise RuntimeError("a broken MCA")
+
+    monkeypatch.setattr(washout.ClassicalWashout, "step", broken)
+    pair = str(ROOT / "tests" / "data" / "campaigns" / "bench-pair.yaml")
+    with pytest.raises(bench.BenchError, match=r"bench-pair.*: 2 of 2 runs failed .*a broken MCA"):
+        bench._throughput(1, 0.5, pair)
+
+
+def test_a_tune_whose_runs_fail_is_not_timed(monkeypatch):
+    from cosim.cueing import washout
+    from cosim.jobs import bench
+
+    def broken(self, cue):
+        raise RuntimeError("a broken MCA")
+
+    monkeypatch.setattr(washout.ClassicalWashout, "step", broken)
+    with pytest.raises(bench.BenchError, match=r"tune fighter-baseline: (\d+) of \1 runs failed"):
+        bench._short_tune("fighter-baseline", 0.5, 1)

@@ -40,6 +40,20 @@ from cosim.run import Run, RunSpec
 from cosim.signals import Controls
 
 
+class BenchError(RuntimeError):
+    """A measurement the bench cannot make: a run of a timed campaign or tune failed (a
+    failed run ends at once, so counting it would report a throughput nothing achieved)."""
+
+
+def _check_flown(what: str, failed: list[dict], total: int) -> None:
+    if failed:
+        first = failed[0]
+        raise BenchError(
+            f"{what}: {len(failed)} of {total} runs failed (first: {first.get('run')}: "
+            f"{first.get('error') or first.get('status')}); nothing is timed from failed runs"
+        )
+
+
 class _Stage:
     """A stage's own wall time: what the callables it wraps take, less what the timed callables
     they call take (another stage's, or the same one's), so that no µs is counted twice and the
@@ -149,6 +163,7 @@ def _throughput(workers: int, duration_s: float | None, campaign: str) -> float:
         t0 = time.perf_counter()
         res = run_campaign(spec, Path(d) / "out", workers=workers, show_progress=False)
         wall = time.perf_counter() - t0
+    _check_flown(f"campaign {campaign} on {workers} worker(s)", res.failed, len(res.results))
     return 60.0 * len(res.results) / wall
 
 
@@ -258,6 +273,7 @@ def _short_tune(name: str, duration_s: float | None, workers: int) -> dict:
         res = tune(spec, Path(d) / "out", workers=workers, show_progress=False)
         wall = time.perf_counter() - t0
     flights = len(t.campaign["flights"])
+    _check_flown(f"tune {name}", res["failed_runs"], res["evaluations"] * flights)
     return {
         "name": name,
         "candidates": res["evaluations"],

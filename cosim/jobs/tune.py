@@ -208,7 +208,7 @@ def tune(
     out = Path(out_dir)
     (out / "candidates").mkdir(parents=True, exist_ok=True)
     rows: list[dict] = []
-    state = {"base": None, "gen": 0}
+    state: dict = {"base": None, "gen": 0, "failed_runs": []}
 
     def evaluate(X: np.ndarray) -> np.ndarray:
         """One population (columns of X) as one campaign."""
@@ -233,6 +233,7 @@ def tune(
             address=address,
             show_progress=show_progress,
         )
+        state["failed_runs"] += res.failed
         by_mca: dict[str, list[dict]] = {}
         for r in res.results:
             by_mca.setdefault(r["mca"], []).append(r)
@@ -289,6 +290,7 @@ def tune(
         "best": best,
         "start": rows[0],
         "feasible": bool(feasible),
+        "failed_runs": state["failed_runs"],  # runs that did not fly to their end
         "optimizer_message": str(res.message),
         "out": out,
     }
