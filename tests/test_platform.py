@@ -1240,3 +1240,51 @@ def test_a_contact_the_cockpits_clearance_does_not_see_is_found_between_measurem
         assert c.colliding and p.clearance_queries == before + 1
     finally:
         p.close()
+
+
+def test_the_compiled_aim_is_the_interpreters_to_the_bit(platform):
+    """`Platform._aim` (its kernel, `ik_kernel.envelope_aim`) against the block's `_aim` in the
+    interpreter (the soft clip, the IK, the projection and both slides along the boundary),
+    along 800 frames of commands walking (and now and then jumping) up to 1.6 times the box's
+    margins and the rail's travel, the platform stepping on each: the same limited command,
+    aim and joints to the last bit, the same flags; inside, projected and projected without
+    joints all seen."""
+    from cosim.platforms.block import PlatformBlock
+
+    def flat(c):
+        return (list(map(float, c.pos_I_m)), list(map(float, c.euler_rad)), float(c.rail_m))
+
+    p, m = platform, platform.box
+    p.reset(p.q_neutral)
+    rng = np.random.default_rng(4)
+    seen = {"inside": 0, "projected": 0, "no joints": 0, "changed": 0}
+    u = np.zeros(7)
+    try:
+        for k in range(800):
+            # a random walk across the box and past it, and now and then a jump
+            step = rng.uniform(-1.0, 1.0, 7) if k % 200 == 150 else rng.normal(0.0, 0.004, 7)
+            u = np.clip(u + step + 0.002 * np.sign(u), -1.6, 1.6)  # drifting outward
+            ends = [m[("+" if x > 0 else "-") + a] for x, a in zip(u, ("x", "y", "z"))]
+            rpy = ("roll", "pitch", "yaw")
+            turns = [m[("+" if x > 0 else "-") + a] for x, a in zip(u[3:], rpy)]
+            c = cmd(
+                [x * e for x, e in zip(u[:3], ends)],
+                [math.radians(x * e) for x, e in zip(u[3:6], turns)],
+                u[6] * p.rail_travel_m,
+            )
+            q_prev = p.limiter.q.copy()
+            got = [f(p, c, q_prev) for f in (Platform._aim, PlatformBlock._aim)]
+            (lim, changed, aim, q, projected), want = got[0], got[1]
+            assert repr((flat(lim), changed, flat(aim), projected)) == repr(
+                (flat(want[0]), bool(want[1]), flat(want[2]), want[4])
+            )
+            assert (q is None) == (want[3] is None)
+            assert q is None or repr(q.tolist()) == repr(want[3].tolist())
+            seen["changed"] += changed
+            seen["inside"] += not projected
+            seen["projected"] += projected and q is not None
+            seen["no joints"] += projected and q is None
+            p.step(c)
+    finally:
+        p.reset(p.q_neutral)
+    assert min(seen.values()) >= 5, seen

@@ -415,23 +415,7 @@ class PlatformBlock:
         Unclipped (`limit_workspace` False, tests that drive into things), see `_reachable_raw`."""
         if not self.limit_workspace:
             return self._reachable_raw(cmd, q_prev)
-        limited, changed = self.limit_command(cmd)
-        aim, q_aim = limited, self._ik_near(limited, q_prev)
-        projected = False
-        if q_aim is None and self._last_ok is not None:
-            projected = True
-            aim, q_aim = self._farthest(self._last_ok, limited, q_prev)
-            # then on along the boundary: the attitude, then the position, each toward the
-            # command's, so a saturated axis does not hold the others still
-            for slide in (
-                MotionCommand(aim.pos_I_m, limited.euler_rad, aim.rail_m),
-                limited,
-            ):
-                if q_aim is None:
-                    break
-                c, qc = self._farthest(aim, slide, q_prev)
-                if qc is not None:
-                    aim, q_aim = c, qc
+        limited, changed, aim, q_aim, projected = self._aim(cmd, q_prev)
         aim_q = self._aim_prev if q_aim is None else q_aim.tolist()
         if not projected:
             self._far_blocked = False  # the command's own path is open again
@@ -463,6 +447,33 @@ class PlatformBlock:
         self._held_frames = self._held_frames + 1 if still else 0
         self._last_ok = lim
         return q.copy(), lim, changed or projected
+
+    def _aim(
+        self, cmd: MotionCommand, q_prev: np.ndarray
+    ) -> tuple[MotionCommand, bool, MotionCommand, np.ndarray | None, bool]:
+        """Where the envelope aims for the command: the command soft-clipped (`limit_command`:
+        the limited command, and whether it was changed), then its joints near q_prev
+        (`_ik_near`); where there are none and a last command inside is known, the farthest
+        command toward it that has them (`_farthest`), then on along the boundary toward its
+        attitude, then toward it whole, so a saturated axis does not hold the others still.
+        The limited command, changed, the aim, its joints (None if none) and whether it was
+        projected."""
+        limited, changed = self.limit_command(cmd)
+        aim, q_aim = limited, self._ik_near(limited, q_prev)
+        projected = False
+        if q_aim is None and self._last_ok is not None:
+            projected = True
+            aim, q_aim = self._farthest(self._last_ok, limited, q_prev)
+            for slide in (
+                MotionCommand(aim.pos_I_m, limited.euler_rad, aim.rail_m),
+                limited,
+            ):
+                if q_aim is None:
+                    break
+                c, qc = self._farthest(aim, slide, q_prev)
+                if qc is not None:
+                    aim, q_aim = c, qc
+        return limited, changed, aim, q_aim, projected
 
     def _farthest(
         self,

@@ -254,6 +254,100 @@ def farthest(
 
 
 @njit(cache=True, inline="always")
+def _soft_clip(x: float, hi: float, lo: float, fill: float, knee_share: float) -> float:
+    """`block._soft_clip` (fill: WORKSPACE_FILL, knee_share: SOFT_KNEE)."""
+    bound = (hi if x >= 0 else lo) * fill
+    a = abs(x)
+    knee = knee_share * bound
+    if a <= knee or bound <= 0:
+        return x if bound > 0 else 0.0
+    soft = bound - (bound - knee) * math.exp(-(a - knee) / (bound - knee))
+    return math.copysign(soft, x)
+
+
+CHANGED, PROJECTED, FOUND = 1, 2, 4  # envelope_aim's answer, bit by bit
+_AIM = (
+    f"int64({_A}, {_A}, boolean, {_A}, {_A}, float64, float64, float64, {_A}, {_A}, {_A}, "
+    f"{_A}, {_A}, float64, float64, {_A}, int64, {_A}, {_A}, {_A})"
+)
+
+
+@njit(_AIM, cache=True)
+def envelope_aim(
+    cmd: np.ndarray,
+    last: np.ndarray,
+    has_last: bool,
+    box_hi: np.ndarray,
+    box_lo: np.ndarray,
+    travel_m: float,
+    fill: float,
+    knee_share: float,
+    neutral: np.ndarray,
+    prev: np.ndarray,
+    lo: np.ndarray,
+    hi: np.ndarray,
+    g: np.ndarray,
+    wrist_min: float,
+    max_step: float,
+    any_step: np.ndarray,
+    steps: int,
+    lim: np.ndarray,
+    out_cmd: np.ndarray,
+    out_q: np.ndarray,
+) -> int:
+    """`PlatformBlock._aim` with the arm's IK (commands as 7 values: displacement, attitude,
+    rail): the command soft-clipped at the box's margins (`limit_command`; box_hi and box_lo
+    its + and − margins, x, y, z in m, roll, pitch, yaw in rad) into lim; its joints on the
+    branch near prev (`Platform._ik_near`); where there are none and a last command inside
+    (last, has_last) is known, the farthest command toward it that has them, then on along
+    the boundary toward its attitude, then toward it whole (`_farthest`). The aim into
+    out_cmd, its joints into out_q; the flags CHANGED (an axis clipped by more than 1 mm or
+    1e-3 rad), PROJECTED and FOUND (the aim has joints) that hold."""
+    rail = _soft_clip(cmd[6], travel_m, travel_m, fill, knee_share)
+    # the margins are the platform's, the rail at rest: x is limited as the share of it the
+    # rail does not carry
+    lim[0] = _soft_clip(
+        cmd[0] - (cmd[6] if travel_m > 0 else 0.0), box_hi[0], box_lo[0], fill, knee_share
+    )
+    for i in range(1, 6):
+        lim[i] = _soft_clip(cmd[i], box_hi[i], box_lo[i], fill, knee_share)
+    lim[0] += rail
+    lim[6] = rail
+    changed = travel_m > 0 and abs(rail - cmd[6]) > 1e-3
+    for i in range(6):
+        if abs(lim[i] - cmd[i]) > 1e-3:
+            changed = True
+    flags = CHANGED if changed else 0
+    rail_ik = min(max(rail, -travel_m), travel_m)
+    if ik_command(
+        neutral, lim[:3], lim[3:6], rail_ik, prev, lo, hi, g, True, wrist_min, max_step, out_q
+    ):
+        out_cmd[:] = lim
+        return flags | FOUND
+    if not has_last:
+        out_cmd[:] = lim
+        return flags
+    flags |= PROJECTED
+    c, q = np.empty(7), np.empty(7)
+    if not farthest(
+        neutral, last, lim, travel_m, prev, lo, hi, g, wrist_min, max_step, prev, any_step,
+        steps, c, q,
+    ):  # fmt: skip
+        out_cmd[:] = last
+        return flags
+    out_cmd[:], out_q[:] = c, q
+    slide = c.copy()  # on along the boundary: the attitude, then the whole command
+    slide[3:6] = lim[3:6]
+    for toward in (slide, lim):
+        if farthest(
+            neutral, out_cmd.copy(), toward, travel_m, prev, lo, hi, g, wrist_min, max_step,
+            prev, any_step, steps, c, q,
+        ):  # fmt: skip
+            out_cmd[:], out_q[:] = c, q
+    return flags | FOUND
+
+
+@njit(cache=True, inline="always")
 def _rotate(R: np.ndarray, axis: int, a: float) -> None:
     """R ← R·R_axis(a) in place (axis 0: x, 1: y), the elementary rotations of
     kinematics.rot_x and rot_y."""

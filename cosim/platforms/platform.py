@@ -16,7 +16,14 @@ import numpy as np
 
 from cosim.config import ConfigError
 from cosim.platforms import JointAxis
-from cosim.platforms.block import PROJECTION_STEPS, PlatformBlock, PlatformFrame, margins_cached
+from cosim.platforms.block import (
+    PROJECTION_STEPS,
+    SOFT_KNEE,
+    WORKSPACE_FILL,
+    PlatformBlock,
+    PlatformFrame,
+    margins_cached,
+)
 from cosim.platforms.bullet import CLEARANCE_TO, BulletPlatform
 from cosim.platforms.config import PlatformSpec
 from cosim.platforms.follow_kernel import (
@@ -27,7 +34,7 @@ from cosim.platforms.follow_kernel import (
     clearance_bound,
     follow,
 )
-from cosim.platforms.ik_kernel import eye_sim, farthest
+from cosim.platforms.ik_kernel import CHANGED, FOUND, PROJECTED, envelope_aim, eye_sim, farthest
 from cosim.platforms.kinematics import Chain, Pose, cockpit_box_centre_m, sim_command_to_urdf
 from cosim.platforms.limiter import JointLimiter
 from cosim.signals import MotionCommand
@@ -115,6 +122,15 @@ class Platform(PlatformBlock):
         self.ik_limits = (lower, upper)
         self.limiter = JointLimiter(lower, upper, ch.vmax, ch.amax, dt_s)
         self.box = margins_cached(spec, self)
+        # `_aim`'s soft clip: the box's + and − margins (x, y, z in m; roll, pitch, yaw in rad)
+        m = self.box
+        self._box_rad = tuple(
+            np.array(
+                [m[f"{s}{a}"] for a in "xyz"]
+                + [math.radians(m[f"{s}{a}"]) for a in ("roll", "pitch", "yaw")]
+            )
+            for s in "+-"
+        )
         self._init_neutral(q_neutral)
         # `_follow`'s fixed inputs and outputs, as its kernel takes them
         self._follow_fixed = (
@@ -348,6 +364,43 @@ class Platform(PlatformBlock):
                 return 0
         return 1
 
+    def _aim(
+        self, cmd: MotionCommand, q_prev: np.ndarray
+    ) -> tuple[MotionCommand, bool, MotionCommand, np.ndarray | None, bool]:
+        """`PlatformBlock._aim` compiled with the arm's IK (`ik_kernel.envelope_aim`): the same
+        commands tried in the same order, the same result to the bit."""
+        last = self._last_ok
+        lim, aim, q = np.empty(7), np.empty(7), np.empty(7)
+        flags = envelope_aim(
+            np.array([*cmd.pos_I_m, *cmd.euler_rad, cmd.rail_m], dtype=float),
+            np.zeros(7) if last is None else _as_array(last),
+            last is not None,
+            *self._box_rad,
+            self.rail_travel_m,
+            WORKSPACE_FILL,
+            SOFT_KNEE,
+            self.neutral_eye,
+            np.ascontiguousarray(q_prev, dtype=float),
+            *self.ik_limits,
+            self.chain.kernel_geometry,
+            self.wrist_min,
+            MAX_TARGET_STEP_RAD,
+            self._any_step,
+            PROJECTION_STEPS,
+            lim,
+            aim,
+            q,
+        )
+        limited = MotionCommand(lim[:3], lim[3:6], float(lim[6]))
+        projected = bool(flags & PROJECTED)
+        if not projected:
+            aim_cmd = limited
+        elif flags & FOUND:
+            aim_cmd = MotionCommand(aim[:3], aim[3:6], float(aim[6]))
+        else:
+            aim_cmd = last
+        return limited, bool(flags & CHANGED), aim_cmd, q if flags & FOUND else None, projected
+
     def _farthest(
         self,
         a: MotionCommand,
@@ -386,6 +439,11 @@ class Platform(PlatformBlock):
         if not found:
             return a, None
         return MotionCommand(cmd[:3].copy(), cmd[3:6].copy(), float(cmd[6])), q
+
+
+def _as_array(c: MotionCommand) -> np.ndarray:
+    """A command as the kernels take it: displacement, attitude, rail."""
+    return np.array([*c.pos_I_m, *c.euler_rad, c.rail_m], dtype=float)
 
 
 def joint_axes(spec: PlatformSpec) -> tuple[JointAxis, ...]:
