@@ -17,10 +17,11 @@ from typing import Literal
 
 import jsbsim
 import numpy as np
+from numba import njit
 
 from cosim import config, resources
 from cosim.config import num
-from cosim.frames import FT_TO_M, LBF_TO_N, SLUG_TO_KG, structural_to_body_m
+from cosim.frames import FT_TO_M, IN_TO_M, LBF_TO_N, SLUG_TO_KG
 from cosim.pilots.laws import PilotGains
 from cosim.signals import AircraftState, Controls
 
@@ -306,8 +307,9 @@ class Aircraft:
             raise AircraftError(
                 f"{self.cfg.name}: JSBSim run() returned False at t={self.state.t_s:.3f} s"
             )
-        self.state = self._read_state()
-        self._check(self.state, f"at t={self.state.t_s:.3f} s")
+        self.state, finite = self._read_state_checked()
+        if not finite:
+            self._check(self.state, f"at t={self.state.t_s:.3f} s")
         return self.state
 
     def get_property(self, name: str) -> float:
@@ -320,6 +322,11 @@ class Aircraft:
             raise AircraftError(f"{self.cfg.name}: JSBSim state is not finite (NaN/inf) {when}")
 
     def _read_state(self) -> AircraftState:
+        return self._read_state_checked()[0]
+
+    def _read_state_checked(self) -> tuple[AircraftState, bool]:
+        """The state from JSBSim's properties (the vectors made by `_state_vectors`), and
+        whether the values `_check` checks are finite."""
         if not hasattr(self, "_state_nodes"):  # every property of the state, cached once
             props = (
                 ["simulation/sim-time-sec", "position/lat-geod-deg", "position/long-gc-deg"]
@@ -336,10 +343,10 @@ class Aircraft:
             self._state_nodes = [self._node(n) for n in props]
             self._thr_pos = self._pm.get_node("fcs/throttle-pos-norm", False)
         v = [n.get_double_value() for n in self._state_nodes]
-        t, lat, lon, h_ft, vt_fps, phi, theta, psi, alpha, beta, mach, g_fps2, m_slug = v[:13]
-        k = LBF_TO_N / (m_slug * SLUG_TO_KG)
-        eye_minus_cg = np.array([v[16] - v[19], v[17] - v[20], v[18] - v[21]])
-        return AircraftState(
+        t, lat, lon, h_ft, vt_fps, phi, theta, psi, alpha, beta, mach, g_fps2 = v[:12]
+        vec = np.empty((5, 3))
+        finite = _state_vectors(np.array(v), vec)
+        state = AircraftState(
             t_s=t,
             lat_deg=lat,
             lon_deg=lon,
@@ -352,11 +359,35 @@ class Aircraft:
             beta_rad=beta,
             mach=mach,
             g_mps2=g_fps2 * FT_TO_M,
-            f_cg_B_mps2=np.array([v[13] * k, v[14] * k, v[15] * k]),
-            omega_B_rps=np.array(v[22:25]),
-            omega_dot_B_rps2=np.array(v[25:28]),
-            r_eye_B_m=structural_to_body_m(eye_minus_cg),
-            v_N_mps=np.array(v[28:31]) * FT_TO_M,
+            f_cg_B_mps2=vec[0],
+            omega_B_rps=vec[1],
+            omega_dot_B_rps2=vec[2],
+            r_eye_B_m=vec[3],
+            v_N_mps=vec[4],
             throttle_pos=self._thr_pos.get_double_value() if self._thr_pos is not None else 0.0,
             yaw_damper=self._yaw_damper_node.get_double_value() if self._yaw_damper_node else 0.0,
         )
+        return state, finite
+
+
+@njit("boolean(float64[::1], float64[:, ::1])", cache=True)
+def _state_vectors(v, out):
+    """The state's vectors from its properties v (in `_read_state_checked`'s order), SI, body
+    axes, into out's rows: the specific force at the CG (forces over mass), ω, ω̇, the eye
+    point less the CG (JSBSim's structural frame, x aft and z up, in inches, to body axes),
+    the NED velocity. Compiled: in the interpreter these were a dozen small arrays a frame.
+    True if the values `Aircraft._check` checks are finite."""
+    k = LBF_TO_N / (v[12] * SLUG_TO_KG)
+    for i in range(3):
+        out[0, i] = v[13 + i] * k
+        out[1, i] = v[22 + i]
+        out[2, i] = v[25 + i]
+        out[4, i] = v[28 + i] * FT_TO_M
+    out[3, 0] = -(v[16] - v[19]) * IN_TO_M
+    out[3, 1] = (v[17] - v[20]) * IN_TO_M
+    out[3, 2] = -(v[18] - v[21]) * IN_TO_M
+    finite = math.isfinite(v[3] * FT_TO_M) and math.isfinite(v[4] * FT_TO_M)
+    finite = finite and math.isfinite(v[5]) and math.isfinite(v[6])
+    for i in range(3):
+        finite = finite and math.isfinite(out[0, i]) and math.isfinite(out[1, i])
+    return finite

@@ -186,3 +186,30 @@ def test_a_negative_rudder_command_yaws_the_nose_right(name, least_dps):
         ac.step(Controls(t.elevator, t.aileron, -0.3, t.throttle))
         r.append(ac.state.omega_B_rps[2])
     assert np.degrees(max(r)) > least_dps and np.degrees(min(r)) > -0.01
+
+
+def test_the_compiled_state_and_eye_cue_are_the_interpreters_to_the_bit():
+    """The f16 rolled and pulled for 4 s (rates, accelerations and the eye's lever arm all
+    non-zero): each frame's state vectors against the properties JSBSim gives, converted as
+    written (`frames.structural_to_body_m`, forces over mass), and the eye cue against its
+    interpreter's form to the bit and against numpy's cross products to 1e-12 of the signal."""
+    from cosim.frames import LBF_TO_N, SLUG_TO_KG, structural_to_body_m
+    from cosim.pilot_station import cue_at_eye_python
+
+    ac = Aircraft(load_config("f16"))
+    get = ac.get_property
+    for k in range(480):
+        s = ac.step(Controls(elevator=-0.3, aileron=0.2 if k < 240 else -0.2, throttle=0.8))
+        k_f = LBF_TO_N / (get("inertia/mass-slugs") * SLUG_TO_KG)
+        f_cg = [get(f"forces/fb{a}-total-lbs") * k_f for a in "xyz"]
+        eye = [get(f"metrics/eyepoint-{a}-in") - get(f"inertia/cg-{a}-in") for a in "xyz"]
+        r_eye = structural_to_body_m(np.array(eye))
+        assert repr(s.f_cg_B_mps2.tolist()) == repr(f_cg)
+        assert repr(s.r_eye_B_m.tolist()) == repr(r_eye.tolist())
+        fast, slow = cue_at_eye(s), cue_at_eye_python(s)
+        for a, b in zip(dataclasses.astuple(fast), dataclasses.astuple(slow)):
+            assert repr(np.asarray(a).tolist()) == repr(np.asarray(b).tolist())
+        w, wd, r = s.omega_B_rps, s.omega_dot_B_rps2, s.r_eye_B_m
+        f = s.f_cg_B_mps2 + np.cross(wd, r) + np.cross(w, np.cross(w, r))
+        np.testing.assert_allclose(fast.f_P_B_mps2, f, rtol=0, atol=1e-12 * np.abs(f).max())
+    assert np.abs(s.omega_dot_B_rps2).max() > 0.01 and np.abs(s.omega_B_rps).max() > 0.05

@@ -4,11 +4,21 @@ numba's cache with it once per machine; `cosim bench` times a fresh process doin
 
 from __future__ import annotations
 
-from cosim import lti_kernel
+from cosim import aircraft, lti_kernel, pilot_station
 from cosim.cueing import washout_kernel
 from cosim.platforms import felt, follow_kernel, frame_kernel, ik_kernel, stewart_kernel
 
-MODULES = (lti_kernel, washout_kernel, felt, follow_kernel, frame_kernel, ik_kernel, stewart_kernel)
+MODULES = (
+    aircraft,
+    pilot_station,
+    lti_kernel,
+    washout_kernel,
+    felt,
+    follow_kernel,
+    frame_kernel,
+    ik_kernel,
+    stewart_kernel,
+)
 
 
 def warm() -> None:
