@@ -10,7 +10,7 @@ from cosim.config import ConfigError
 from cosim.cueing import build_mca, load_preset
 from cosim.cueing.mpc import channel_inputs
 from cosim.frames import G0_MPS2
-from cosim.platforms.block import SOFT_KNEE, WORKSPACE_FILL
+from cosim.platforms.frame_kernel import SOFT_KNEE, WORKSPACE_FILL
 from cosim.run import Run, RunSpec
 from cosim.signals import Cue
 from tests.conftest import ROOT

@@ -27,7 +27,13 @@ from cosim.config import config_hash
 from cosim.lti import AxisFilters, lp2
 from cosim.platforms.bullet import Contact
 from cosim.platforms.felt import FeltMotion
-from cosim.platforms.frame_kernel import LIMIT_BROKEN, OFF_LAGGED, OFF_NOW, frame_checks
+from cosim.platforms.frame_kernel import (
+    LIMIT_BROKEN,
+    OFF_LAGGED,
+    OFF_NOW,
+    frame_checks,
+)
+from cosim.platforms.frame_kernel import soft_clip as _soft_clip
 from cosim.platforms.limiter import JointLimiter, _stop_speed
 from cosim.signals import MotionCommand
 
@@ -47,8 +53,6 @@ DISTANCE_ROUNDING_M = 1e-6
 # the envelope's projection held this long without moving, its command elsewhere, the target
 # goes the joints' way to the command's own joints (`_ik_far`) where there are any
 HELD_S = 0.5
-WORKSPACE_FILL = 0.9  # the workspace limiter uses this share of each axis's margin
-SOFT_KNEE = 0.8  # ... linear up to this share of it, then easing in
 
 
 def _finite(cmd: MotionCommand) -> bool:
@@ -105,18 +109,6 @@ def _stop_point(q: list[float], v: list[float], lims: list[tuple], dt: float) ->
     v·dt·(n − 1)/2 further."""
     n = _brake_frames(v, lims)
     return [x + vi * dt * max(n - 1, 0) / 2.0 for x, vi in zip(q, v)]
-
-
-def _soft_clip(x: float, hi: float, lo: float) -> float:
-    """x unchanged within ±SOFT_KNEE of the bound, then approaching the bound exponentially
-    with a continuous slope (hi for positive x, lo (a magnitude) for negative)."""
-    bound = (hi if x >= 0 else lo) * WORKSPACE_FILL
-    a = abs(x)
-    knee = SOFT_KNEE * bound
-    if a <= knee or bound <= 0:
-        return x if bound > 0 else 0.0
-    soft = bound - (bound - knee) * math.exp(-(a - knee) / (bound - knee))
-    return math.copysign(soft, x)
 
 
 @dataclass(frozen=True, slots=True, eq=False)
@@ -373,9 +365,10 @@ class PlatformBlock:
     def limit_command(self, cmd: MotionCommand) -> tuple[MotionCommand, bool]:
         """The workspace limiter: each axis of the command (displacement, attitude, rail)
         through a soft clip at the platform's margin from neutral on that axis (`margins`,
-        scaled by WORKSPACE_FILL): linear up to SOFT_KNEE of it, then easing into it with a
-        continuous slope, so a saturated command still moves smoothly and the cockpit keeps
-        the attitude it can have. True when an axis was changed by more than 1 mm or 0.06°."""
+        scaled by WORKSPACE_FILL; `frame_kernel.soft_clip`): linear up to SOFT_KNEE of it, then
+        easing into it with a continuous slope, so a saturated command still moves smoothly and
+        the cockpit keeps the attitude it can have. True when an axis was changed by more than
+        1 mm or 0.06°."""
         m = self.box
         travel = self.rail_travel_m
         rail = _soft_clip(cmd.rail_m, travel, travel)

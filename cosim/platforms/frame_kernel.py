@@ -1,13 +1,14 @@
-"""The platform block's checks of a frame once the joints have moved, compiled (numba): the
-invariants (every joint within its position, speed and acceleration limits), the tracking checks
-(the pose against the limited command, this frame's and the servo's lag ago) and the pose's
-Euler angles. In the interpreter they were some hundred float operations on 3- and 7-vectors a
-frame, a third of the platform block's own time.
+"""The platform block's per-frame arithmetic compiled (numba): the workspace limiter's soft clip
+(`soft_clip`, the one the interpreter and the arm's envelope kernel both call), and the checks of
+a frame once the joints have moved: the invariants (every joint within its position, speed and
+acceleration limits), the tracking checks (the pose against the limited command, this frame's
+and the servo's lag ago) and the pose's Euler angles. In the interpreter the checks were some
+hundred float operations on 3- and 7-vectors a frame, a third of the platform block's own time.
 
 The arithmetic is the interpreter's, operation for operation and in its order (the limits'
 tolerances, the speeds as differences over dt, `frames.R_nb_rows`, the trace summed row by row,
 `math.remainder` as CPython computes it), so the counts and the log are the same to the bit.
-tests/test_platform.py checks them against numpy's and SciPy's formulations.
+tests/test_frame_kernel.py checks them against numpy's, SciPy's and CPython's formulations.
 """
 
 from __future__ import annotations
@@ -17,6 +18,8 @@ import math
 import numpy as np
 from numba import njit
 
+WORKSPACE_FILL = 0.9  # the workspace limiter uses this share of each axis's margin
+SOFT_KNEE = 0.8  # ... linear up to this share of it, then easing in
 TRACK_M, TRACK_RAD = 0.02, math.radians(2.0)  # a pose off its command by more is counted
 _COS_TRACK = math.cos(TRACK_RAD)
 TWO_PI = 2.0 * math.pi
@@ -24,6 +27,19 @@ TWO_PI = 2.0 * math.pi
 LIMIT_BROKEN, OFF_LAGGED, OFF_NOW = 1, 2, 4
 _A = "float64[::1]"
 _M = "float64[:, ::1]"
+
+
+@njit("float64(float64, float64, float64)", cache=True)
+def soft_clip(x: float, hi: float, lo: float) -> float:
+    """x unchanged within ±SOFT_KNEE of the bound, then approaching the bound exponentially
+    with a continuous slope (hi for positive x, lo (a magnitude) for negative)."""
+    bound = (hi if x >= 0 else lo) * WORKSPACE_FILL
+    a = abs(x)
+    knee = SOFT_KNEE * bound
+    if a <= knee or bound <= 0:
+        return x if bound > 0 else 0.0
+    soft = bound - (bound - knee) * math.exp(-(a - knee) / (bound - knee))
+    return math.copysign(soft, x)
 
 
 @njit(cache=True, inline="always")

@@ -15,6 +15,8 @@ import math
 import numpy as np
 from numba import njit
 
+from cosim.platforms.frame_kernel import soft_clip
+
 SGN_EPS = 0.05  # `Chain.branch`'s dead band: a side within it is either side
 # a side certainly decided for `_sgn` even where `_branch` computes it through other roundings
 # (errors ~1e-15, far below this margin): solutions on the other side are not built
@@ -253,21 +255,9 @@ def farthest(
     return found
 
 
-@njit(cache=True, inline="always")
-def _soft_clip(x: float, hi: float, lo: float, fill: float, knee_share: float) -> float:
-    """`block._soft_clip` (fill: WORKSPACE_FILL, knee_share: SOFT_KNEE)."""
-    bound = (hi if x >= 0 else lo) * fill
-    a = abs(x)
-    knee = knee_share * bound
-    if a <= knee or bound <= 0:
-        return x if bound > 0 else 0.0
-    soft = bound - (bound - knee) * math.exp(-(a - knee) / (bound - knee))
-    return math.copysign(soft, x)
-
-
 CHANGED, PROJECTED, FOUND = 1, 2, 4  # envelope_aim's answer, bit by bit
 _AIM = (
-    f"int64({_A}, {_A}, boolean, {_A}, {_A}, float64, float64, float64, {_A}, {_A}, {_A}, "
+    f"int64({_A}, {_A}, boolean, {_A}, {_A}, float64, {_A}, {_A}, {_A}, "
     f"{_A}, {_A}, float64, float64, {_A}, int64, {_A}, {_A}, {_A})"
 )
 
@@ -280,8 +270,6 @@ def envelope_aim(
     box_hi: np.ndarray,
     box_lo: np.ndarray,
     travel_m: float,
-    fill: float,
-    knee_share: float,
     neutral: np.ndarray,
     prev: np.ndarray,
     lo: np.ndarray,
@@ -303,14 +291,12 @@ def envelope_aim(
     the boundary toward its attitude, then toward it whole (`_farthest`). The aim into
     out_cmd, its joints into out_q; the flags CHANGED (an axis clipped by more than 1 mm or
     1e-3 rad), PROJECTED and FOUND (the aim has joints) that hold."""
-    rail = _soft_clip(cmd[6], travel_m, travel_m, fill, knee_share)
+    rail = soft_clip(cmd[6], travel_m, travel_m)
     # the margins are the platform's, the rail at rest: x is limited as the share of it the
     # rail does not carry
-    lim[0] = _soft_clip(
-        cmd[0] - (cmd[6] if travel_m > 0 else 0.0), box_hi[0], box_lo[0], fill, knee_share
-    )
+    lim[0] = soft_clip(cmd[0] - (cmd[6] if travel_m > 0 else 0.0), box_hi[0], box_lo[0])
     for i in range(1, 6):
-        lim[i] = _soft_clip(cmd[i], box_hi[i], box_lo[i], fill, knee_share)
+        lim[i] = soft_clip(cmd[i], box_hi[i], box_lo[i])
     lim[0] += rail
     lim[6] = rail
     changed = travel_m > 0 and abs(rail - cmd[6]) > 1e-3

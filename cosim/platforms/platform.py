@@ -18,8 +18,6 @@ from cosim.config import ConfigError
 from cosim.platforms import JointAxis
 from cosim.platforms.block import (
     PROJECTION_STEPS,
-    SOFT_KNEE,
-    WORKSPACE_FILL,
     PlatformBlock,
     PlatformFrame,
     margins_cached,
@@ -377,8 +375,6 @@ class Platform(PlatformBlock):
             last is not None,
             *self._box_rad,
             self.rail_travel_m,
-            WORKSPACE_FILL,
-            SOFT_KNEE,
             self.neutral_eye,
             np.ascontiguousarray(q_prev, dtype=float),
             *self.ik_limits,
