@@ -312,6 +312,7 @@ WORKER_PRELOAD = [
     "cosim.jobs.campaign",
     "cosim.platforms.platform",
     "cosim.platforms.hexapod",
+    "cosim.platforms.compiled",  # every kernel, the washout's and the aircraft's among them
     "control",
 ]
 
