@@ -78,10 +78,11 @@ def _checks(q, tol, hist, known, p, R, pos, euler, lims, head, k, f):
     return flags, pose
 
 
-def test_the_lagged_command_is_k_plus_f_frames_back_linear_between_two():
-    """Commands ramping 5 cm a frame in x and 0.1° a frame in yaw: the pose on the command of
-    k + f frames ago is on track with the lag, off the same frame's; 1.9 cm past it is on track
-    too, 2.1 cm is off."""
+@pytest.mark.parametrize("yaw0", [0.0, math.pi - 0.03])
+def test_the_lagged_command_is_k_plus_f_frames_back_linear_between_two(yaw0):
+    """Commands ramping 5 cm a frame in x and 0.1° a frame in yaw (from 0, and across ±π, the
+    commands' yaw wrapped): the pose on the command of k + f frames ago is on track with the
+    lag, off the same frame's; 1.9 cm past it is on track too, 2.1 cm is off."""
     k, f, n = 6, 0.37, 8
     lims = np.zeros((n, 6))
     tol = np.array([[-10.0] * 7, [10.0] * 7, [1e9] * 7, [1e9] * 7])
@@ -89,10 +90,10 @@ def test_the_lagged_command_is_k_plus_f_frames_back_linear_between_two():
     for frame in range(40):
         head = frame % n
         pos = np.array([0.05 * frame, 0.0, 0.0])
-        euler = np.array([0.0, 0.0, math.radians(0.1 * frame)])
+        euler = np.array([0.0, 0.0, math.remainder(yaw0 + math.radians(0.1 * frame), math.tau)])
         back = frame - k - f
         p_lag = np.array([0.05 * back, 0.0, 0.0])
-        R_lag = R_nb(0.0, 0.0, math.radians(0.1 * back))
+        R_lag = R_nb(0.0, 0.0, yaw0 + math.radians(0.1 * back))
         if frame < k + 2:  # the ring not yet full of this ramp
             _checks(q, tol, hist, 2, p_lag, R_lag, pos, euler, lims, head, k, f)
             continue
@@ -103,7 +104,8 @@ def test_the_lagged_command_is_k_plus_f_frames_back_linear_between_two():
             )
             assert bool(flags & OFF_LAGGED) == off, (frame, extra)
             assert flags & OFF_NOW  # 6.37 frames of 5 cm behind this frame's command
-            assert pose[5] == pytest.approx(math.radians(0.1 * back), abs=1e-12)
+            yaw = math.remainder(yaw0 + math.radians(0.1 * back), math.tau)
+            assert pose[5] == pytest.approx(yaw, abs=1e-12)
             lims[:] = saved
         lims[head] = (*pos, *euler)
 
@@ -149,3 +151,27 @@ def test_the_limits_are_position_speed_and_acceleration_with_their_tolerance():
     assert broken([[0.0, 0.0], [0.0, 0.0], [0.0, 1.001 * a_step]]) == [False, False, True]
     # no speed known before the second frame: a first jump is not a speed
     assert broken([[0.5, 0.0]]) == [False]
+
+
+def test_the_soft_clip_is_linear_to_its_knee_then_eases_into_its_bound():
+    """Below SOFT_KNEE of the bound (WORKSPACE_FILL of the margin) x is unchanged; beyond, it
+    rises with a continuous slope (1 at the knee, numerically), ever slower, up to the bound;
+    each side has its own margin; a margin of 0 holds the axis at 0."""
+    from cosim.platforms.frame_kernel import SOFT_KNEE, WORKSPACE_FILL, soft_clip
+
+    hi, lo = 0.5, 0.3
+    for margin, sign in ((hi, 1.0), (lo, -1.0)):
+        bound = WORKSPACE_FILL * margin
+        knee = SOFT_KNEE * bound
+        xs = sign * np.linspace(0.0, 10 * margin, 4001)
+        ys = np.array([soft_clip(float(x), hi, lo) for x in xs])
+        inside = np.abs(xs) <= knee
+        assert np.array_equal(ys[inside], xs[inside])
+        # (far out the exponential's remainder is below the bound's last bit)
+        assert np.all(np.abs(ys) <= bound) and np.abs(ys[-1]) > 0.999 * bound
+        slope = np.diff(sign * ys) / np.diff(sign * xs)
+        assert np.all(slope >= 0) and np.all(np.diff(slope[~inside[1:]]) <= 1e-9)
+        h = 1e-7
+        right = (soft_clip(sign * (knee + h), hi, lo) - soft_clip(sign * knee, hi, lo)) / h
+        assert sign * right == pytest.approx(1.0, abs=1e-5)
+    assert soft_clip(0.2, 0.0, 0.3) == 0.0 and soft_clip(-0.2, 0.5, 0.0) == 0.0
