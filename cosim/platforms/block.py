@@ -868,9 +868,7 @@ class PlatformBlock:
         f, w = self.felt.step(p_sim, R_sim)
         if self._lim is None:
             self._lim = _as_command(p_sim, R_sim, self.rail_of(q))
-        flags = self._check_frame(q, p_sim, R_sim, self._lim)
-        self.tracking_frames += int(bool(flags & OFF_LAGGED))
-        self.untimed_tracking_frames += int(bool(flags & OFF_NOW))
+        self._check_frame(q, p_sim, R_sim, self._lim)
         return PlatformFrame(
             f,
             w,
@@ -885,11 +883,11 @@ class PlatformBlock:
 
     def _check_frame(
         self, q: np.ndarray, p_sim: np.ndarray, R_sim: np.ndarray, lim: MotionCommand
-    ) -> int:
-        """Every frame (`frame_kernel.frame_checks`): the joints as they are within position,
-        speed and acceleration limits (a small tolerance for rounding; a violation is counted,
-        never silent); the pose against the limited command, this frame's and the servo's lag
-        ago; the pose's Euler angles into `_pose`. The tracking flags."""
+    ) -> None:
+        """Every frame (`frame_kernel.frame_checks`), each counted, never silent: the joints
+        as they are within position, speed and acceleration limits (a small tolerance for
+        rounding); the pose against the limited command, this frame's and the servo's lag ago;
+        the pose's Euler angles into `_pose`."""
         self._lims_head = (self._lims_head + 1) % len(self._lims)
         flags = frame_checks(
             np.ascontiguousarray(q, float),
@@ -909,7 +907,8 @@ class PlatformBlock:
         )
         self._hist_known = min(self._hist_known + 1, 2)
         self.limit_violations += int(bool(flags & LIMIT_BROKEN))
-        return flags
+        self.tracking_frames += int(bool(flags & OFF_LAGGED))
+        self.untimed_tracking_frames += int(bool(flags & OFF_NOW))
 
     def _servo(self, q_cmd: np.ndarray) -> np.ndarray:
         """The joints' response to their commands (critically damped: within every limit)."""

@@ -370,7 +370,7 @@ class Platform(PlatformBlock):
         last = self._last_ok
         lim, aim, q = np.empty(7), np.empty(7), np.empty(7)
         flags = envelope_aim(
-            np.array([*cmd.pos_I_m, *cmd.euler_rad, cmd.rail_m], dtype=float),
+            _as_array(cmd),
             np.zeros(7) if last is None else _as_array(last),
             last is not None,
             *self._box_rad,
@@ -418,8 +418,8 @@ class Platform(PlatformBlock):
         cmd, q = np.empty(7), np.empty(7)
         found = farthest(
             self.neutral_eye,
-            np.array([*a.pos_I_m, *a.euler_rad, a.rail_m], dtype=float),
-            np.array([*b.pos_I_m, *b.euler_rad, b.rail_m], dtype=float),
+            _as_array(a),
+            _as_array(b),
             self.spec.rail.travel_m,
             prev,
             *self.ik_limits,
