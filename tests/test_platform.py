@@ -1224,20 +1224,27 @@ def test_where_the_arm_touches_itself_in_the_envelope_the_cockpit_is_near_someth
 
 
 def test_a_contact_the_cockpits_clearance_does_not_see_is_found_between_measurements():
-    """Joints at which two of the arm's bodies touch while the cockpit is 0.3 m clear of
-    everything, and a bound from a measurement at those very joints that would skip the next
-    one: the frame's contact read finds the contact all the same, and measures."""
+    """Joints at which link2 and link4 touch (7 mm deep) while the cockpit is 0.3 m clear of
+    everything, reached from joints where they are 19 mm apart, both measured: a bound from
+    the cockpit's clearance that would skip its next measurement, and one from each pair's
+    measurement at the clear joints. The frame's contact read finds the contact all the same:
+    it measures that pair and the cockpit's clearance."""
     p = Platform(SPEC, DT, on_collision="continue", limit_workspace=False)
     try:
-        q = np.array([-0.078, 2.559, -1.798, 2.366, 3.676, -0.077, 3.831])
+        q = np.array([-0.078, 2.559, -1.798, 2.396, 3.676, -0.017, 3.831])
+        clear = q + np.array([0, 0, 0, -0.05, 0, 0, 0])
+        pair = p.bullet.pair_names.index("link2–link4")
+        p.bullet.set_joints(clear)
+        assert not p.bullet.touching() and 0.015 < p.bullet._pair_d[pair] < 0.02
         p.bullet.set_joints(q)
-        assert p.bullet.touching() and p.bullet.closest()[0] > 0.3
+        assert p.bullet.closest()[0] > 0.3
         p._keep_anchor(q, 0.5)
         p.min_clearance = (0.3, q, False, "")
         assert p._clearance_bound(q.tolist()) > max(p.protection_m, 0.3) + 0.01
-        before = p.clearance_queries
+        before, pairs_before = p.clearance_queries, p.bullet.pair_queries
         c = p._contact(q)
         assert c.colliding and p.clearance_queries == before + 1
+        assert p.bullet._pair_d[pair] < -0.005 and p.bullet.pair_queries > pairs_before
     finally:
         p.close()
 

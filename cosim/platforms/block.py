@@ -306,8 +306,9 @@ class PlatformBlock:
         return {
             "workspace limiter + IK": ((self, "reachable"),),
             "joint limiter": ((self.limiter, "step"),),
-            "kinematic update (PyBullet)": ((self.bullet, "set_joints"),),
-            # whether anything touches (every frame) and the clearance (where it is measured)
+            # the pose placed in PyBullet, where a query needs it
+            "kinematic update (PyBullet)": ((self.bullet, "_place"),),
+            # whether two bodies touch (every frame) and the clearance (where it is measured)
             "collision query (PyBullet)": ((self.bullet, "touching"), (self.bullet, "contact")),
             "felt motion": ((self.felt, "step"),),
         }
@@ -647,12 +648,14 @@ class PlatformBlock:
     def _clear_by_bound(self, q: list[float], margin: float) -> bool:
         """True if the cockpit at q is certainly at least `margin` from every obstacle its
         clearance is measured against. Link-against-link contacts are not in that clearance:
-        the joints' are read every frame (`_contact`), and A3's range keeps the arm off itself."""
+        `touching` decides them every frame (`_contact`), and A3's range keeps the arm off
+        itself."""
         return self._clearance_bound(q) >= margin
 
     def _contact(self, q: np.ndarray) -> Contact:
-        """Collision and clearance of the joints just set. Whether anything touches is read
-        every frame; the clearance is queried only where the bound from the poses last measured
+        """Collision and clearance of the joints just set. Whether two bodies touch is decided
+        every frame (`bullet.touching`, exact: each pair measured where its own bound cannot
+        show it clear); the clearance is queried only where the bound from the poses last measured
         (`_clearance_bound`) could come within CLEARANCE_SLACK_M of the protection margin or
         of the run's least clearance so far, so the protection, the margin count and the
         least clearance are what a query every frame would give. Between queries

@@ -1,10 +1,12 @@
 """PyBullet adapter: the platform's URDF in a physics client, driven kinematically each frame,
 with collision and clearance queries. The only place that knows PyBullet (z-up world).
 
-Self collision is on, excluding parent/child pairs; pairs that always touch by construction
-(the carriage on the rail bed) are filtered. Clearance is the least signed distance between the
-cockpit and every arm link not attached to it (links 1–4), the carriage, the rail bed and the
-floor, capped at `query_m`; a negative value is a penetration.
+Two bodies touch where their signed distance is below 0 (PyBullet's closest points, a negative
+distance a penetration). Clearance is the least signed distance between the cockpit and every
+arm link not attached to it (links 1–4), the carriage, the rail bed and the floor, capped at
+`query_m`. Every other pair of bodies that could touch is in `pairs`: the links against each
+other (not a link and its parent, which meet at their joint) and against the floor (not the rail
+bed, which stands on it). A pose is placed in PyBullet when a query needs it.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import sys
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from cosim.config import ConfigError
 from cosim.platforms import stewart_kernel
@@ -42,6 +45,9 @@ pb = _import_pybullet_quietly()
 MOVING = ["rail_joint", "a1", "a2", "a3", "a4", "a5", "a6"]
 CLEARANCE_LINKS = ["rail", "carriage", "link1", "link2", "link3", "link4"]
 CLEARANCE_TO = (*CLEARANCE_LINKS, "floor")  # what the cockpit's clearance is measured to
+# a pair is measured again where the bound from its last measurement could come below this (m):
+# above it, PyBullet's distance is certainly positive (its rounding is under 0.1 µm)
+PAIR_SLACK_M = 1e-3
 
 
 def _write_picture(cid: int, path, target, distance_m, yaw_deg, pitch_deg, far_m, size) -> None:
@@ -90,6 +96,7 @@ class BulletPlatform:
     def __init__(self, spec: PlatformSpec, gui: bool = False) -> None:
         self.spec = spec
         self.query_m = spec.safety.clearance_query_m
+        self.gui = gui  # in a window: every pose placed as it is set, queried or not
         self.cid = pb.connect(pb.GUI if gui else pb.DIRECT)
         if self.cid < 0:
             raise PlatformError("PyBullet could not connect (GUI needs a display)")
@@ -146,6 +153,113 @@ class BulletPlatform:
             self.robot, self.robot, -1, self.link["carriage"], 0, physicsClientId=c
         )
         self.clearance_index = {self.link[n]: i for i, n in enumerate(CLEARANCE_LINKS)}
+        self._q = np.zeros(len(MOVING))  # the joints last set; loadURDF places them at 0
+        self._stale = False  # set, not yet placed
+        try:
+            self.pairs, self.pair_names, self.pair_levers = self._pairs()
+        except ConfigError:
+            self.close()
+            raise
+        self.every_pair = spec.safety.clearance_every_frame  # no bound: each pair measured
+        n = len(self.pairs)
+        self._pair_q = np.zeros((n, len(MOVING)))  # per pair, the joints of its last measurement
+        self._pair_d = np.full(n, -math.inf)  # and its distance there (none yet)
+        self._to_measure = np.empty(n, dtype=np.int64)
+        self.pair_queries = 0  # pairs measured in PyBullet
+
+    def _pairs(self) -> tuple[list[tuple[int, int, int, int]], list[str], np.ndarray]:
+        """Every pair of bodies, besides the cockpit and what its clearance is measured to,
+        that could touch: (body, link, body, link) each, its name, and the levers of its
+        distance (a row per pair, a column per moving joint): how much the distance can change
+        per unit of each joint's motion (m/m, m/rad) in any configuration.
+
+        A joint between the two bodies turns one about its axis relative to the other, so
+        either body's farthest point from the axis bounds the change: the lever is the nearer
+        of the two, each the distances between link frames along the chain from the joint to
+        the body (fixed lengths: a joint's origin is fixed in its parent's frame) plus the
+        body's reach about its own frame (the corners of its bounding box). The rail moves by
+        its own length (lever 1). The joints on neither body's way from their common link move
+        both together (lever 0); so do those of a link pair with no moving joint between them,
+        which is measured once."""
+        c, r = self.cid, self.robot
+        n_links = pb.getNumJoints(r, physicsClientId=c)
+        info = {i: pb.getJointInfo(r, i, physicsClientId=c) for i in range(n_links)}
+        parent = {i: info[i][16] for i in info}
+        origin = {-1: np.array(pb.getBasePositionAndOrientation(r, physicsClientId=c)[0])}
+        for i in info:
+            st = pb.getLinkState(r, i, computeForwardKinematics=True, physicsClientId=c)
+            origin[i] = np.array(st[4])
+        name = {i: n for n, i in self.link.items()}
+        shaped = [i for i in [-1, *info] if pb.getCollisionShapeData(r, i, physicsClientId=c)]
+
+        def reach(i: int) -> float:
+            lo, hi = pb.getAABB(r, i, physicsClientId=c)
+            corners = np.array(
+                [[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])]
+            )
+            return float(np.linalg.norm(corners - origin[i], axis=1).max())
+
+        def way(i: int) -> list[int]:  # the links from the rail bed to i
+            out = [i]
+            while out[-1] != -1:
+                out.append(parent[out[-1]])
+            return out[::-1]
+
+        def length(a: int, b: int) -> float:
+            """The distance between two links' frames, through the chain (infinite across a
+            prismatic joint, whose length changes)."""
+            wa, wb = way(a), way(b)
+            common = [x for x in wa if x in wb][-1]
+            steps = wa[wa.index(common) + 1 :] + wb[wb.index(common) + 1 :]
+            if any(info[x][2] == pb.JOINT_PRISMATIC for x in steps):
+                return math.inf
+            return sum(float(np.linalg.norm(origin[x] - origin[parent[x]])) for x in steps)
+
+        def levers(a: int | None, b: int) -> np.ndarray:  # a None: the floor
+            row = np.zeros(len(MOVING))
+            wa, wb = ([] if a is None else way(a)), way(b)
+            for side, other, on_other in ((b, a, wa), (a, b, wb)):
+                if side is None:
+                    continue
+                for k in way(side):
+                    if k == -1 or k in on_other:  # the rail bed, or a joint moving both
+                        continue
+                    joint = info[k][1].decode()
+                    if joint not in MOVING:
+                        continue
+                    if info[k][2] == pb.JOINT_PRISMATIC:
+                        lever = 1.0
+                    else:
+                        far = length(k, side) + reach(side)
+                        near = math.inf if other is None else length(other, k) + reach(other)
+                        lever = min(far, near)
+                    row[MOVING.index(joint)] = lever
+            if not np.all(np.isfinite(row)):
+                raise ConfigError(
+                    f"{self.spec.folder / self.spec.urdf}: no bound on how fast "
+                    f"{name.get(a, 'the floor')} and {name[b]} can close in (a prismatic joint "
+                    "past the first); allowed: the rail, then revolute joints"
+                )
+            return row
+
+        cockpit = self.link["cockpit"]
+        seen_by_clearance = {self.link[n] for n in CLEARANCE_LINKS}
+        pairs, names, rows = [], [], []
+        for k, a in enumerate(shaped):
+            for b in shaped[k + 1 :]:
+                if parent.get(b) == a or parent.get(a) == b:
+                    continue  # a link and its parent meet at their joint (not tested)
+                if cockpit in (a, b) and (b if a == cockpit else a) in seen_by_clearance:
+                    continue
+                pairs.append((r, a, r, b))
+                names.append(f"{name[a]}–{name[b]}")
+                rows.append(levers(a, b))
+        for b in shaped:
+            if b != cockpit and self.moved_by[name[b]]:  # not the rail bed, on the floor
+                pairs.append((self.floor, -1, r, b))
+                names.append(f"floor–{name[b]}")
+                rows.append(levers(None, b))
+        return pairs, names, np.array(rows)
 
     def joint_limits(self) -> list[tuple[float, float]]:
         """The moving joints' lower and upper limits as the URDF gives them (m, rad)."""
@@ -169,12 +283,29 @@ class BulletPlatform:
             pb.disconnect(self.cid)
 
     def set_joints(self, q: np.ndarray) -> None:
-        pb.resetJointStatesMultiDof(
-            self.robot, self.joint_ids, [[float(v)] for v in q], physicsClientId=self.cid
-        )
+        # placed when a query needs it: most frames' poses are bounded clear, never queried
+        self._q = np.array(q, dtype=float)
+        self._stale = True
+        if self.gui:
+            self._place()
+
+    def _place(self) -> None:
+        """The joints last set, in PyBullet."""
+        if self._stale:
+            pb.resetJointStatesMultiDof(
+                self.robot,
+                self.joint_ids,
+                [[v] for v in self._q.tolist()],
+                physicsClientId=self.cid,
+            )
+            self._stale = False
 
     def self_colliding(self) -> bool:
-        """Whether two links of the arm (the cockpit left out) touch, in the pose last set."""
+        """Whether two links of the arm (the cockpit left out) have contact points in PyBullet's
+        collision detection, in the pose last set. Its contacts begin a few cm before the
+        bodies touch (its contact threshold): a test that errs on the safe side, for checking
+        a pose before any run (the park pose, A3's range)."""
+        self._place()
         pb.performCollisionDetection(physicsClientId=self.cid)
         return any(
             self.cockpit not in (p[3], p[4])
@@ -182,28 +313,53 @@ class BulletPlatform:
         )
 
     def contact(self) -> Contact:
-        """Collision and clearance of the pose last set (collision detection run first)."""
+        """Collision and clearance of the pose last set."""
         colliding = self.touching()
         each = self.clearances()
         best, nearest = _nearest(each, self.query_m)
         return Contact(colliding or best < 0.0, float(best), nearest, tuple(each))
 
     def touching(self) -> bool:
-        """Whether anything touches anything (a link, the cockpit, the floor) in the pose last
-        set: collision detection run, its contact points read."""
-        c = self.cid
-        pb.performCollisionDetection(physicsClientId=c)
-        return bool(pb.getContactPoints(self.robot, physicsClientId=c))
+        """Whether two bodies of `pairs` touch (a signed distance below 0) in the pose last set:
+        each pair measured unless the bound from its own last measurement (`pair_levers`)
+        shows it at least PAIR_SLACK_M apart. The cockpit against what its clearance is
+        measured to is `clearances`'."""
+        n = len(self.pairs)
+        if not self.every_pair:
+            n = pairs_to_measure(
+                self._q,
+                self.pair_levers,
+                self._pair_q,
+                self._pair_d,
+                PAIR_SLACK_M,
+                self._to_measure,
+            )
+            if n == 0:
+                return False
+        else:
+            self._to_measure[:] = np.arange(n)
+        self._place()
+        c, hit = self.cid, False
+        for k in self._to_measure[:n].tolist():
+            body_a, link_a, body_b, link_b = self.pairs[k]
+            d = self.query_m
+            for p in pb.getClosestPoints(body_a, body_b, d, link_a, link_b, physicsClientId=c):
+                d = min(d, p[8])
+            self._pair_q[k] = self._q
+            self._pair_d[k] = d
+            hit = hit or d < 0.0
+        self.pair_queries += n
+        return hit
 
     def closest(self) -> tuple[float, str]:
         """The cockpit's clearance to the links that count and to the floor (at most
-        `clearance_query_m`), and what it is closest to, in the pose last set once
-        `touching` has run."""
+        `clearance_query_m`), and what it is closest to, in the pose last set."""
         return _nearest(self.clearances(), self.query_m)
 
     def clearances(self) -> list[float]:
         """The cockpit's clearance to each of CLEARANCE_TO (at most `clearance_query_m`), in
-        the pose last set once `touching` has run."""
+        the pose last set."""
+        self._place()
         c = self.cid
         each = [self.query_m] * len(CLEARANCE_TO)
         # one query against the whole robot, then keep the links that count
@@ -222,6 +378,7 @@ class BulletPlatform:
         return each
 
     def link_pose(self, name: str) -> tuple[np.ndarray, np.ndarray]:
+        self._place()
         st = pb.getLinkState(
             self.robot, self.link[name], computeForwardKinematics=True, physicsClientId=self.cid
         )
@@ -233,12 +390,32 @@ class BulletPlatform:
         collides (the SIVOR study's Figure 12)."""
         c = self.cid
         self.set_joints(q)
+        self._place()
         colour = [0.9, 0.1, 0.1, 1] if colliding else [0.2, 0.3, 0.7, 1]
         pb.changeVisualShape(self.robot, self.cockpit, rgbaColor=colour, physicsClientId=c)
         _write_picture(c, path, [float(q[0]) + 1.5, 0.0, 1.6], 8.0, 50, -20, 50, size)
         pb.changeVisualShape(
             self.robot, self.cockpit, rgbaColor=[0.2, 0.3, 0.7, 1], physicsClientId=c
         )
+
+
+@njit(
+    "int64(float64[::1], float64[:, ::1], float64[:, ::1], float64[::1], float64, int64[::1])",
+    cache=True,
+)
+def pairs_to_measure(q, levers, anchors_q, anchors_d, slack_m, out) -> int:
+    """The pairs whose distance at joints q the bound from their own last measurement (a row
+    of levers, of anchors_q and of anchors_d each) cannot show at least slack_m, into out;
+    how many. Compiled: it runs on every frame."""
+    n = 0
+    for k in range(levers.shape[0]):
+        move = 0.0
+        for i in range(len(q)):
+            move += levers[k, i] * abs(q[i] - anchors_q[k, i])
+        if anchors_d[k] - move < slack_m:
+            out[n] = k
+            n += 1
+    return n
 
 
 def _nearest(each: list[float], query_m: float) -> tuple[float, str]:

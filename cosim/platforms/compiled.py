@@ -6,13 +6,14 @@ from __future__ import annotations
 
 from cosim import aircraft, lti_kernel, pilot_station
 from cosim.cueing import washout_kernel
-from cosim.platforms import felt, follow_kernel, frame_kernel, ik_kernel, stewart_kernel
+from cosim.platforms import bullet, felt, follow_kernel, frame_kernel, ik_kernel, stewart_kernel
 
 MODULES = (
     aircraft,
     pilot_station,
     lti_kernel,
     washout_kernel,
+    bullet,
     felt,
     follow_kernel,
     frame_kernel,
