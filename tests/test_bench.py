@@ -39,6 +39,8 @@ def test_bench_writes_the_promised_keys(tmp_path, cosim_main):
     st = b["stages"]
     assert {"MCA", "collision query (PyBullet)", "workspace limiter + IK"} <= set(st)
     assert all(v > 0 for v in st.values()), st  # "loop, the rest" among them
+    # the stages are the timed flight's, and add up to its frame
+    assert sum(st.values()) == pytest.approx(b["timed_us_per_frame"], rel=1e-12)
     cores = os.cpu_count() or 1
     want_keys = {"1", str(cores)}  # one worker, and every core
     assert set(b["campaign_runs_per_min"]) == want_keys

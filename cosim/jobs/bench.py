@@ -1,15 +1,16 @@
 """`cosim bench`: what the co-simulation costs on top of JSBSim, measured in one process.
 
 On one flight (by default the fighter plan, aggressive, MCA tuned, platform sivor; any
-aircraft, plan, profile, MCA and platform by BenchFlight): the full chain with a timer around
-every stage; then JSBSim alone, replaying the same pilot inputs; their ratio; the same flight
-with the MPC when the platform has an `mpc` preset (its QP solve times, median and p99, and
-the loop's speed); peak memory; what the compiled kernels cost a fresh process (numba's import,
-the kernels compiled, and read from numba's cache), apart from the steady state; and campaign
-throughput (runs per minute) on 1 worker and on
-all cores, on the default campaign or the one named (or its short version); and a short tune
-(the shipped tune's start and first population, its flights capped like the campaign's) on all
-cores. Figures are ratios measured in the same run: machines are noisy.
+aircraft, plan, profile, MCA and platform by BenchFlight): the full chain as a run flies it;
+then JSBSim alone, replaying the same pilot inputs; their ratio; the same flight again with a
+timer around every stage (each stage's own time); the same flight with the MPC when the
+platform has an `mpc` preset (its QP solve times, median and p99, and the loop's speed); peak
+memory; what the compiled kernels cost a fresh process (numba's import, the kernels compiled,
+and read from numba's cache), apart from the steady state; and campaign throughput (runs per
+minute) on 1 worker and on all cores, on the default campaign or the one named (or its short
+version); and a short tune (the shipped tune's start and first population, its flights capped
+like the campaign's) on all cores. Figures are ratios measured in the same run: machines are
+noisy.
 """
 
 from __future__ import annotations
@@ -98,9 +99,8 @@ class BenchFlight:
         )
 
 
-def _instrumented_run(duration_s: float | None, flight: BenchFlight, mca: str | None = None):
-
-    run = Run(
+def _bench_run(duration_s: float | None, flight: BenchFlight, mca: str | None = None) -> Run:
+    return Run(
         RunSpec(
             flight.aircraft,
             plan=flight.plan,
@@ -110,6 +110,21 @@ def _instrumented_run(duration_s: float | None, flight: BenchFlight, mca: str | 
             duration_s=duration_s,
         )
     )
+
+
+def _flown(run: Run):
+    """The run flown: its result and its wall time (s)."""
+    t0 = time.perf_counter()
+    res = run.execute()
+    wall = time.perf_counter() - t0
+    run.platform.close()
+    return res, wall
+
+
+def _instrumented_run(duration_s: float | None, flight: BenchFlight, mca: str | None = None):
+    """The flight with a timer on every stage: the run, its result, its wall time and the
+    stages' timers."""
+    run = _bench_run(duration_s, flight, mca)
     p = run.platform
     active: list[float] = []
     timers: dict[str, _Stage] = {}
@@ -128,10 +143,7 @@ def _instrumented_run(duration_s: float | None, flight: BenchFlight, mca: str | 
     for part in p.parts:
         p.wrap_part(part, lambda fn, label=part: stage(label).wrap(fn))
     run.wrap_block("platform", lambda step: stage(PLATFORM_REST).wrap(step))
-    t0 = time.perf_counter()
-    res = run.execute()
-    wall = time.perf_counter() - t0
-    run.platform.close()
+    res, wall = _flown(run)
     return run, res, wall, timers
 
 
@@ -320,21 +332,32 @@ def bench(
 ) -> dict:
     if flight.tune != NO_TUNE:
         load_tune(flight.tune)  # a mistake in it is answered before anything is timed
-    run, res, wall, timers = _instrumented_run(duration_s, flight)
+    # the loop as a run flies it, then JSBSim alone on its inputs
+    run = _bench_run(duration_s, flight)
+    res, wall = _flown(run)
     frames = res.frames
     dt = 1.0 / run.spec.base_hz
     cols = res.recorder.columns()
     jsb = _jsbsim_alone(cols, flight.aircraft)
     full = wall / frames
-    stages = {k: 1e6 * t.s / frames for k, t in timers.items()}
-    stages[LOOP_REST] = 1e6 * full - sum(stages.values())
     rss_one_run = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
-    del run, res, cols, timers  # the next run's memory is not added to this one's
+    del run, res, cols  # the next run's memory is not added to this one's
+    gc.collect()
+    # the same flight with a timer on every stage, whose own cost (a few µs a frame) is in
+    # this flight's frame and not in the loop's
+    run, res, timed_wall, timers = _instrumented_run(duration_s, flight)
+    if res.frames != frames:
+        raise BenchError(f"the timed flight flew {res.frames} frames, the loop's {frames}")
+    timed = timed_wall / frames
+    stages = {k: 1e6 * t.s / frames for k, t in timers.items()}
+    stages[LOOP_REST] = 1e6 * timed - sum(stages.values())
+    del run, res, timers
     gc.collect()
     # the same flight with the MPC: its solve time (a solve frame's cost) and real-time factor
     mpc = None
     if "mpc" in list_presets(flight.platform):
-        mrun, mres, mwall, _ = _instrumented_run(duration_s, flight, mca="mpc")
+        mrun = _bench_run(duration_s, flight, mca="mpc")
+        mres, mwall = _flown(mrun)
         solve_ms = 1e3 * np.array(mrun.mca.solve_s)
         mpc = {
             "solves": len(solve_ms),
@@ -359,6 +382,7 @@ def bench(
         "jsbsim_us_per_frame": 1e6 * jsb,
         "full_us_per_frame": 1e6 * full,
         "ratio_full_to_jsbsim": full / jsb,
+        "timed_us_per_frame": 1e6 * timed,  # the flight with the stages' timers
         "realtime_factor_full": dt / full,
         "realtime_factor_jsbsim": dt / jsb,
         "peak_rss_mb": rss_one_run,  # one run of the full chain, in this process
@@ -389,7 +413,9 @@ def format_bench(b: dict) -> str:
         f"{b['realtime_factor_full']:7.1f} x real time",
         f"ratio full / JSBSim:        {b['ratio_full_to_jsbsim']:8.1f}",
         f"peak memory:                {b['peak_rss_mb']:8.0f} MB",
-        "stages (us/frame, each its own time: they add up to the full frame):",
+        "stages (us/frame, each its own time, in the same flight timed stage by stage;",
+        f"  they add up to its {b['timed_us_per_frame']:.1f} us/frame, the timers' own cost "
+        "included):",
     ]
     lines += [f"  {k:34s} {v:8.1f}" for k, v in b["stages"].items()]
     m = b["mpc"]
