@@ -3,6 +3,7 @@ their levers, and `touching` between measurements against measuring every pair e
 all in PyBullet on the shipped SIVOR."""
 
 import dataclasses
+import itertools
 import shutil
 
 import numpy as np
@@ -77,7 +78,7 @@ def test_each_pairs_levers_bound_how_its_distance_changes(bullet):
     """The bound's premise, in PyBullet: from 300 random poses, a step of one joint changes
     each pair's distance by at most the pair's lever of that joint times the step, where the
     lever is 0 (a joint moving both bodies) by at most PyBullet's rounding (its GJK on the
-    cylinders' hulls: under 0.1 µm, far inside PAIR_SLACK_M); a pair with no joint between
+    cylinders' hulls: under 0.1 µm, far inside CONTACT_SLACK_M); a pair with no joint between
     its bodies (link6 and the cockpit) keeps its distance. Every lever is seen at work
     between bodies apart."""
     b, rng = bullet, np.random.default_rng(7)
@@ -171,3 +172,46 @@ def test_a_prismatic_joint_past_the_rail_is_refused(tmp_path):
     with pytest.raises(ConfigError, match="allowed: the rail, then revolute joints"):
         Platform(load_platform(folder), DT)
     assert [c for c in range(64) if pb.isConnected(c)] == clients  # its client let go
+
+
+def test_the_cockpit_touching_the_floor_is_found_at_its_first_micrometre():
+    """A2 stepped 10 µrad a frame, the cockpit's lowest corner crossing the floor's top: the
+    frame's contact read calls the first frame whose corner is below the floor colliding, with
+    the corner's depth as its clearance to 0.2 µm. Above the floor PyBullet's closest points
+    read the box's corner rounded by its collision margin (1 mm): up to 0.75 mm long, never
+    short."""
+    p = Platform(SPEC, DT, on_collision="continue", limit_workspace=False)
+    b = p.bullet
+    size, centre = b.collision_box("cockpit")
+    corners = [
+        np.array(centre) + np.array(s) * np.array(size) / 2
+        for s in itertools.product((-1, 1), repeat=3)
+    ]
+    q0 = np.array(
+        [1.74164669, -0.39230642, -0.82561514, 1.3364709, 4.0688852, -0.2545555, 1.3341171]
+    )
+    try:
+        p._forget_anchors()
+        first_below = first_colliding = None
+        below = above = 0
+        for i in range(400):
+            q = q0.copy()
+            q[2] += i * 1e-5
+            b.set_joints(q)
+            pos, R = b.link_pose("cockpit")
+            lowest = min(float((pos + R @ c)[2]) for c in corners)  # the floor's top is z = 0
+            got = p._contact(q)
+            if lowest < 0 and first_below is None:
+                first_below = i
+            if got.colliding and first_colliding is None:
+                first_colliding = i
+            if lowest < 0:
+                below += 1
+                assert got.clearance_m == pytest.approx(lowest, abs=2e-7), i
+            elif lowest < 2e-3:
+                above += 1
+                assert lowest <= got.clearance_m <= lowest + 0.75e-3, i
+    finally:
+        p.close()
+    assert first_below is not None and first_colliding == first_below
+    assert below > 50 and above > 50

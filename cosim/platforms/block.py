@@ -25,7 +25,7 @@ import numpy as np
 
 from cosim.config import config_hash
 from cosim.lti import AxisFilters, lp2
-from cosim.platforms.bullet import Contact
+from cosim.platforms.bullet import CONTACT_SLACK_M, Contact
 from cosim.platforms.felt import FeltMotion
 from cosim.platforms.frame_kernel import (
     LIMIT_BROKEN,
@@ -663,7 +663,8 @@ class PlatformBlock:
         if not self.clearance_every_frame:
             floor = max(self.protection_m, self.min_clearance[0]) + CLEARANCE_SLACK_M
             bound = self._clearance_bound(q.tolist())
-            if bound >= floor and not self.bullet.touching():
+            # PyBullet's clearance reads up to about 1 mm long: near 0 it is measured
+            if bound >= max(floor, CONTACT_SLACK_M) and not self.bullet.touching():
                 return Contact(False, bound, "")
         self.clearance_queries += 1
         c = self.bullet.contact()

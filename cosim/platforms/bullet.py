@@ -2,11 +2,13 @@
 with collision and clearance queries. The only place that knows PyBullet (z-up world).
 
 Two bodies touch where their signed distance is below 0 (PyBullet's closest points, a negative
-distance a penetration). Clearance is the least signed distance between the cockpit and every
-arm link not attached to it (links 1–4), the carriage, the rail bed and the floor, capped at
-`query_m`. Every other pair of bodies that could touch is in `pairs`: the links against each
-other (not a link and its parent, which meet at their joint) and against the floor (not the rail
-bed, which stands on it). A pose is placed in PyBullet when a query needs it.
+distance a penetration; below 2 mm its contact points, which are exact for boxes, where the
+closest points see a box's corners rounded by its collision margin, up to 0.73 mm). Clearance
+is the least signed distance between the cockpit and every arm link not attached to it (links
+1–4), the carriage, the rail bed and the floor, capped at `query_m`. Every other pair of bodies
+that could touch is in `pairs`: the links against each other (not a link and its parent, which
+meet at their joint) and against the floor (not the rail bed, which stands on it). A pose is
+placed in PyBullet when a query needs it.
 """
 
 from __future__ import annotations
@@ -45,9 +47,11 @@ pb = _import_pybullet_quietly()
 MOVING = ["rail_joint", "a1", "a2", "a3", "a4", "a5", "a6"]
 CLEARANCE_LINKS = ["rail", "carriage", "link1", "link2", "link3", "link4"]
 CLEARANCE_TO = (*CLEARANCE_LINKS, "floor")  # what the cockpit's clearance is measured to
-# a pair is measured again where the bound from its last measurement could come below this (m):
-# above it, PyBullet's distance is certainly positive (its rounding is under 0.1 µm)
-PAIR_SLACK_M = 1e-3
+# PyBullet's closest-point distance between two boxes reads up to about 1 mm long (their
+# collision margins round the corners; 0.95 mm seen against its contact points, which are exact
+# for boxes). A distance measured below this is checked against the contact points, and a bound
+# shows two bodies apart only from this far (m).
+CONTACT_SLACK_M = 2e-3
 
 
 def _write_picture(cid: int, path, target, distance_m, yaw_deg, pitch_deg, far_m, size) -> None:
@@ -153,8 +157,11 @@ class BulletPlatform:
             self.robot, self.robot, -1, self.link["carriage"], 0, physicsClientId=c
         )
         self.clearance_index = {self.link[n]: i for i, n in enumerate(CLEARANCE_LINKS)}
+        # each of CLEARANCE_TO as PyBullet's body and link
+        self._obstacles = [(self.robot, self.link[n]) for n in CLEARANCE_LINKS] + [(self.floor, -1)]
         self._q = np.zeros(len(MOVING))  # the joints last set; loadURDF places them at 0
         self._stale = False  # set, not yet placed
+        self._contacts: dict | None = None  # the placed pose's contact points by pair, once read
         try:
             self.pairs, self.pair_names, self.pair_levers = self._pairs()
         except ConfigError:
@@ -299,6 +306,7 @@ class BulletPlatform:
                 physicsClientId=self.cid,
             )
             self._stale = False
+            self._contacts = None
 
     def self_colliding(self) -> bool:
         """Whether two links of the arm (the cockpit left out) have contact points in PyBullet's
@@ -313,17 +321,37 @@ class BulletPlatform:
         )
 
     def contact(self) -> Contact:
-        """Collision and clearance of the pose last set."""
+        """Collision and clearance of the pose last set: a clearance below CONTACT_SLACK_M
+        checked against PyBullet's contact points (`_contact_distance`)."""
         colliding = self.touching()
         each = self.clearances()
+        if min(each) < CONTACT_SLACK_M:
+            cockpit = (self.robot, self.cockpit)
+            each = [
+                min(d, self._contact_distance(cockpit, o)) if d < CONTACT_SLACK_M else d
+                for d, o in zip(each, self._obstacles)
+            ]
         best, nearest = _nearest(each, self.query_m)
         return Contact(colliding or best < 0.0, float(best), nearest, tuple(each))
+
+    def _contact_distance(self, a: tuple[int, int], b: tuple[int, int]) -> float:
+        """The least distance of PyBullet's contact points between bodies a and b (each a body
+        and its link) in the pose placed, inf if they have none: the distance of two bodies
+        that nearly touch as its collision detection finds it, exact for boxes."""
+        if self._contacts is None:
+            pb.performCollisionDetection(physicsClientId=self.cid)
+            self._contacts = {}
+            for p in pb.getContactPoints(self.robot, physicsClientId=self.cid):
+                key = frozenset(((p[1], p[3]), (p[2], p[4])))
+                self._contacts[key] = min(self._contacts.get(key, math.inf), p[8])
+        return self._contacts.get(frozenset((a, b)), math.inf)
 
     def touching(self) -> bool:
         """Whether two bodies of `pairs` touch (a signed distance below 0) in the pose last set:
         each pair measured unless the bound from its own last measurement (`pair_levers`)
-        shows it at least PAIR_SLACK_M apart. The cockpit against what its clearance is
-        measured to is `clearances`'."""
+        shows it at least CONTACT_SLACK_M apart, a distance below that checked against
+        PyBullet's contact points (`_contact_distance`). The cockpit against what its
+        clearance is measured to is `clearances`'."""
         n = len(self.pairs)
         if not self.every_pair:
             n = pairs_to_measure(
@@ -331,7 +359,7 @@ class BulletPlatform:
                 self.pair_levers,
                 self._pair_q,
                 self._pair_d,
-                PAIR_SLACK_M,
+                CONTACT_SLACK_M,
                 self._to_measure,
             )
             if n == 0:
@@ -345,6 +373,8 @@ class BulletPlatform:
             d = self.query_m
             for p in pb.getClosestPoints(body_a, body_b, d, link_a, link_b, physicsClientId=c):
                 d = min(d, p[8])
+            if d < CONTACT_SLACK_M:
+                d = min(d, self._contact_distance((body_a, link_a), (body_b, link_b)))
             self._pair_q[k] = self._q
             self._pair_d[k] = d
             hit = hit or d < 0.0
