@@ -174,13 +174,20 @@ def test_a_prismatic_joint_past_the_rail_is_refused(tmp_path):
     assert [c for c in range(64) if pb.isConnected(c)] == clients  # its client let go
 
 
-def test_the_cockpit_touching_the_floor_is_found_at_its_first_micrometre():
+@pytest.mark.parametrize("margin_0", [False, True])
+def test_the_cockpit_touching_the_floor_is_found_at_its_first_micrometre(margin_0):
     """A2 stepped 10 µrad a frame, the cockpit's lowest corner crossing the floor's top: the
     frame's contact read calls the first frame whose corner is below the floor colliding, with
     the corner's depth as its clearance to 0.2 µm. Above the floor PyBullet's closest points
     read the box's corner rounded by its collision margin (1 mm): up to 0.75 mm long, never
-    short."""
-    p = Platform(SPEC, DT, on_collision="continue", limit_workspace=False)
+    short. The same with the protection margin 0 after an earlier collision, where only
+    CONTACT_SLACK_M keeps the frame from trusting a bound near zero."""
+    spec = SPEC
+    if margin_0:
+        spec = dataclasses.replace(
+            SPEC, safety=dataclasses.replace(SPEC.safety, protection_margin_m=0.0)
+        )
+    p = Platform(spec, DT, on_collision="continue", limit_workspace=False)
     b = p.bullet
     size, centre = b.collision_box("cockpit")
     corners = [
@@ -192,15 +199,19 @@ def test_the_cockpit_touching_the_floor_is_found_at_its_first_micrometre():
     )
     try:
         p._forget_anchors()
+        if margin_0:  # an earlier collision: the least clearance so far below 0
+            p.min_clearance = (-1e-3, q0, True, "floor")
         first_below = first_colliding = None
-        below = above = 0
+        below = above = skipped = 0
         for i in range(400):
             q = q0.copy()
             q[2] += i * 1e-5
             b.set_joints(q)
             pos, R = b.link_pose("cockpit")
             lowest = min(float((pos + R @ c)[2]) for c in corners)  # the floor's top is z = 0
+            queries = p.clearance_queries
             got = p._contact(q)
+            skipped += int(p.clearance_queries == queries)
             if lowest < 0 and first_below is None:
                 first_below = i
             if got.colliding and first_colliding is None:
@@ -215,3 +226,4 @@ def test_the_cockpit_touching_the_floor_is_found_at_its_first_micrometre():
         p.close()
     assert first_below is not None and first_colliding == first_below
     assert below > 50 and above > 50
+    assert skipped > 0 if margin_0 else skipped == 0  # the bound trusted far from the floor

@@ -663,7 +663,7 @@ class PlatformBlock:
         if not self.clearance_every_frame:
             floor = max(self.protection_m, self.min_clearance[0]) + CLEARANCE_SLACK_M
             bound = self._clearance_bound(q.tolist())
-            # PyBullet's clearance reads up to about 1 mm long: near 0 it is measured
+            # PyBullet's clearance of a box reads up to 1.46 mm long: near 0 it is measured
             if bound >= max(floor, CONTACT_SLACK_M) and not self.bullet.touching():
                 return Contact(False, bound, "")
         self.clearance_queries += 1

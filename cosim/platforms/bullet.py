@@ -2,8 +2,8 @@
 with collision and clearance queries. The only place that knows PyBullet (z-up world).
 
 Two bodies touch where their signed distance is below 0 (PyBullet's closest points, a negative
-distance a penetration; below 2 mm its contact points, which are exact for boxes, where the
-closest points see a box's corners rounded by its collision margin, up to 0.73 mm). Clearance
+distance a penetration; below 2 mm its contact points, where the closest points see a box's
+corners rounded by its collision margin: up to 1.46 mm long, two corners facing). Clearance
 is the least signed distance between the cockpit and every arm link not attached to it (links
 1–4), the carriage, the rail bed and the floor, capped at `query_m`. Every other pair of bodies
 that could touch is in `pairs`: the links against each other (not a link and its parent, which
@@ -47,10 +47,10 @@ pb = _import_pybullet_quietly()
 MOVING = ["rail_joint", "a1", "a2", "a3", "a4", "a5", "a6"]
 CLEARANCE_LINKS = ["rail", "carriage", "link1", "link2", "link3", "link4"]
 CLEARANCE_TO = (*CLEARANCE_LINKS, "floor")  # what the cockpit's clearance is measured to
-# PyBullet's closest-point distance between two boxes reads up to about 1 mm long (their
-# collision margins round the corners; 0.95 mm seen against its contact points, which are exact
-# for boxes). A distance measured below this is checked against the contact points, and a bound
-# shows two bodies apart only from this far (m).
+# PyBullet's closest-point distance between two boxes reads long where a corner is nearest: its
+# collision margin (1 mm) rounds the corners, 0.73 mm at a corner against a face, 1.46 mm at two
+# corners facing. Its contact points have the box's true corners: a distance measured below this
+# is checked against them, and a bound shows two bodies apart only from this far (m).
 CONTACT_SLACK_M = 2e-3
 
 
@@ -336,8 +336,10 @@ class BulletPlatform:
 
     def _contact_distance(self, a: tuple[int, int], b: tuple[int, int]) -> float:
         """The least distance of PyBullet's contact points between bodies a and b (each a body
-        and its link) in the pose placed, inf if they have none: the distance of two bodies
-        that nearly touch as its collision detection finds it, exact for boxes."""
+        and its link) in the pose placed, inf if they have none. For boxes: a corner's true
+        depth (to 0.3 µm against the floor), an edge against an edge up to 0.18 mm deeper
+        (its box routine widens their projections by 1e-5 relative), and a point kept from an
+        earlier query can stay until its bodies part by 2 cm: errors toward a collision."""
         if self._contacts is None:
             pb.performCollisionDetection(physicsClientId=self.cid)
             self._contacts = {}
