@@ -503,19 +503,34 @@ def _ok_logs(out: Path, results: list[dict], flight: str | None = None) -> dict[
     return logs
 
 
-def flight_section(spec, out: Path, fl: str, results: list[dict]) -> dict:
+# what a flight's section reads of each run's log
+SECTION_COLUMNS = ("t", "segment", "ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r") + tuple(
+    n for ac, sim, *_ in CHANNELS.values() for n in (ac, sim)
+)
+
+
+def flight_section(
+    spec,
+    out: Path,
+    fl: str,
+    results: list[dict],
+    columns: Mapping[str, Mapping[str, np.ndarray]] | None = None,
+) -> dict:
     """What the report needs from a flight's logs: the spectral shares of its MCA inputs and
-    its figures. Made as soon as the flight's runs have all ended, while other runs fly."""
+    its figures. Made as soon as the flight's runs have all ended, while other runs fly.
+    `columns`: a run's `SECTION_COLUMNS` by run name, as its worker handed them over (the
+    values log.csv holds), read from its log where not given."""
     import functools
 
     out = Path(out)
     logs = _ok_logs(out, results, fl)
     if not logs:
         return {"shares": None, "figures": []}
-    # each log is read once, and only the columns the section draws
-    needed = ["t", "segment", "ac_fx", "ac_fy", "ac_fz", "ac_p", "ac_q", "ac_r"]
-    needed += [n for ac, sim, *_ in CHANNELS.values() for n in (ac, sim)]
-    read_log = functools.lru_cache(maxsize=None)(lambda run: read_csv(logs[run], needed))
+    columns = columns or {}
+    # each log read once, and only the columns the section draws, unless its run handed them
+    read_log = functools.lru_cache(maxsize=None)(
+        lambda run: columns[run] if run in columns else read_csv(logs[run], SECTION_COLUMNS)
+    )
     run = next(iter(logs))
     c = read_log(run)
     dt = float(np.median(np.diff(c["t"])))

@@ -238,9 +238,10 @@ def test_short_default_campaign_reproduces_its_stored_metrics(fighter_short):
 
 
 def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short, tmp_path):
-    """The campaign makes each flight's section (logs read, figures drawn) as soon as its runs
-    end, and the Bode figure at the start: the report and figures are those made at the end."""
-    from cosim.campaign.spec import heavy_labels, load_spec
+    """The campaign makes each flight's section (from the columns its runs' workers hand over,
+    its figures drawn) as soon as its runs end, and the Bode figure at the start: the report
+    and figures are those made at the end from the logs."""
+    from cosim.campaign.spec import load_spec, plan_jobs, submission_order
     from cosim.report import campaign_report
 
     spec_path, res = fighter_short
@@ -252,7 +253,11 @@ def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short
     campaign_report(spec, out, res.results)  # no section made before: all of it now
     late = [(out / "report.md").read_text()] + [(out / f).read_bytes() for f in figs]
     assert early == late
-    assert heavy_labels(spec) == {"mpc"}  # submitted first in its flight: the longest runs
+    # the MPC runs, the longest, first; then each flight's others together, in the spec's order
+    order = [j.name for j in submission_order(spec, plan_jobs(spec, out))]
+    flights, mcas = ["f16-fighter-smooth", "f16-fighter-aggressive"], spec.mcas[:-1]
+    assert spec.mcas[-1] == "mpc"
+    assert order == [f"{f}__mpc" for f in flights] + [f"{f}__{m}" for f in flights for m in mcas]
 
 
 def test_metrics_csv_holds_each_logs_metrics_exactly(fighter_short):

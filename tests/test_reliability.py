@@ -245,6 +245,12 @@ def _default_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
+# the console script, as a terminal runs it: under `python -m`, CPython exits by SIGINT (not
+# with cosim's 130) once a KeyboardInterrupt has ended any code it ran from a string, such as a
+# dataclass's generated methods defined during an import
+COSIM = str(Path(sys.executable).with_name("cosim"))
+
+
 def _start(spec, out, workers=2):
     """The campaign as a terminal starts it: with Ctrl-C's SIGINT at its default (a test
     session started in the background, `make test &`, ignores SIGINT, and its children would
@@ -252,9 +258,7 @@ def _start(spec, out, workers=2):
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     return subprocess.Popen(
         [
-            sys.executable,
-            "-m",
-            "cosim",
+            COSIM,
             "campaign",
             str(spec),
             "--out",
@@ -529,7 +533,7 @@ def _start_alone(spec, out, workers=2):
     """The campaign as its own process group, so everything it starts can be found (and
     signalled, as a terminal does), SIGINT at its default as `_start` has it."""
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    cmd = [sys.executable, "-m", "cosim", "campaign", str(spec), "--out", str(out)]
+    cmd = [COSIM, "campaign", str(spec), "--out", str(out)]
     return subprocess.Popen(
         [*cmd, "--workers", str(workers), "--quiet"],
         env=env,
@@ -625,10 +629,10 @@ def _results(out: Path, n: int, timeout: float = 120.0) -> bool:
 )
 def test_ctrl_c_at_a_terminal_stops_every_process_with_one_line(tmp_path, moment):
     """A terminal's Ctrl-C is SIGINT to its whole foreground process group: the campaign, its
-    forkserver (about 2 s importing the chain at first), its workers and the progress manager.
-    Four runs on three workers: once two have ended, one worker flies the fourth and one
-    waits for a run that never comes. The campaign answers it (exit 130, "cosim:
-    interrupted"); no other process prints a traceback, none is left."""
+    forkserver (importing the chain at first, while the campaign checks its spec), its workers
+    and the progress manager. Four runs on three workers: once two have ended, one worker flies
+    the fourth and one waits for a run that never comes. The campaign answers it (exit 130,
+    "cosim: interrupted"); no other process prints a traceback, none is left."""
     spec = _short_spec(tmp_path)
     out = tmp_path / "out"
     proc = _start_alone(spec, out, workers=3)

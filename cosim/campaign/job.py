@@ -19,14 +19,16 @@ from cosim.outputs import write_outputs
 from cosim.perception import onset_delays
 from cosim.published import motionless_platform, signal_study
 from cosim.recorder import csv_chunks, write_atomic, write_atomic_chunks
-from cosim.report import plot_workspace
+from cosim.report import SECTION_COLUMNS, plot_workspace
 from cosim.run import COMPLETED, Run, RunSpec
 
 
 def execute_job(
     job: RunJob, progress: Callable[[str, float], None] | None = None, onsets: bool = False
 ) -> dict:
-    """Fly one run and write its folder; never raises: a failure is a result with an error."""
+    """Fly one run and write its folder; never raises: a failure is a result with an error.
+    A run that flew hands over its log's `SECTION_COLUMNS` under "columns" (not in its
+    result.json), so its flight's report section need not read them back from log.csv."""
     result = _fly(job, progress, onsets)
     release_memory()  # the run's objects are gone now: the next run starts from a trimmed heap
     return result
@@ -38,7 +40,7 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
     out = Path(job.out_dir)
     result = {"run": job.name, "flight": job.flight, "mca": job.mca, "hash": job.hash}
     result["figures"] = job.figures  # a resume that asks for figures flies a run without them
-    partial = run = None
+    partial = run = columns = None
     try:
         spec = config.build(RunSpec, job.run_spec, job.name)
         run = Run(spec)
@@ -55,6 +57,7 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
         cols = res.log  # what log.csv holds (numbers round-trip exactly), not parsed back
         result["log_rows"] = len(cols["t"])  # a resume checks log.csv is whole
         result["metrics"] = flight_metrics(cols) if len(cols["t"]) > 2 else []
+        columns = {k: cols[k] for k in SECTION_COLUMNS if k in cols}
         if job.figures and run.mca_params is not None and len(cols["t"]) > 2:
             # the same MCA on an ideal platform: what this platform cost (the report's table)
             result["ideal_metrics"] = flight_metrics(ideal_platform(cols, run.mca_params)[0])
@@ -94,6 +97,8 @@ def _fly(job: RunJob, progress, onsets: bool) -> dict:
     result["wall_s"] = round(time.perf_counter() - t0, 3)
     out.mkdir(parents=True, exist_ok=True)
     write_atomic(out / "result.json", json.dumps(result, indent=1) + "\n")
+    if columns is not None and result["status"] != "failed":
+        result["columns"] = columns
     return result
 
 

@@ -170,3 +170,13 @@ def heavy_labels(spec: CampaignSpec) -> set[str]:
         except (ConfigError, OSError):  # its runs fail and say why; the order does not matter
             pass
     return heavy
+
+
+def submission_order(spec: CampaignSpec, jobs: list[RunJob]) -> list[RunJob]:
+    """The order a campaign's runs are handed to its workers: the heavy ones first, every
+    flight's (an MPC solves a QP every few frames: last, one would fly alone while the other
+    workers wait), then each flight's others together, so that its report section can be made
+    while the next flight's runs fly."""
+    heavy = heavy_labels(spec)
+    flight_order = {f.label: i for i, f in enumerate(spec.flights)}
+    return sorted(jobs, key=lambda j: (j.mca not in heavy, flight_order[j.flight]))

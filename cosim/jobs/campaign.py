@@ -36,9 +36,9 @@ from cosim.campaign.spec import (
     FlightSpec,
     RunJob,
     check_spec,
-    heavy_labels,
     load_spec,
     plan_jobs,
+    submission_order,
 )
 from cosim.config import ConfigError
 from cosim.published import SIDE_BY_SIDE_FIELDS, side_by_side_rows
@@ -114,6 +114,9 @@ def run_campaign(
     """Fly a campaign (a spec built in memory, or one by name or path), resuming what an
     earlier call into the same `out_dir` finished. An `out_dir` that holds another campaign
     is refused unless `force`."""
+    check_executor(executor, address)
+    if executor == "process" and (workers or os.cpu_count() or 1) > 1:
+        _start_forkserver()  # its imports run while the spec is checked
     if isinstance(spec, CampaignSpec):
         spec = check_spec(spec, f"campaign '{spec.name}'")
         spec_text = yaml.safe_dump(config.to_plain(spec), sort_keys=False)
@@ -121,7 +124,6 @@ def run_campaign(
         spec_path = resources.find("campaigns", spec)
         spec = load_spec(spec_path)
         spec_text = spec_path.read_text()
-    check_executor(executor, address)
     out = Path(out_dir)
     if not force:
         _check_same_campaign(out, spec.name)
@@ -138,19 +140,16 @@ def run_campaign(
             done[j.name] = cached
         else:
             todo.append(j)
-    # the heaviest runs first (an MPC solves a QP every few frames), each flight's runs together
-    # so its report section can be made while the next flight's runs fly
-    heavy = heavy_labels(spec)
-    flight_order = {f.label: i for i, f in enumerate(spec.flights)}
-    todo.sort(key=lambda j: (flight_order[j.flight], j.mca not in heavy))
+    todo = submission_order(spec, todo)
     report = _EarlyReport(spec, out, jobs, done)
     bar = _progress_bar(len(jobs), len(done), show_progress)
 
     def ended(name: str, result: dict) -> None:
+        columns = result.pop("columns", None)  # for its flight's section only
         done[name] = result
         bar.update(1)
         bar.ended(name, result.get("status", "failed"))
-        report.ended(name, result)
+        report.ended(name, result, columns)
 
     try:
         if executor == "ray":
@@ -171,8 +170,9 @@ def run_campaign(
 
 class _EarlyReport:
     """The report's slow parts, made while runs still fly: the Bode figure once the runs have
-    started (the pool's workers are still importing), and each flight's section (its logs
-    read, its figures drawn) as soon as all its runs have ended."""
+    started (the pool's workers are still importing), and each flight's section (its runs'
+    columns, as their workers handed them over or read from their logs, and its figures) as
+    soon as all its runs have ended."""
 
     def __init__(self, spec: CampaignSpec, out: Path, jobs: list[RunJob], done: dict) -> None:
         self.spec, self.out = spec, out
@@ -181,6 +181,7 @@ class _EarlyReport:
         }
         self.results = dict(done)
         self.sections: dict[str, dict] = {}
+        self.columns: dict[str, dict] = {}  # the runs' section columns, until their section
         self.bode_done = False
 
     def start(self) -> None:
@@ -192,14 +193,17 @@ class _EarlyReport:
             except Exception:  # noqa: BLE001 - drawn again with the report, which says why
                 pass
 
-    def ended(self, name: str, result: dict) -> None:
+    def ended(self, name: str, result: dict, columns: dict | None = None) -> None:
 
         self.results[name] = result
+        if columns is not None:
+            self.columns[name] = columns
         for fl, names in self.flights.items():
             if fl not in self.sections and all(n in self.results for n in names):
                 runs = [self.results[n] for n in names]
+                handed = {n: self.columns.pop(n) for n in names if n in self.columns}
                 try:
-                    self.sections[fl] = flight_section(self.spec, self.out, fl, runs)
+                    self.sections[fl] = flight_section(self.spec, self.out, fl, runs, handed)
                 except Exception:  # noqa: BLE001 - made again with the report, which says why
                     self.sections[fl] = None
                 release_memory()
@@ -317,30 +321,46 @@ WORKER_PRELOAD = [
 ]
 
 
+def _start_forkserver() -> None:
+    """The workers' forkserver started, with SIGINT ignored in it (see `_pool_start_shielded`);
+    its imports (`WORKER_PRELOAD`, about 1 s) run in it from now on, so a campaign starts it
+    before checking its spec. Nothing if it runs already."""
+    import multiprocessing as mp
+    from multiprocessing import forkserver
+
+    mp.get_context("forkserver").set_forkserver_preload(WORKER_PRELOAD)
+    on_main = threading.current_thread() is threading.main_thread()
+    previous = signal.getsignal(signal.SIGINT) if on_main else None
+    if previous is None:
+        forkserver.ensure_running()
+        return
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        forkserver.ensure_running()
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
 @contextlib.contextmanager
 def _pool_start_shielded():
     """The pool's forkserver and progress manager started as one step that a Ctrl-C does not
     cut in two. A terminal's Ctrl-C reaches every process of its group: the forkserver is
     started with SIGINT ignored (it survives exec and the server's forks, so the workers
     ignore it too: the campaign's process answers it and stops them itself), and a Ctrl-C
-    while the manager waits for the server's imports (about 2 s) is answered once it is up,
+    while the manager waits for the server's imports (about 1 s) is answered once it is up,
     not midway (the manager would then start after the campaign had gone). Yields the list a
     Ctrl-C meanwhile is recorded in. A Ctrl-C in the milliseconds of the server's own start
     is dropped. Off the main thread, or under a SIGINT handler set outside Python (neither can
     be put back), nothing is shielded; nor is a forkserver this process started before."""
-    from multiprocessing import forkserver
-
+    _start_forkserver()
     on_main = threading.current_thread() is threading.main_thread()
     previous = signal.getsignal(signal.SIGINT) if on_main else None
     if previous is None:
-        forkserver.ensure_running()
         yield []
         return
     pressed: list[bool] = []
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGINT, lambda *_: pressed.append(True))
     try:
-        forkserver.ensure_running()
-        signal.signal(signal.SIGINT, lambda *_: pressed.append(True))
         yield pressed
     finally:
         signal.signal(signal.SIGINT, previous)
@@ -356,7 +376,6 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, starte
     from concurrent.futures.process import BrokenProcessPool
 
     ctx = mp.get_context("forkserver")
-    ctx.set_forkserver_preload(WORKER_PRELOAD)
     manager = SyncManager(ctx=ctx)
     env = dict(os.environ)
     with _pool_start_shielded() as pressed:
