@@ -600,8 +600,9 @@ def test_a_stopped_pool_leaves_no_thread_of_its_own_running(tmp_path, monkeypatc
         running.append(_pool_threads())  # the probe finds the pool's thread while it runs
         raise KeyboardInterrupt
 
+    workers = len(todo) + 1  # one with no run to take from the start: `stop` is called at once
     with pytest.raises(KeyboardInterrupt):
-        campaign._run_pool(todo, 2, False, None, lambda name, result: None, stop)
+        campaign._run_pool(todo, workers, False, None, lambda name, result: None, stop)
     assert len(running) == 1 and len(running[0]) == 1
     assert seen == [[]]
 

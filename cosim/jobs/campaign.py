@@ -169,10 +169,11 @@ def run_campaign(
 
 
 class _EarlyReport:
-    """The report's slow parts, made while runs still fly: the Bode figure once the runs have
-    started (the pool's workers are still importing), and each flight's section (its runs'
-    columns, as their workers handed them over or read from their logs, and its figures) as
-    soon as all its runs have ended."""
+    """The report's slow parts, made while runs still fly: the Bode figure, and each flight's
+    section (its runs' columns, as their workers handed them over or read from their logs,
+    and its figures) once all its runs have ended. Made only from `start()` on: a pool calls
+    it once a worker has no run left to take, so the drawing takes an idle core rather than
+    one a run needs (on 2 workers it took 2.7 s of the workers' cores)."""
 
     def __init__(self, spec: CampaignSpec, out: Path, jobs: list[RunJob], done: dict) -> None:
         self.spec, self.out = spec, out
@@ -182,22 +183,31 @@ class _EarlyReport:
         self.results = dict(done)
         self.sections: dict[str, dict] = {}
         self.columns: dict[str, dict] = {}  # the runs' section columns, until their section
-        self.bode_done = False
+        self.bode_done = self.started = False
 
     def start(self) -> None:
 
+        if self.started:
+            return
+        self.started = True
         if self.spec.figures:
             try:
                 draw_bode(self.spec, self.out)
                 self.bode_done = True
             except Exception:  # noqa: BLE001 - drawn again with the report, which says why
                 pass
+        self._sections()
 
     def ended(self, name: str, result: dict, columns: dict | None = None) -> None:
 
         self.results[name] = result
         if columns is not None:
             self.columns[name] = columns
+        if self.started:
+            self._sections()
+
+    def _sections(self) -> None:
+
         for fl, names in self.flights.items():
             if fl not in self.sections and all(n in self.results for n in names):
                 runs = [self.results[n] for n in names]
@@ -392,10 +402,11 @@ def _run_pool(todo: list[RunJob], workers: int, onsets: bool, bar, ended, starte
         )
         try:
             futures = {pool.submit(_worker, j, queue, onsets): j for j in todo}
-            started()
             latest: dict[str, float] = {}
             pending = set(futures)
             while pending:
+                if len(pending) < workers:  # a worker has nothing left to take
+                    started()
                 finished, pending = wait(pending, timeout=0.5, return_when=FIRST_COMPLETED)
                 try:  # progress is cosmetic: a dead manager must not end the campaign
                     while not queue.empty():
