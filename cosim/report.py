@@ -517,7 +517,8 @@ def flight_section(
     columns: Mapping[str, Mapping[str, np.ndarray]] | None = None,
 ) -> dict:
     """What the report needs from a flight's logs: the spectral shares of its MCA inputs and
-    its figures. Made as soon as the flight's runs have all ended, while other runs fly.
+    its figures, once the flight's runs have all ended (a campaign makes it while other runs
+    fly, see `_EarlyReport`).
     `columns`: a run's `SECTION_COLUMNS` by run name, as its worker handed them over (the
     values log.csv holds), read from its log where not given."""
     import functools

@@ -239,8 +239,8 @@ def test_short_default_campaign_reproduces_its_stored_metrics(fighter_short):
 
 def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short, tmp_path):
     """The campaign makes each flight's section (from the columns its runs' workers hand over,
-    its figures drawn) as soon as its runs end, and the Bode figure at the start: the report
-    and figures are those made at the end from the logs."""
+    its figures drawn) and the Bode figure while the last runs fly: the report and figures are
+    those made at the end from the logs."""
     from cosim.campaign.spec import load_spec, plan_jobs, submission_order
     from cosim.report import campaign_report
 
@@ -258,6 +258,32 @@ def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short
     flights, mcas = ["f16-fighter-smooth", "f16-fighter-aggressive"], spec.mcas[:-1]
     assert spec.mcas[-1] == "mpc"
     assert order == [f"{f}__mpc" for f in flights] + [f"{f}__{m}" for f in flights for m in mcas]
+
+
+def test_sections_past_the_columns_budget_read_their_logs(tmp_path, monkeypatch):
+    """The campaign's process keeps the runs' section columns up to SECTION_COLUMNS_MAX_B; past
+    it a section reads the rest from the logs. With room for about one run's, sections made
+    from a mix of both give the report and figures of the one made from the logs alone."""
+    from cosim.jobs import campaign
+    from cosim.report import campaign_report
+
+    handed: list[tuple[int, int]] = []
+    section = campaign.flight_section
+
+    def spy(spec, out, fl, runs, columns=None):
+        handed.append((len(columns or {}), len(runs)))
+        return section(spec, out, fl, runs, columns)
+
+    monkeypatch.setattr(campaign, "flight_section", spy)
+    monkeypatch.setattr(campaign, "SECTION_COLUMNS_MAX_B", 400_000)  # a 15 s run's: 0.3 MB
+    path = short_spec(tmp_path, "fighter-washout", 15.0, figures=True, mcas=["baseline", "tuned"])
+    res = run_campaign(path, tmp_path / "out", workers=1, show_progress=False)
+    assert handed == [(1, 2), (1, 2)]  # each flight: one run's columns kept, one run's log read
+    figs = ["perceived_f16-fighter-smooth.png", "error_f16-fighter-aggressive.png"]
+    early = [(res.out / "report.md").read_text()] + [(res.out / f).read_bytes() for f in figs]
+    campaign_report(load_spec(path), res.out, res.results)
+    late = [(res.out / "report.md").read_text()] + [(res.out / f).read_bytes() for f in figs]
+    assert early == late
 
 
 def test_metrics_csv_holds_each_logs_metrics_exactly(fighter_short):

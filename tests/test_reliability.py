@@ -248,7 +248,7 @@ def _default_sigint() -> None:
 # the console script, as a terminal runs it: under `python -m`, CPython exits by SIGINT (not
 # with cosim's 130) once a KeyboardInterrupt has ended any code it ran from a string, such as a
 # dataclass's generated methods defined during an import
-COSIM = str(Path(sys.executable).with_name("cosim"))
+COSIM = str(Path(sys.executable).with_name("cosim"))  # the .venv's, as `make test` runs
 
 
 def _start(spec, out, workers=2):

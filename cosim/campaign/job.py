@@ -27,7 +27,7 @@ def execute_job(
     job: RunJob, progress: Callable[[str, float], None] | None = None, onsets: bool = False
 ) -> dict:
     """Fly one run and write its folder; never raises: a failure is a result with an error.
-    A run that flew hands over its log's `SECTION_COLUMNS` under "columns" (not in its
+    A run that did not fail hands over its log's `SECTION_COLUMNS` under "columns" (not in its
     result.json), so its flight's report section need not read them back from log.csv."""
     result = _fly(job, progress, onsets)
     release_memory()  # the run's objects are gone now: the next run starts from a trimmed heap

@@ -176,7 +176,7 @@ def submission_order(spec: CampaignSpec, jobs: list[RunJob]) -> list[RunJob]:
     """The order a campaign's runs are handed to its workers: the heavy ones first, every
     flight's (an MPC solves a QP every few frames: last, one would fly alone while the other
     workers wait), then each flight's others together, so that its report section can be made
-    while the next flight's runs fly."""
+    while the next flight's runs fly (on a pool, once a worker has no run left to take)."""
     heavy = heavy_labels(spec)
     flight_order = {f.label: i for i, f in enumerate(spec.flights)}
     return sorted(jobs, key=lambda j: (j.mca not in heavy, flight_order[j.flight]))

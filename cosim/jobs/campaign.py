@@ -163,9 +163,15 @@ def run_campaign(
             _run_pool(todo, workers, spec.onsets, bar, ended, report.start)
     finally:
         bar.close()
+    report.start()  # if no worker was ever idle (the last runs ended together): with the columns
     results = [done[j.name] for j in jobs]
     write_campaign_outputs(spec, out, results, spec_text, report.sections, report.bode_done)
     return CampaignResult(out, results, skipped=len(jobs) - len(todo))
+
+
+# the runs' section columns the campaign's process keeps at most (about ten whole runs' of the
+# default campaign): a tune's flight has 19 runs; past it, a section reads its runs' logs
+SECTION_COLUMNS_MAX_B = 64 * 2**20
 
 
 class _EarlyReport:
@@ -183,6 +189,7 @@ class _EarlyReport:
         self.results = dict(done)
         self.sections: dict[str, dict] = {}
         self.columns: dict[str, dict] = {}  # the runs' section columns, until their section
+        self.held_b = 0
         self.bode_done = self.started = False
 
     def start(self) -> None:
@@ -201,8 +208,10 @@ class _EarlyReport:
     def ended(self, name: str, result: dict, columns: dict | None = None) -> None:
 
         self.results[name] = result
-        if columns is not None:
+        size_b = sum(a.nbytes for a in columns.values()) if columns is not None else 0
+        if columns is not None and self.held_b + size_b <= SECTION_COLUMNS_MAX_B:
             self.columns[name] = columns
+            self.held_b += size_b
         if self.started:
             self._sections()
 
@@ -212,6 +221,7 @@ class _EarlyReport:
             if fl not in self.sections and all(n in self.results for n in names):
                 runs = [self.results[n] for n in names]
                 handed = {n: self.columns.pop(n) for n in names if n in self.columns}
+                self.held_b -= sum(a.nbytes for c in handed.values() for a in c.values())
                 try:
                     self.sections[fl] = flight_section(self.spec, self.out, fl, runs, handed)
                 except Exception:  # noqa: BLE001 - made again with the report, which says why
@@ -353,15 +363,16 @@ def _start_forkserver() -> None:
 
 @contextlib.contextmanager
 def _pool_start_shielded():
-    """The pool's forkserver and progress manager started as one step that a Ctrl-C does not
-    cut in two. A terminal's Ctrl-C reaches every process of its group: the forkserver is
-    started with SIGINT ignored (it survives exec and the server's forks, so the workers
-    ignore it too: the campaign's process answers it and stops them itself), and a Ctrl-C
-    while the manager waits for the server's imports (about 1 s) is answered once it is up,
-    not midway (the manager would then start after the campaign had gone). Yields the list a
-    Ctrl-C meanwhile is recorded in. A Ctrl-C in the milliseconds of the server's own start
-    is dropped. Off the main thread, or under a SIGINT handler set outside Python (neither can
-    be put back), nothing is shielded; nor is a forkserver this process started before."""
+    """The pool's progress manager started (and its forkserver, if `run_campaign` has not
+    started it yet) as one step that a Ctrl-C does not cut in two. A terminal's Ctrl-C reaches
+    every process of its group: the forkserver is started with SIGINT ignored (it survives
+    exec and the server's forks, so the workers ignore it too: the campaign's process answers
+    it and stops them itself), and a Ctrl-C while the manager waits for the rest of the
+    server's imports is answered once it is up, not midway (the manager would then start
+    after the campaign had gone). Yields the list a Ctrl-C meanwhile is recorded in. A Ctrl-C
+    in the milliseconds of the server's own start is dropped. Off the main thread, or under a
+    SIGINT handler set outside Python (neither can be put back), nothing is shielded; nor is
+    a forkserver this process started before."""
     _start_forkserver()
     on_main = threading.current_thread() is threading.main_thread()
     previous = signal.getsignal(signal.SIGINT) if on_main else None
