@@ -260,6 +260,23 @@ def test_report_made_while_runs_fly_equals_the_one_made_at_the_end(fighter_short
     assert order == [f"{f}__mpc" for f in flights] + [f"{f}__{m}" for f in flights for m in mcas]
 
 
+def test_a_resume_with_nothing_left_to_fly_starts_no_forkserver(
+    fighter_short, tmp_path, monkeypatch
+):
+    """A campaign starts its pool's forkserver before checking its spec, so its imports run
+    meanwhile; not for a folder that already holds results, which may need no pool at all."""
+    from cosim.jobs import campaign
+
+    started: list[bool] = []
+    monkeypatch.setattr(campaign, "_start_forkserver", lambda: started.append(True))
+    spec_path, res = fighter_short
+    out = tmp_path / "out"  # a copy: the shared campaign is read by other tests meanwhile
+    shutil.copytree(res.out, out)
+    again = run_campaign(spec_path, out, workers=2, show_progress=False)
+    assert again.skipped == len(again.results) == len(res.results)
+    assert started == []
+
+
 def test_sections_past_the_columns_budget_read_their_logs(tmp_path, monkeypatch):
     """The campaign's process keeps the runs' section columns up to SECTION_COLUMNS_MAX_B; past
     it a section reads the rest from the logs. With room for about one run's, sections made

@@ -85,6 +85,12 @@ class CampaignResult:
         return [r for r in self.results if r.get("status") in COMPLETED[1:]]
 
 
+def _has_results(out: Path) -> bool:
+    """Whether `out` holds a run's result already: a resume, which may need no pool at all (its
+    forkserver is then started only if it does)."""
+    return next(out.glob("runs/*/result.json"), None) is not None
+
+
 def _check_same_campaign(out: Path, name: str) -> None:
     """Refuse an output folder that holds another campaign's results (its campaign.yaml)."""
     held = out / "campaign.yaml"
@@ -115,16 +121,19 @@ def run_campaign(
     earlier call into the same `out_dir` finished. An `out_dir` that holds another campaign
     is refused unless `force`."""
     check_executor(executor, address)
-    if executor == "process" and (workers or os.cpu_count() or 1) > 1:
-        _start_forkserver()  # its imports run while the spec is checked
+    out = Path(out_dir)
     if isinstance(spec, CampaignSpec):
-        spec = check_spec(spec, f"campaign '{spec.name}'")
-        spec_text = yaml.safe_dump(config.to_plain(spec), sort_keys=False)
+        where, spec_text = f"campaign '{spec.name}'", None
     else:
         spec_path = resources.find("campaigns", spec)
-        spec = load_spec(spec_path)
-        spec_text = spec_path.read_text()
-    out = Path(out_dir)
+        spec = config.load(CampaignSpec, spec_path)  # which says what is wrong with the file
+        where, spec_text = str(spec_path), spec_path.read_text()
+    pool = executor == "process" and (workers or os.cpu_count() or 1) > 1
+    if pool and len(spec.flights) * len(spec.mcas) > 1 and not _has_results(out):
+        _start_forkserver()  # its imports run while the spec is checked
+    spec = check_spec(spec, where)
+    if spec_text is None:
+        spec_text = yaml.safe_dump(config.to_plain(spec), sort_keys=False)
     if not force:
         _check_same_campaign(out, spec.name)
     out.mkdir(parents=True, exist_ok=True)
