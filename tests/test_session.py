@@ -5,6 +5,7 @@ import os
 import pty
 import re
 import select
+import signal
 import subprocess
 import sys
 import termios
@@ -55,6 +56,50 @@ def _read_all(fd, until):
             except OSError:
                 break
     return out
+
+
+def _default_sigint() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_DFL)  # a test session in the background ignores it
+
+
+@pytest.mark.parametrize(
+    ("sig", "code", "ended"),
+    [(signal.SIGTERM, 143, "terminated (SIGTERM)"), (signal.SIGINT, 130, "interrupted (Ctrl-C)")],
+)
+def test_a_signalled_session_parks_writes_its_record_and_says_why(tmp_path, sig, code, ended):
+    """SIGTERM or Ctrl-C mid-session: the terminal restored, the platform parked, the record
+    written, and the exit status says which signal ended it."""
+    rec = tmp_path / "rec"
+    master, slave = pty.openpty()
+    before = termios.tcgetattr(slave)
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    cmd = [sys.executable, "-m", "cosim", "session", "--duration", "60", "--record", str(rec)]
+    proc = subprocess.Popen(
+        cmd,
+        stdin=slave,
+        stdout=slave,
+        stderr=slave,
+        env=env,
+        close_fds=True,
+        preexec_fn=_default_sigint,
+    )
+    out, deadline = b"", time.time() + 120
+    while b"keys:" not in out and time.time() < deadline:
+        out += _read_all(master, time.time() + 0.2)
+    out += _read_all(master, time.time() + 1.0)  # a second of flight
+    proc.send_signal(sig)
+    deadline = time.time() + 120
+    while proc.poll() is None and time.time() < deadline:
+        out += _read_all(master, time.time() + 0.5)
+    proc.wait(timeout=60)
+    after = termios.tcgetattr(slave)
+    os.close(master)
+    os.close(slave)
+    assert proc.returncode == code, out.decode(errors="replace")[-2000:]
+    assert before == after
+    s = json.loads((rec / "summary.json").read_text())
+    assert s["session"]["ended"] == ended and s["session"]["park"]["parked"]
+    assert len(read_csv(rec / "log.csv")["t"]) > 60  # at least half a second of frames
 
 
 @pytest.fixture(scope="module")

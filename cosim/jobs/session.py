@@ -50,7 +50,7 @@ class TerminalKeys:
 
     def _on_term(self, signum, frame):
         self.close()
-        raise SystemExit(143)
+        raise Terminated()  # the session then parks the platform and writes its record
 
     def close(self) -> None:
         if self.closed:
@@ -267,6 +267,9 @@ def session(
     print(
         f"session ended: {flags['reason']}; platform parked: {park['parked']}", file=out, flush=True
     )
+    # recorded and parked: now the exit status says SIGTERM (143) or Ctrl-C (130)
     if flags["reason"].startswith("terminated"):
-        raise Terminated()  # recorded and parked: now the exit status says SIGTERM
+        raise Terminated()
+    if flags["reason"].startswith("interrupted"):
+        raise KeyboardInterrupt
     return info
