@@ -693,7 +693,12 @@ def _main(argv: list[str] | None) -> int:
     if threading.current_thread() is threading.main_thread():
         signal.signal(signal.SIGTERM, _terminate)
     try:
-        args = parser.parse_args(argv)
+        args, extra = parser.parse_known_args(argv)
+        if extra:  # named with its command, whose help lists what it takes
+            prog = f"{parser.prog} {args.command}" if args.command else parser.prog
+            raise UsageError(
+                f"{prog}: unrecognized arguments: {' '.join(extra)} (see '{prog} --help')"
+            )
         if args.path:
             resources.add_search_path(args.path)
         if not getattr(args, "func", None):

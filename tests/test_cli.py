@@ -29,7 +29,10 @@ def test_help_lists_the_commands(cosim_cli):
 @pytest.mark.parametrize(
     "args,needle",
     [
-        (["fly", "--out", "o", "--bogus"], "unrecognized arguments: --bogus"),
+        (
+            ["fly", "--out", "o", "--bogus"],
+            "cosim fly: unrecognized arguments: --bogus (see 'cosim fly --help')",
+        ),
         (["fly", "--out", "o", "--duration", "abc"], "invalid float value"),
         (["fly", "--out", "o", "--duration", "-5"], "--duration: -5 is out of range"),
         (["fly", "--out", "o", "--duration", "0"], "--duration: 0 is out of range"),
