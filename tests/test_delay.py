@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from cosim.delay import DelayLine, frames_for
-from cosim.jobs.delay_test import delay_test, onset
+from cosim.jobs.delay_test import ONSET_FLOOR_DPS, delay_test, onset
 
 DT = 1000.0 / 120.0  # ms
 
@@ -31,6 +31,16 @@ def test_onset_is_the_first_frame_past_five_percent_of_the_peak():
     t = np.arange(0, 3, 0.01)
     x = np.where(t >= 1.0, 1 - np.exp(-(t - 1.0) / 0.1), 0.0)
     assert onset(t, x, 0.9) == pytest.approx(1.01, abs=1e-9)  # 1 − e^{−0.1} > 5 % at the first step
+
+
+def test_an_onset_in_a_sense_skips_a_first_motion_the_other_way():
+    """A dip of 0.4 before a rise to 1: the first motion is the dip; in the rise's sense the
+    onset is where the rise passes 5 % of its own peak."""
+    t = np.arange(0, 3, 0.01)
+    x = np.where((t >= 1.0) & (t < 1.2), -0.4, 0.0) + np.where(t >= 1.2, 1.0, 0.0)
+    assert onset(t, x, 0.9) == pytest.approx(1.0, abs=1e-9)
+    assert onset(t, x, 0.9, sense=1.0) == pytest.approx(1.2, abs=1e-9)
+    assert onset(t, x, 0.9, sense=-1.0) == pytest.approx(1.0, abs=1e-9)
 
 
 @pytest.fixture(scope="module")
@@ -74,7 +84,21 @@ def _check_stages(doc: dict, ok: bool, axis: str) -> None:
     assert r["pass"] and r["limit_ms"] == 150.0
     assert doc["platform_limit_violations"] == 0
     assert r["latency_ms"] is not None and r["latency_ms"] > 0
+    # the onset in the aircraft's sense comes no earlier; exactly as early where the platform
+    # does not first move the other way
+    assert r["latency_same_sense_ms"] >= r["latency_ms"] - 1e-9
+    if r["against_aircraft_dps"] < ONSET_FLOOR_DPS:
+        assert r["latency_same_sense_ms"] == r["latency_ms"]
     assert ok
+
+
+def test_the_arm_first_rolls_against_the_aircraft_and_its_latency_says_so(default):
+    """On the arm, with the baseline washout, a roll step first rolls the cockpit the other way
+    (the tilt that answers the eye's lateral force): the latency in the aircraft's sense is
+    the later one, and what went the wrong way is reported."""
+    r = default[0]["roll"]
+    assert r["against_aircraft_dps"] > 1.0
+    assert r["latency_same_sense_ms"] > r["latency_ms"] + 100.0
 
 
 def test_outputs_are_written(default):
@@ -85,6 +109,8 @@ def test_outputs_are_written(default):
             "transport_delay_ms",
             "transport_delay_bound_ms",
             "latency_ms",
+            "latency_same_sense_ms",
+            "against_aircraft_dps",
             "limit_ms",
             "pass",
         } <= set(data[axis])

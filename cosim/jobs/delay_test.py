@@ -8,7 +8,10 @@ aircraft → host frame → MCA → link → motion computer → joint limiter �
   `Run.replace_cue`); measured from the control's leading edge to the first motion of the
   gyro at the pilot's eye on the platform (`sim_q`, `sim_p`, `sim_r`).
 * latency: the same step with the aircraft in the loop; from the aircraft's response onset at
-  the pilot station (`ac_*`) to the simulator's motion onset (`sim_*`).
+  the pilot station (`ac_*`) to the simulator's motion onset (`sim_*`). A platform may first
+  move against the aircraft (a tilt answering the eye's specific force): the latency to its
+  motion in the aircraft's sense is reported beside it, with how far it went the other way
+  first. Neither is judged; the standards' limits apply to the transport delay.
 
 Onset: the first frame at which the signal's departure from its pre-step value reaches
 ONSET_FRACTION of its largest departure in the next WINDOW_S, and at least ONSET_FLOOR_DPS.
@@ -65,16 +68,17 @@ def _plan(axis: str) -> Plan:
     return build_plan(data, f"the delay test's {axis} plan")
 
 
-def onset(t: np.ndarray, x: np.ndarray, after_s: float) -> float | None:
+def onset(t: np.ndarray, x: np.ndarray, after_s: float, sense: float | None = None) -> float | None:
     """Time of the first frame after `after_s` whose departure from the pre-step value reaches
-    the onset threshold (see the module doc); None if there is none."""
+    the onset threshold (see the module doc); None if there is none. With `sense` (+1 or −1),
+    only departures of that sign count, their peak included."""
     i0 = int(np.searchsorted(t, after_s))
     if i0 == 0 or i0 >= len(t):
         return None
     base = x[i0 - 1]
     win = (t >= after_s) & (t <= after_s + WINDOW_S)
-    dev = np.abs(x - base)
-    peak = dev[win].max() if win.any() else 0.0
+    dev = np.abs(x - base) if sense is None else sense * (x - base)
+    peak = max(dev[win].max(), 0.0) if win.any() else 0.0
     thr = max(ONSET_FRACTION * peak, math.radians(ONSET_FLOOR_DPS))
     idx = np.flatnonzero(win & (dev >= thr))
     return float(t[idx[0]]) if len(idx) else None
@@ -146,11 +150,19 @@ def measure_axis(aircraft, platform, mca, axis, extra_ms, forecast_check):
     t_ac = onset(nor["t"], nor[ac_col], t_tick)
     t_sim_n = onset(nor["t"], nor[sim_col], t_tick)
     latency = None if (t_ac is None or t_sim_n is None) else 1e3 * (t_sim_n - t_ac)
+    # a platform may first move against the aircraft (a tilt answering the eye's specific
+    # force): the onset in the aircraft's sense, and how far it went the other way first
+    sense = _sense(nor["t"], nor[ac_col], t_tick)
+    t_same = None if sense is None else onset(nor["t"], nor[sim_col], t_tick, sense)
+    same = None if (t_ac is None or t_same is None) else 1e3 * (t_same - t_ac)
+    against = None if sense is None else _against_dps(nor["t"], nor[sim_col], t_tick, sense)
     out = {
         "transport_delay_ms": None if bound is None else bound[1],
         "transport_delay_bound_ms": bound,
         "input_frame_ms": 1e3 * dt,
         "latency_ms": latency,
+        "latency_same_sense_ms": same,
+        "against_aircraft_dps": against,
         "servo_share_ms": servo_ms,
         "aircraft_response_ms": None if t_ac is None else 1e3 * (t_ac - t_tick),
         "pipeline": pipeline,
@@ -160,6 +172,25 @@ def measure_axis(aircraft, platform, mca, axis, extra_ms, forecast_check):
     if forecast_check:
         out["perception_onsets"] = _forecast(aircraft, platform, axis, plan, extra_ms)
     return out, (by, nor, t_tick, t_sim, t_ac, t_sim_n)
+
+
+def _sense(t: np.ndarray, x: np.ndarray, after_s: float) -> float | None:
+    """The sign of the signal's largest departure from its pre-step value in the WINDOW_S after
+    `after_s`; None if it does not move."""
+    i0 = int(np.searchsorted(t, after_s))
+    win = (t >= after_s) & (t <= after_s + WINDOW_S)
+    if i0 == 0 or not win.any():
+        return None
+    dev = x[win] - x[i0 - 1]
+    peak = dev[np.argmax(np.abs(dev))]
+    return None if peak == 0.0 else float(np.sign(peak))
+
+
+def _against_dps(t: np.ndarray, x: np.ndarray, after_s: float, sense: float) -> float:
+    """How far (deg/s) the signal departs against `sense` in the WINDOW_S after `after_s`."""
+    i0 = int(np.searchsorted(t, after_s))
+    win = (t >= after_s) & (t <= after_s + WINDOW_S)
+    return float(np.degrees(max(0.0, (-sense * (x[win] - x[i0 - 1])).max())))
 
 
 def _forecast(aircraft, platform, axis, plan, extra_ms) -> dict:
@@ -239,6 +270,7 @@ def _row(cells) -> str:
 def _report(doc: dict, axes: list[str]) -> str:
     verdict = "PASS" if doc["pass"] else "FAIL"
     head = ["axis", "transport delay [ms] (over the input phase)", "judged [ms]", "latency [ms]"]
+    head += ["latency in the aircraft's sense [ms]", "first motion against it [deg/s]"]
     head += ["aircraft response [ms]", "servo share [ms]", "result"]
     lines = [
         f"# Transport-delay test: {doc['aircraft']} on {doc['platform']} ({doc['mca']})",
@@ -256,7 +288,9 @@ def _report(doc: dict, axes: list[str]) -> str:
         b = r["transport_delay_bound_ms"]
         span = "—" if b is None else f"{b[0]:.1f} to {b[1]:.1f}"
         cells = [a, span, _fmt(r["transport_delay_ms"])]
-        cells += [_fmt(r["latency_ms"]), _fmt(r["aircraft_response_ms"]), _fmt(r["servo_share_ms"])]
+        cells += [_fmt(r["latency_ms"]), _fmt(r["latency_same_sense_ms"])]
+        cells += [_fmt(r["against_aircraft_dps"], 2)]
+        cells += [_fmt(r["aircraft_response_ms"]), _fmt(r["servo_share_ms"])]
         lines.append(_row(cells + ["pass" if r["pass"] else "FAIL"]))
     a0 = doc[axes[0]]
     budget = ["stage", "where", "configured [ms]", "frames", "effective [ms]"]
