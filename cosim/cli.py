@@ -295,7 +295,7 @@ def _delay_test(args: argparse.Namespace) -> int:
         span = "not detected" if b is None else f"{b[0]:.1f} to {b[1]:.1f} ms"
         lat = "not detected" if r["latency_ms"] is None else f"{r['latency_ms']:.1f} ms"
         same = r["latency_same_sense_ms"]
-        if same is not None and same != r["latency_ms"]:  # its first motion was the other way
+        if same is not None and same > r["latency_ms"]:  # its first motion was the other way
             lat += f" ({same:.1f} ms in the aircraft's sense, after "
             lat += f"{r['against_aircraft_dps']:.2f} deg/s the other way)"
         verdict = "pass" if r["pass"] else "FAIL"

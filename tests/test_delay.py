@@ -43,6 +43,19 @@ def test_an_onset_in_a_sense_skips_a_first_motion_the_other_way():
     assert onset(t, x, 0.9, sense=-1.0) == pytest.approx(1.0, abs=1e-9)
 
 
+def test_what_went_the_other_way_counts_only_before_the_onset_in_the_sense():
+    """A rise to 1 deg/s and then a fall to −0.5 (a washout's return) did not first go the
+    other way; a dip to −0.4 before the rise did."""
+    from cosim.jobs.delay_test import _against_dps
+
+    t = np.arange(0, 3, 0.01)
+    rad = np.radians
+    back = rad(np.where(t >= 1.0, 1.0, 0.0) - np.where(t >= 1.5, 1.5, 0.0))
+    assert _against_dps(t, back, 0.9, 1.0, onset(t, back, 0.9, 1.0)) == 0.0
+    dip = rad(np.where((t >= 1.0) & (t < 1.2), -0.4, 0.0) + np.where(t >= 1.2, 1.0, 0.0))
+    assert _against_dps(t, dip, 0.9, 1.0, onset(t, dip, 0.9, 1.0)) == pytest.approx(0.4)
+
+
 @pytest.fixture(scope="module")
 def default(tmp_path_factory):
     out = tmp_path_factory.mktemp("dt")
@@ -84,8 +97,8 @@ def _check_stages(doc: dict, ok: bool, axis: str) -> None:
     assert r["pass"] and r["limit_ms"] == 150.0
     assert doc["platform_limit_violations"] == 0
     assert r["latency_ms"] is not None and r["latency_ms"] > 0
-    # the onset in the aircraft's sense comes no earlier; exactly as early where the platform
-    # does not first move the other way
+    # in these runs the onset in the aircraft's sense comes no earlier, and exactly as early
+    # where the platform does not first move the other way
     assert r["latency_same_sense_ms"] >= r["latency_ms"] - 1e-9
     if r["against_aircraft_dps"] < ONSET_FLOOR_DPS:
         assert r["latency_same_sense_ms"] == r["latency_ms"]

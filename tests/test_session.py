@@ -58,6 +58,20 @@ def _read_all(fd, until):
     return out
 
 
+def test_signals_held_are_noted_then_their_handlers_put_back():
+    """While the platform parks and the record is written, a second Ctrl-C or SIGTERM is noted
+    for afterwards, not raised into the writing."""
+    from cosim.jobs.session import signals_held
+
+    before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
+    with signals_held() as held:
+        os.kill(os.getpid(), signal.SIGINT)
+        os.kill(os.getpid(), signal.SIGTERM)
+        time.sleep(0.05)
+    assert held == [signal.SIGINT, signal.SIGTERM]
+    assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+
+
 def _default_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_DFL)  # a test session in the background ignores it
 

@@ -152,10 +152,10 @@ def measure_axis(aircraft, platform, mca, axis, extra_ms, forecast_check):
     latency = None if (t_ac is None or t_sim_n is None) else 1e3 * (t_sim_n - t_ac)
     # a platform may first move against the aircraft (a tilt answering the eye's specific
     # force): the onset in the aircraft's sense, and how far it went the other way first
-    sense = _sense(nor["t"], nor[ac_col], t_tick)
+    sense = None if t_ac is None else _sense(nor["t"], nor[ac_col], t_tick, t_ac)
     t_same = None if sense is None else onset(nor["t"], nor[sim_col], t_tick, sense)
     same = None if (t_ac is None or t_same is None) else 1e3 * (t_same - t_ac)
-    against = None if sense is None else _against_dps(nor["t"], nor[sim_col], t_tick, sense)
+    against = None if sense is None else _against_dps(nor["t"], nor[sim_col], t_tick, sense, t_same)
     out = {
         "transport_delay_ms": None if bound is None else bound[1],
         "transport_delay_bound_ms": bound,
@@ -174,23 +174,25 @@ def measure_axis(aircraft, platform, mca, axis, extra_ms, forecast_check):
     return out, (by, nor, t_tick, t_sim, t_ac, t_sim_n)
 
 
-def _sense(t: np.ndarray, x: np.ndarray, after_s: float) -> float | None:
-    """The sign of the signal's largest departure from its pre-step value in the WINDOW_S after
-    `after_s`; None if it does not move."""
-    i0 = int(np.searchsorted(t, after_s))
-    win = (t >= after_s) & (t <= after_s + WINDOW_S)
-    if i0 == 0 or not win.any():
+def _sense(t: np.ndarray, x: np.ndarray, after_s: float, at_s: float) -> float | None:
+    """The sign of the signal's departure from its pre-step value (the frame before `after_s`)
+    at its onset `at_s`; None if it has none there."""
+    i0, i = int(np.searchsorted(t, after_s)), int(np.searchsorted(t, at_s))
+    if i0 == 0 or i >= len(t):
         return None
-    dev = x[win] - x[i0 - 1]
-    peak = dev[np.argmax(np.abs(dev))]
-    return None if peak == 0.0 else float(np.sign(peak))
+    d = x[i] - x[i0 - 1]
+    return float(np.sign(d)) if np.isfinite(d) and d != 0.0 else None
 
 
-def _against_dps(t: np.ndarray, x: np.ndarray, after_s: float, sense: float) -> float:
-    """How far (deg/s) the signal departs against `sense` in the WINDOW_S after `after_s`."""
+def _against_dps(
+    t: np.ndarray, x: np.ndarray, after_s: float, sense: float, until_s: float | None
+) -> float:
+    """How far (deg/s) the signal departs against `sense` after `after_s` and before its onset
+    in that sense `until_s` (within WINDOW_S, the whole window where it has none)."""
     i0 = int(np.searchsorted(t, after_s))
-    win = (t >= after_s) & (t <= after_s + WINDOW_S)
-    return float(np.degrees(max(0.0, (-sense * (x[win] - x[i0 - 1])).max())))
+    end = after_s + WINDOW_S if until_s is None else min(until_s, after_s + WINDOW_S)
+    win = (t >= after_s) & (t < end)
+    return float(np.degrees(max(0.0, (-sense * (x[win] - x[i0 - 1])).max(initial=0.0))))
 
 
 def _forecast(aircraft, platform, axis, plan, extra_ms) -> dict:

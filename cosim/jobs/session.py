@@ -12,11 +12,13 @@ and summary.json as a scripted run, plus keys.csv.
 from __future__ import annotations
 
 import atexit
+import contextlib
 import json
 import os
 import select
 import signal
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -238,9 +240,32 @@ def session(
     finally:
         front.close()
         wall = time.perf_counter() - t_wall0
-        plat = run.frame.plat
-        park = run.platform.come_home(None if plat is None else plat.q)
-        print("", file=out, flush=True)
+        with signals_held() as held:
+            plat = run.frame.plat
+            park = run.platform.come_home(None if plat is None else plat.q)
+            print("", file=out, flush=True)
+    with signals_held() as held_too:
+        info = _finish(
+            run, stats, flags, wall, latencies, pipe_frames, park, key_log, t_wall0, record
+        )
+        print(
+            f"session ended: {flags['reason']}; platform parked: {park['parked']}",
+            file=out,
+            flush=True,
+        )
+    held += held_too
+    # recorded and parked: now the exit status says SIGTERM (143) or Ctrl-C (130)
+    if flags["reason"].startswith("terminated") or signal.SIGTERM in held:
+        raise Terminated()
+    if flags["reason"].startswith("interrupted") or signal.SIGINT in held:
+        raise KeyboardInterrupt
+    return info
+
+
+def _finish(run, stats, flags, wall, latencies, pipe_frames, park, key_log, t_wall0, record):
+    """The session's result and its record, if asked for (log.csv, summary.json with the
+    session's own keys, keys.csv); the platform let go."""
+    sched = run.scheduler
     result = run.execute_result(stats)
     rt = stats.summary()
     rt["wall_s"] = wall
@@ -264,12 +289,24 @@ def session(
             summary(result)
     finally:
         run.platform.close()
-    print(
-        f"session ended: {flags['reason']}; platform parked: {park['parked']}", file=out, flush=True
-    )
-    # recorded and parked: now the exit status says SIGTERM (143) or Ctrl-C (130)
-    if flags["reason"].startswith("terminated"):
-        raise Terminated()
-    if flags["reason"].startswith("interrupted"):
-        raise KeyboardInterrupt
     return info
+
+
+@contextlib.contextmanager
+def signals_held():
+    """SIGINT and SIGTERM noted rather than raised inside the block (a second Ctrl-C while the
+    platform parks or the record is written would cut them short); yields the list of those
+    received, for the caller to act on afterwards. Off the main thread, nothing is held."""
+    held: list[int] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield held
+        return
+    sigs = (signal.SIGINT, signal.SIGTERM)
+    previous = {sig: signal.getsignal(sig) for sig in sigs}
+    for sig in sigs:
+        signal.signal(sig, lambda n, _: held.append(n))
+    try:
+        yield held
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, signal.SIG_DFL if handler is None else handler)
