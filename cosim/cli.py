@@ -700,6 +700,13 @@ def _main(argv: list[str] | None) -> int:
         args, extra = parser.parse_known_args(argv)
         if extra:  # named with its command, whose help lists what it takes
             prog = f"{parser.prog} {args.command}" if args.command else parser.prog
+            top = [a.split("=")[0] for a in extra]
+            top = [a for a in top if a in parser._option_string_actions]
+            if top and args.command:  # an option of cosim's own, given after the command
+                raise UsageError(
+                    f"{prog}: {top[0]} is cosim's option: give it before the command "
+                    f"(cosim {top[0]} ... {args.command} ...; see 'cosim --help')"
+                )
             raise UsageError(
                 f"{prog}: unrecognized arguments: {' '.join(extra)} (see '{prog} --help')"
             )

@@ -33,6 +33,7 @@ def test_help_lists_the_commands(cosim_cli):
             ["fly", "--out", "o", "--bogus"],
             "cosim fly: unrecognized arguments: --bogus (see 'cosim fly --help')",
         ),
+        (["fly", "--out", "o", "--path", "p"], "--path is cosim's option: give it before"),
         (["fly", "--out", "o", "--duration", "abc"], "invalid float value"),
         (["fly", "--out", "o", "--duration", "-5"], "--duration: -5 is out of range"),
         (["fly", "--out", "o", "--duration", "0"], "--duration: 0 is out of range"),
