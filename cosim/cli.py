@@ -382,6 +382,9 @@ def _list(args) -> int:
     return 0
 
 
+TOP_OPTIONS = ("--path", "--version")  # cosim's own options, given before the command
+
+
 def build_parser() -> argparse.ArgumentParser:
     from cosim import __version__
 
@@ -701,7 +704,7 @@ def _main(argv: list[str] | None) -> int:
         if extra:  # named with its command, whose help lists what it takes
             prog = f"{parser.prog} {args.command}" if args.command else parser.prog
             top = [a.split("=")[0] for a in extra]
-            top = [a for a in top if a in parser._option_string_actions]
+            top = [a for a in top if a in TOP_OPTIONS]
             if top and args.command:  # an option of cosim's own, given after the command
                 raise UsageError(
                     f"{prog}: {top[0]} is cosim's option: give it before the command "

@@ -57,6 +57,17 @@ def test_bad_input_gives_one_line_and_exit_2(cosim_main, tmp_path, args, needle)
     assert not (tmp_path / "o").exists()
 
 
+def test_cosims_own_options_are_the_ones_its_usage_line_shows():
+    """TOP_OPTIONS, which an option given after the command is checked against, is what the
+    top-level parser takes."""
+    import re
+
+    from cosim.cli import TOP_OPTIONS, build_parser
+
+    usage = build_parser().format_usage()
+    assert set(re.findall(r"\[(--[a-z-]+)", usage)) == set(TOP_OPTIONS)
+
+
 def test_a_mistake_in_the_input_is_answered_before_the_filter_and_plot_libraries_load(tmp_path):
     """python-control, scipy.signal and matplotlib (2 s of imports) load when a filter or figure
     is first made: a usage error is answered without them."""
