@@ -9,8 +9,11 @@ exactly the same arithmetic in the same order. The clock decides only *when* a t
 
 from __future__ import annotations
 
+import contextlib
+import signal
+import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -20,6 +23,36 @@ class Terminated(KeyboardInterrupt):
     """SIGTERM, taken as a Ctrl-C (the CLI installs the handler): every loop stops the way it
     stops on one (finished runs kept, workers stopped, a session's record written), and the
     exit status says which (143)."""
+
+
+@contextlib.contextmanager
+def signals_held() -> Iterator[list[int]]:
+    """SIGINT and SIGTERM noted rather than raised inside the block (a Ctrl-C raised into a
+    record being written, or into a garbage collection's finalizers, would cut it short);
+    yields the list of those received, for the caller to `replay` afterwards. Off the main
+    thread, or under a handler set outside Python (which cannot be put back), nothing is
+    held."""
+    held: list[int] = []
+    sigs = (signal.SIGINT, signal.SIGTERM)
+    on_main = threading.current_thread() is threading.main_thread()
+    previous = {sig: signal.getsignal(sig) for sig in sigs} if on_main else {}
+    if not on_main or None in previous.values():
+        yield held
+        return
+    for sig in sigs:
+        signal.signal(sig, lambda n, _: held.append(n))
+    try:
+        yield held
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
+
+
+def replay(held: list[int]) -> None:
+    """The signals `signals_held` noted, raised again, each once, in the order they came: the
+    handlers now in place answer them (the CLI's raise Terminated and KeyboardInterrupt)."""
+    for sig in dict.fromkeys(held):
+        signal.raise_signal(sig)
 
 
 class SchedulerError(ValueError):

@@ -61,7 +61,7 @@ def _read_all(fd, until):
 def test_signals_held_are_noted_then_their_handlers_put_back():
     """While the platform parks and the record is written, a second Ctrl-C or SIGTERM is noted
     for afterwards, not raised into the writing."""
-    from cosim.jobs.session import signals_held
+    from cosim.scheduler import replay, signals_held
 
     before = signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)
     with signals_held() as held:
@@ -70,6 +70,42 @@ def test_signals_held_are_noted_then_their_handlers_put_back():
         time.sleep(0.05)
     assert held == [signal.SIGINT, signal.SIGTERM]
     assert (signal.getsignal(signal.SIGINT), signal.getsignal(signal.SIGTERM)) == before
+    with pytest.raises(KeyboardInterrupt):  # answered now by the handler put back
+        replay([signal.SIGINT, signal.SIGINT])
+
+
+class _PtySession:
+    """`cosim session` on a pseudo-terminal, started and running (its key help printed)."""
+
+    def __init__(self, args: list[str], preexec_fn=None) -> None:
+        self.master, self.slave = pty.openpty()
+        self.before = termios.tcgetattr(self.slave)
+        env = {**os.environ, "PYTHONPATH": str(ROOT)}
+        self.proc = subprocess.Popen(
+            [sys.executable, "-m", "cosim", "session", *args],
+            stdin=self.slave,
+            stdout=self.slave,
+            stderr=self.slave,
+            env=env,
+            close_fds=True,
+            preexec_fn=preexec_fn,
+        )
+        self.out, deadline = b"", time.time() + 120
+        while b"keys:" not in self.out and time.time() < deadline:
+            self.out += _read_all(self.master, time.time() + 0.2)
+
+    def ended(self) -> list:
+        """Waits for its exit (parking and writing the record take seconds on a loaded
+        machine): the terminal's settings after it."""
+        deadline = time.time() + 120
+        while self.proc.poll() is None and time.time() < deadline:
+            self.out += _read_all(self.master, time.time() + 0.5)
+        self.out += _read_all(self.master, time.time() + 0.5)
+        self.proc.wait(timeout=60)
+        after = termios.tcgetattr(self.slave)
+        os.close(self.master)
+        os.close(self.slave)
+        return after
 
 
 def _default_sigint() -> None:
@@ -84,31 +120,11 @@ def test_a_signalled_session_parks_writes_its_record_and_says_why(tmp_path, sig,
     """SIGTERM or Ctrl-C mid-session: the terminal restored, the platform parked, the record
     written, and the exit status says which signal ended it."""
     rec = tmp_path / "rec"
-    master, slave = pty.openpty()
-    before = termios.tcgetattr(slave)
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    cmd = [sys.executable, "-m", "cosim", "session", "--duration", "60", "--record", str(rec)]
-    proc = subprocess.Popen(
-        cmd,
-        stdin=slave,
-        stdout=slave,
-        stderr=slave,
-        env=env,
-        close_fds=True,
-        preexec_fn=_default_sigint,
-    )
-    out, deadline = b"", time.time() + 120
-    while b"keys:" not in out and time.time() < deadline:
-        out += _read_all(master, time.time() + 0.2)
-    out += _read_all(master, time.time() + 1.0)  # a second of flight
-    proc.send_signal(sig)
-    deadline = time.time() + 120
-    while proc.poll() is None and time.time() < deadline:
-        out += _read_all(master, time.time() + 0.5)
-    proc.wait(timeout=60)
-    after = termios.tcgetattr(slave)
-    os.close(master)
-    os.close(slave)
+    session = _PtySession(["--duration", "60", "--record", str(rec)], _default_sigint)
+    session.out += _read_all(session.master, time.time() + 1.0)  # a second of flight
+    session.proc.send_signal(sig)
+    after = session.ended()
+    proc, out, before = session.proc, session.out, session.before
     assert proc.returncode == code, out.decode(errors="replace")[-2000:]
     assert before == after
     s = json.loads((rec / "summary.json").read_text())
@@ -119,33 +135,8 @@ def test_a_signalled_session_parks_writes_its_record_and_says_why(tmp_path, sig,
 @pytest.fixture(scope="module")
 def pty_session(tmp_path_factory):
     rec = tmp_path_factory.mktemp("session")
-    master, slave = pty.openpty()
-    before = termios.tcgetattr(slave)
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    proc = subprocess.Popen(
-        [
-            sys.executable,
-            "-m",
-            "cosim",
-            "session",
-            "--duration",
-            "30",
-            "--record",
-            str(rec),
-            "--mca",
-            "tuned",
-        ],
-        stdin=slave,
-        stdout=slave,
-        stderr=slave,
-        env=env,
-        close_fds=True,
-    )
-    out = b""
-    # wait for the key help line: the session is running
-    deadline = time.time() + 120
-    while b"keys:" not in out and time.time() < deadline:
-        out += _read_all(master, time.time() + 0.2)
+    session = _PtySession(["--duration", "30", "--record", str(rec), "--mca", "tuned"])
+    master = session.master
     t0 = time.time()
 
     def hold(seq, seconds):
@@ -165,16 +156,8 @@ def pty_session(tmp_path_factory):
     time.sleep(1.0)
     os.write(master, b"q")
     wall = time.time() - t0
-    # until it has exited (parking and writing the record take seconds on a loaded machine)
-    deadline = time.time() + 120
-    while proc.poll() is None and time.time() < deadline:
-        out += _read_all(master, time.time() + 0.5)
-    out += _read_all(master, time.time() + 0.5)
-    proc.wait(timeout=60)
-    after = termios.tcgetattr(slave)
-    os.close(master)
-    os.close(slave)
-    return rec, proc.returncode, before, after, out, wall
+    after = session.ended()
+    return rec, session.proc.returncode, session.before, after, session.out, wall
 
 
 def test_quitting_restores_the_terminal_and_parks_the_platform(pty_session):

@@ -21,6 +21,7 @@ from cosim.published import motionless_platform, signal_study
 from cosim.recorder import csv_chunks, write_atomic, write_atomic_chunks
 from cosim.report import SECTION_COLUMNS, plot_workspace
 from cosim.run import COMPLETED, Run, RunSpec
+from cosim.scheduler import replay, signals_held
 
 
 def execute_job(
@@ -112,14 +113,8 @@ def release_memory() -> None:
     handled as it would have been."""
     import ctypes
     import gc
-    import signal
-    import threading
 
-    held: list[int] = []
-    main = threading.current_thread() is threading.main_thread()
-    sigs = (signal.SIGINT, signal.SIGTERM)
-    previous = {s: signal.signal(s, lambda n, _: held.append(n)) for s in sigs} if main else {}
-    try:
+    with signals_held() as held:
         gc.collect()
         # once per process, after its first run (a pool worker froze at its start): what
         # outlived it is then the imported libraries, 150 000 objects that every full collection
@@ -131,14 +126,7 @@ def release_memory() -> None:
             ctypes.CDLL("libc.so.6").malloc_trim(0)
         except (OSError, AttributeError):  # not glibc: nothing to trim
             pass
-    finally:
-        for s, handler in previous.items():
-            signal.signal(s, handler)
-    for s in dict.fromkeys(held):
-        if callable(previous[s]):
-            previous[s](s, None)
-        elif previous[s] == signal.SIG_DFL:
-            signal.raise_signal(s)
+    replay(held)
 
 
 class PartialLog:

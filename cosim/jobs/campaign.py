@@ -183,6 +183,11 @@ def run_campaign(
 SECTION_COLUMNS_MAX_B = 64 * 2**20
 
 
+def _size_b(columns: dict[str, dict]) -> int:
+    """The bytes of runs' columns (by run name, then column name)."""
+    return sum(a.nbytes for c in columns.values() for a in c.values())
+
+
 class _EarlyReport:
     """The report's slow parts, made while runs still fly: the Bode figure, and each flight's
     section (its runs' columns, as their workers handed them over or read from their logs,
@@ -198,7 +203,6 @@ class _EarlyReport:
         self.results = dict(done)
         self.sections: dict[str, dict] = {}
         self.columns: dict[str, dict] = {}  # the runs' section columns, until their section
-        self.held_b = 0
         self.bode_done = self.started = False
 
     def start(self) -> None:
@@ -217,10 +221,10 @@ class _EarlyReport:
     def ended(self, name: str, result: dict, columns: dict | None = None) -> None:
 
         self.results[name] = result
-        size_b = sum(a.nbytes for a in columns.values()) if columns is not None else 0
-        if columns is not None and self.held_b + size_b <= SECTION_COLUMNS_MAX_B:
+        if columns is not None:
             self.columns[name] = columns
-            self.held_b += size_b
+            if _size_b(self.columns) > SECTION_COLUMNS_MAX_B:  # past the cap: read from its log
+                del self.columns[name]
         if self.started:
             self._sections()
 
@@ -230,7 +234,6 @@ class _EarlyReport:
             if fl not in self.sections and all(n in self.results for n in names):
                 runs = [self.results[n] for n in names]
                 handed = {n: self.columns.pop(n) for n in names if n in self.columns}
-                self.held_b -= sum(a.nbytes for c in handed.values() for a in c.values())
                 try:
                     self.sections[fl] = flight_section(self.spec, self.out, fl, runs, handed)
                 except Exception:  # noqa: BLE001 - made again with the report, which says why

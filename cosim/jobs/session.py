@@ -12,13 +12,11 @@ and summary.json as a scripted run, plus keys.csv.
 from __future__ import annotations
 
 import atexit
-import contextlib
 import json
 import os
 import select
 import signal
 import sys
-import threading
 import time
 from pathlib import Path
 
@@ -28,7 +26,7 @@ from cosim.outputs import summary, write_outputs
 from cosim.pilots.keyboard import COMMANDS, HELP, KEYMAP, KeyboardPilot, KeyState
 from cosim.recorder import write_atomic
 from cosim.run import Run, RunSpec
-from cosim.scheduler import FrameStats, RealTimeClock, Task, Terminated
+from cosim.scheduler import FrameStats, RealTimeClock, Task, Terminated, replay, signals_held
 
 ESCAPES = {b"\x1b[A": "up", b"\x1b[B": "down", b"\x1b[C": "right", b"\x1b[D": "left"}
 ESCAPES.update({b"\x1bOA": "up", b"\x1bOB": "down", b"\x1bOC": "right", b"\x1bOD": "left"})
@@ -253,12 +251,12 @@ def session(
             file=out,
             flush=True,
         )
-    held += held_too
     # recorded and parked: now the exit status says SIGTERM (143) or Ctrl-C (130)
-    if flags["reason"].startswith("terminated") or signal.SIGTERM in held:
+    if flags["reason"].startswith("terminated"):
         raise Terminated()
-    if flags["reason"].startswith("interrupted") or signal.SIGINT in held:
+    if flags["reason"].startswith("interrupted"):
         raise KeyboardInterrupt
+    replay(held + held_too)  # a signal that came while parking or recording
     return info
 
 
@@ -290,23 +288,3 @@ def _finish(run, stats, flags, wall, latencies, pipe_frames, park, key_log, t_wa
     finally:
         run.platform.close()
     return info
-
-
-@contextlib.contextmanager
-def signals_held():
-    """SIGINT and SIGTERM noted rather than raised inside the block (a second Ctrl-C while the
-    platform parks or the record is written would cut them short); yields the list of those
-    received, for the caller to act on afterwards. Off the main thread, nothing is held."""
-    held: list[int] = []
-    if threading.current_thread() is not threading.main_thread():
-        yield held
-        return
-    sigs = (signal.SIGINT, signal.SIGTERM)
-    previous = {sig: signal.getsignal(sig) for sig in sigs}
-    for sig in sigs:
-        signal.signal(sig, lambda n, _: held.append(n))
-    try:
-        yield held
-    finally:
-        for sig, handler in previous.items():
-            signal.signal(sig, signal.SIG_DFL if handler is None else handler)
